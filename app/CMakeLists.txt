@@ -1,0 +1,1 @@
+# The caregiver console (Qt Widgets) arrives with its own issue.

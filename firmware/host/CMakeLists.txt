@@ -1,0 +1,14 @@
+# The host side of the seam: the simulated Uno and world (tests use it directly) and
+# spoonful-sim, which puts it on a pseudo-terminal or stdin/stdout.
+add_library(spoonful_host STATIC
+  sim_robot.cpp
+  sim_zx.cpp
+  sim_person.cpp
+)
+target_include_directories(spoonful_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(spoonful_host PUBLIC spoonful_firmware)
+target_compile_options(spoonful_host PRIVATE -Wall -Wextra)
+
+add_executable(spoonful-sim sim_main.cpp pty.cpp)
+target_link_libraries(spoonful-sim PRIVATE spoonful_host util)
+install(TARGETS spoonful-sim RUNTIME DESTINATION bin)

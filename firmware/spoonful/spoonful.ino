@@ -1,0 +1,39 @@
+// Spoonful - firmware for a low-cost feeding robot: an Arduino Uno with the Braccio arm and
+// shield holding a spoon, an HC-06 Bluetooth module and a SparkFun ZX distance sensor.
+//
+// Wiring (as in the paper):
+//   ZX sensor   VCC -> 5V, GND -> GND, DR -> D2, CL -> A5 (SCL), DA -> A4 (SDA)
+//   HC-06       RX <- TX (D1), TX -> RX (D0), VCC -> 5V, GND -> GND
+//   Braccio     the shield on the Uno; servo and soft-start pins in uno_pins.h
+// Unplug the HC-06 from D0/D1 while uploading: the USB upload uses the same lines.
+//
+// Build: open this folder in the Arduino IDE, board "Arduino Uno", Verify/Upload. Nothing
+// else to install: the sketch drives the servos, the UART and I2C itself (no Servo, Wire or
+// Serial). Debian's arduino-core-avr also needs -DDECIMAL_DIG=__DECIMAL_DIG__ in
+// compiler.cpp.extra_flags (a quirk of that core, see firmware/avr/build.sh, which builds
+// this sketch the same way from the command line).
+//
+// The feeding logic lives in src/ (portable C++, shared with the host simulator and tests);
+// the Uno hardware layer is the uno_*.h / uno_*.cpp files beside this one.
+#include "uno_hal.h"
+#include "src/robot.h"
+
+// Serial speed: 9600 is the HC-06 default; 115200 works too once the module is set to it.
+#ifndef SPOONFUL_BAUD
+#define SPOONFUL_BAUD 9600
+#endif
+static_assert(uno::uartBaudOk(SPOONFUL_BAUD), "SPOONFUL_BAUD cannot be made within 2.5% at 16 MHz");
+
+static UnoHal hal;
+static spoonful::Robot robot(hal); // static, no heap: the whole state is in .bss
+
+void setup()
+{
+    hal.begin(uno::uartUbrr(SPOONFUL_BAUD));
+    robot.begin();
+}
+
+void loop()
+{
+    robot.poll();
+}

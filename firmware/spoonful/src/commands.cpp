@@ -1,0 +1,449 @@
+// commands.cpp - see commands.h and docs/protocol.md.
+#include "commands.h"
+#include "arm.h"
+#include "kinematics.h"
+#include "platform.h"
+#include "robot.h"
+#include "voice.h"
+
+namespace spoonful {
+
+using proto::Error;
+using proto::Setting;
+
+namespace {
+
+const char kFirmwareVersion[] SF_FLASH = "0.1.0";
+const uint8_t kMaxArgs = 8;
+
+struct Token {
+    const char *p;
+    uint8_t n;
+};
+
+// Splits "name args..." (after the '$') into tokens; name ends at ' ' or '='.
+struct Parsed {
+    Token name;
+    bool assign;      // "$name=value"
+    Token value;      // after '='
+    Token args[kMaxArgs];
+    uint8_t count;
+    bool tooMany;
+};
+
+bool isSpace(char c) { return c == ' ' || c == '\t'; }
+
+Parsed parse(const char *text, uint8_t length)
+{
+    Parsed r = {};
+    uint8_t i = 1; // skip '$'
+    r.name.p = text + i;
+    while (i < length && !isSpace(text[i]) && text[i] != '=')
+        ++i;
+    r.name.n = static_cast<uint8_t>(text + i - r.name.p);
+    if (i < length && text[i] == '=') {
+        r.assign = true;
+        r.value.p = text + i + 1;
+        r.value.n = static_cast<uint8_t>(length - i - 1);
+        return r;
+    }
+    while (i < length) {
+        while (i < length && isSpace(text[i]))
+            ++i;
+        if (i == length)
+            break;
+        Token t = {text + i, 0};
+        while (i < length && !isSpace(text[i]))
+            ++i;
+        t.n = static_cast<uint8_t>(text + i - t.p);
+        if (r.count == kMaxArgs) {
+            r.tooMany = true;
+            break;
+        }
+        r.args[r.count++] = t;
+    }
+    return r;
+}
+
+char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
+
+bool is(const Token &t, const char *flashWord)
+{
+    uint8_t i = 0;
+    for (; i < t.n; ++i) {
+        char w = static_cast<char>(sf_flash_byte(flashWord + i));
+        if (w == 0 || lower(t.p[i]) != w)
+            return false;
+    }
+    return sf_flash_byte(flashWord + i) == 0;
+}
+
+bool parsePose(const Token *args, int16_t pose[proto::kJoints])
+{
+    for (uint8_t j = 0; j < proto::kJoints; ++j)
+        if (!proto::parseDeci(args[j].p, args[j].n, pose[j]))
+            return false;
+    return true;
+}
+
+} // namespace
+
+// The handlers are members of this local class so they can reach Robot's internals.
+class CommandRun {
+public:
+    CommandRun(Robot &r, uint32_t now) : r_(r), now_(now) {}
+
+    void voice(const LineInput::Line &line);
+    void command(const LineInput::Line &line);
+
+private:
+    Error run(const Parsed &p);
+    Error setting(const Parsed &p);
+    Error pose(const Parsed &p);
+    Error jog(const Parsed &p);
+    Error version();
+    Error status();
+    bool editable() const { return r_.feeding_.mayEditSettings(); }
+    bool settingsKeepArmAbove(const Settings &s) const;
+
+    Robot &r_;
+    uint32_t now_;
+};
+
+void Commands::execute(Robot &robot, const LineInput::Line &line, uint32_t now)
+{
+    CommandRun run(robot, now);
+    if (line.error != Error::None)
+        robot.report_.error(line.error);
+    else if (line.kind == LineInput::Kind::Voice)
+        run.voice(line);
+    else
+        run.command(line);
+}
+
+void CommandRun::voice(const LineInput::Line &line)
+{
+    const char *foods[proto::kMaxBowls];
+    uint8_t bowls = static_cast<uint8_t>(r_.settings_.value(Setting::Bowls));
+    for (uint8_t i = 0; i < proto::kMaxBowls; ++i)
+        foods[i] = i < bowls ? r_.settings_.foods[i] : "";
+    voice::Match m = voice::match(line.text, line.length, foods, proto::kMaxBowls);
+    Report &out = r_.report_;
+    Error e = Error::None;
+    switch (m.kind) {
+    case voice::Kind::Stop:
+        out.event(Event::VoiceStop);
+        r_.stop();
+        break;
+    case voice::Kind::Resume:
+        out.event(Event::VoiceResume);
+        e = r_.feeding_.resume(now_);
+        if (e == Error::None)
+            out.event(Event::Resume);
+        break;
+    case voice::Kind::Food:
+        out.event(Event::VoiceFood, m.food);
+        e = r_.feeding_.feed(m.food, now_);
+        break;
+    case voice::Kind::Ambiguous:
+        out.event(Event::VoiceAmbiguous, m.food, m.other);
+        e = Error::Ambiguous;
+        break;
+    case voice::Kind::Empty:
+        out.event(Event::VoiceEmpty);
+        e = Error::NoMatch;
+        break;
+    case voice::Kind::None:
+    default:
+        out.event(Event::VoiceNone);
+        e = Error::NoMatch;
+        break;
+    }
+    if (e == Error::None)
+        out.ok();
+    else
+        out.error(e);
+}
+
+void CommandRun::command(const LineInput::Line &line)
+{
+    Parsed p = parse(line.text, line.length);
+    Error e = p.tooMany ? Error::Malformed : run(p);
+    if (e == Error::None)
+        r_.report_.ok();
+    else
+        r_.report_.error(e);
+}
+
+Error CommandRun::run(const Parsed &p)
+{
+    const Token &n = p.name;
+    FeedingCycle &f = r_.feeding_;
+    if (n.n > 2 || p.assign)
+        return setting(p);
+    bool noArgs = p.count == 0;
+    if (is(n, SF_STR("v")))
+        return noArgs ? version() : Error::Malformed;
+    if (is(n, SF_STR("s")))
+        return noArgs ? status() : Error::Malformed;
+    if (is(n, SF_STR("p")))
+        return pose(p);
+    if (is(n, SF_STR("j")) || is(n, SF_STR("jp")))
+        return jog(p);
+    if (is(n, SF_STR("x"))) {
+        if (!noArgs)
+            return Error::Malformed;
+        r_.stop();
+        return Error::None;
+    }
+    if (is(n, SF_STR("r"))) {
+        if (!noArgs)
+            return Error::Malformed;
+        Error e = f.resume(now_);
+        if (e == Error::None)
+            r_.report_.event(Event::Resume);
+        return e;
+    }
+    if (is(n, SF_STR("h")))
+        return noArgs ? f.home(now_) : Error::Malformed;
+    if (is(n, SF_STR("t"))) {
+        int32_t hz;
+        if (p.count != 1 || !proto::parseInt(p.args[0].p, p.args[0].n, hz))
+            return Error::Malformed;
+        if (hz < 0 || hz > proto::kTelemetryMaxHz)
+            return Error::OutOfRange;
+        r_.telemetryHz_ = static_cast<uint8_t>(hz);
+        return Error::None;
+    }
+    if (is(n, SF_STR("f"))) {
+        int32_t bowl;
+        if (p.count != 1 || !proto::parseInt(p.args[0].p, p.args[0].n, bowl))
+            return Error::Malformed;
+        if (bowl < 1 || bowl > proto::kMaxBowls)
+            return Error::OutOfRange;
+        return f.feed(static_cast<uint8_t>(bowl - 1), now_);
+    }
+    if (is(n, SF_STR("g"))) {
+        if (p.count != 1)
+            return Error::Malformed;
+        int8_t slot = proto::parseSlot(p.args[0].p, p.args[0].n);
+        return slot < 0 ? Error::OutOfRange : f.goTo(static_cast<uint8_t>(slot), now_);
+    }
+    if (is(n, SF_STR("w"))) {
+        if (!noArgs)
+            return Error::Malformed;
+        // EEPROM writes take 3.4 ms a byte and block: only while the arm stands still.
+        if (r_.motion_.moving())
+            return Error::Busy;
+        if (!storeSave(r_.hal_, r_.settings_))
+            return Error::StoreFailed;
+        r_.unsaved_ = false;
+        r_.storeStatus_ = StoreStatus::Ok;
+        return Error::None;
+    }
+    if (is(n, SF_STR("l"))) {
+        if (!noArgs)
+            return Error::Malformed;
+        if (!editable() || r_.motion_.moving())
+            return Error::Busy;
+        // Check before touching the settings in RAM: a bad store must not cost the edits.
+        if (storeCheck(r_.hal_) != StoreStatus::Ok)
+            return Error::StoreFailed;
+        r_.storeStatus_ = storeLoad(r_.hal_, r_.settings_);
+        r_.unsaved_ = false;
+        return r_.storeStatus_ == StoreStatus::Ok ? Error::None : Error::StoreFailed;
+    }
+    if (is(n, SF_STR("d"))) {
+        if (!noArgs)
+            return Error::Malformed;
+        if (!editable())
+            return Error::Busy;
+        Settings &s = r_.settings_;
+        loadDefaults(s);
+        r_.unsaved_ = true;
+        return Error::None;
+    }
+    return Error::UnknownCommand;
+}
+
+Error CommandRun::version()
+{
+    Report &out = r_.report_;
+    out.start('$');
+    out.add(SF_STR("V spoonful proto="));
+    out.addInt(proto::kVersion);
+    out.add(SF_STR(" fw="));
+    out.add(kFirmwareVersion);
+    out.add(SF_STR(" bowls="));
+    out.addInt(proto::kMaxBowls);
+    out.add(SF_STR(" slots="));
+    out.addInt(proto::kSlots);
+    out.send();
+    return Error::None;
+}
+
+Error CommandRun::status()
+{
+    proto::Telemetry t;
+    r_.telemetry(t, now_);
+    Report &out = r_.report_;
+    out.start('$');
+    out.add(SF_STR("S state="));
+    out.addChar(static_cast<char>(t.state));
+    out.add(SF_STR(" j="));
+    for (uint8_t j = 0; j < proto::kJoints; ++j) {
+        if (j)
+            out.addChar(',');
+        out.addDeci(t.joints[j]);
+    }
+    out.add(SF_STR(" z="));
+    out.addInt(t.z);
+    out.add(SF_STR(" flags="));
+    out.addInt(t.flags);
+    out.send();
+    return Error::None;
+}
+
+bool CommandRun::settingsKeepArmAbove(const Settings &s) const
+{
+    if (!aboveTable(s, r_.motion_.output()))
+        return false;
+    for (uint8_t slot = 0; slot < proto::kSlots; ++slot)
+        if (!aboveTable(s, s.pose(slot)))
+            return false;
+    return true;
+}
+
+Error CommandRun::setting(const Parsed &p)
+{
+    int8_t id = proto::parseSettingName(p.name.p, p.name.n);
+    if (id < 0)
+        return Error::UnknownCommand;
+    Settings &s = r_.settings_;
+    Setting which = static_cast<Setting>(id);
+    bool food = id >= proto::kNumericSettings;
+    uint8_t bowl = static_cast<uint8_t>(id - proto::kNumericSettings);
+    Report &out = r_.report_;
+    if (!p.assign) {
+        if (p.count != 0)
+            return Error::Malformed;
+        char name[10];
+        out.start('$');
+        out.addRam(name, proto::settingName(which, name));
+        out.addChar('=');
+        if (food)
+            out.addRam(s.foods[bowl], proto::kFoodNameMax);
+        else
+            out.addInt(s.value(which));
+        out.send();
+        return Error::None;
+    }
+    if (food) {
+        char name[proto::kFoodNameMax + 1];
+        if (p.value.n > proto::kFoodNameMax)
+            return Error::OutOfRange;
+        for (uint8_t i = 0; i < p.value.n; ++i)
+            name[i] = lower(p.value.p[i]);
+        if (!validFoodName(name, p.value.n))
+            return Error::OutOfRange;
+        if (!editable())
+            return Error::Busy;
+        for (uint8_t i = 0; i <= proto::kFoodNameMax; ++i)
+            s.foods[bowl][i] = i < p.value.n ? name[i] : 0;
+        r_.unsaved_ = true;
+        return Error::None;
+    }
+    int32_t v;
+    if (!proto::parseInt(p.value.p, p.value.n, v))
+        return Error::Malformed;
+    if (!validValue(which, v))
+        return Error::OutOfRange;
+    if (!editable())
+        return Error::Busy;
+    int16_t old = s.values[id];
+    s.values[id] = static_cast<int16_t>(v);
+    // The table plane and the calibration decide where "above the table" is: refuse a value
+    // that would leave the arm, or any taught pose, below it.
+    if (which >= Setting::Table && which <= Setting::Dir4 && !settingsKeepArmAbove(s)) {
+        s.values[id] = old;
+        return Error::BelowTable;
+    }
+    if (old != s.values[id])
+        r_.unsaved_ = true;
+    return Error::None;
+}
+
+Error CommandRun::pose(const Parsed &p)
+{
+    if (p.count == 0)
+        return Error::Malformed;
+    int8_t slot = proto::parseSlot(p.args[0].p, p.args[0].n);
+    if (slot < 0)
+        return Error::OutOfRange;
+    Settings &s = r_.settings_;
+    if (p.count == 1) {
+        char name[12];
+        Report &out = r_.report_;
+        out.start('$');
+        out.add(SF_STR("P "));
+        out.addRam(name, proto::slotName(static_cast<uint8_t>(slot), name));
+        for (uint8_t j = 0; j < proto::kJoints; ++j) {
+            out.addChar(' ');
+            out.addDeci(s.pose(static_cast<uint8_t>(slot))[j]);
+        }
+        out.send();
+        return Error::None;
+    }
+    int16_t pose[proto::kJoints];
+    bool here = p.count == 2 && is(p.args[1], SF_STR("here"));
+    if (here) {
+        for (uint8_t j = 0; j < proto::kJoints; ++j)
+            pose[j] = r_.motion_.output()[j];
+    } else if (p.count != 1 + proto::kJoints || !parsePose(p.args + 1, pose)) {
+        return Error::Malformed;
+    }
+    if (!validPose(pose))
+        return Error::OutOfRange;
+    if (!aboveTable(s, pose))
+        return Error::BelowTable;
+    if (!editable() || (here && r_.motion_.moving()))
+        return Error::Busy;
+    for (uint8_t j = 0; j < proto::kJoints; ++j)
+        s.poses[slot][j] = pose[j];
+    if (here && slot == proto::kSlotMouth) {
+        // Teaching the mouth also teaches how close the face is there; a little margin below it
+        // keeps sensor noise from stopping every approach.
+        uint16_t z = r_.zx_.z(now_);
+        if (z != proto::kNoDistance)
+            s.values[static_cast<uint8_t>(Setting::MouthZ)] = static_cast<int16_t>(z > 5 ? z - 5 : 1);
+    }
+    r_.unsaved_ = true;
+    return Error::None;
+}
+
+Error CommandRun::jog(const Parsed &p)
+{
+    int16_t target[proto::kJoints];
+    FeedingCycle &f = r_.feeding_;
+    const int16_t *base = f.state() == proto::State::Jogging ? f.jogTarget() : r_.motion_.output();
+    for (uint8_t j = 0; j < proto::kJoints; ++j)
+        target[j] = base[j];
+    if (p.name.n == 2) { // $JP a1..a6
+        if (p.count != proto::kJoints || !parsePose(p.args, target))
+            return Error::Malformed;
+    } else { // $J joint delta
+        int32_t joint;
+        int16_t delta;
+        if (p.count != 2 || !proto::parseInt(p.args[0].p, p.args[0].n, joint) ||
+            !proto::parseDeci(p.args[1].p, p.args[1].n, delta))
+            return Error::Malformed;
+        if (joint < 1 || joint > proto::kJoints || delta < -1800 || delta > 1800)
+            return Error::OutOfRange;
+        target[joint - 1] = static_cast<int16_t>(target[joint - 1] + delta);
+    }
+    if (!validPose(target))
+        return Error::OutOfRange;
+    return f.jog(target, now_);
+}
+
+} // namespace spoonful

@@ -1,0 +1,76 @@
+// feeding.h - the feeding cycle and every other reason the arm moves.
+//
+// One state machine owns the arm's purpose (proto::State): the power-up soft start, jogging,
+// moves to a pose, and the cycle itself - bowl (approach, dip, scoop, lift), carry to the mouth
+// with the spoon level, the slow approach, waiting for the person, waiting until they have
+// drawn back, and the return to rest. Every request is checked first and either refused with
+// a reason, changing nothing, or accepted; the arm never moves for any other reason.
+//
+// Safety rules it carries (../docs/safety.md): stop holds at once and keeps what was going on
+// for resume; no approach to the mouth without a healthy ZX sensor; at the mouth the arm waits
+// while the person is at the spoon and leaves only after they have stayed away for the
+// draw-back time; on the way in it slows near the mouth and stops where it is if the face comes
+// closer than the taught mouth distance; jogging stops when jog commands stop coming; every
+// segment's path is checked against the table plane before it starts.
+#ifndef SPOONFUL_FEEDING_H
+#define SPOONFUL_FEEDING_H
+
+#include <stdint.h>
+#include "motion.h"
+#include "protocol.h"
+#include "report.h"
+#include "settings.h"
+#include "zx.h"
+
+namespace spoonful {
+
+class FeedingCycle {
+public:
+    void begin(Motion &motion, ZxSensor &zx, const Settings &settings, Report &report);
+
+    proto::State state() const { return state_; }
+    uint8_t bowl() const { return bowl0_; }
+    bool cycleActive() const; // a cycle is running or held
+    const int16_t *jogTarget() const { return jogTarget_; }
+
+    // Requests from commands and voice. Error::None means accepted.
+    proto::Error feed(uint8_t bowl0, uint32_t now);
+    proto::Error goTo(uint8_t slot, uint32_t now);
+    proto::Error home(uint32_t now);
+    proto::Error jog(const int16_t target[proto::kJoints], uint32_t now);
+    proto::Error resume(uint32_t now);
+    void stop();
+    void reset();
+    // Settings may change only when nothing relies on the old ones.
+    bool mayEditSettings() const;
+
+    void startupDone();                        // the soft start has finished
+    void onFrame(uint32_t now);                // after Motion::step(), once per frame
+    void safetyHold();                         // a frame was refused (table plane)
+
+private:
+    proto::Error plan(uint32_t now);           // starts the motion of the present state
+    void enter(proto::State s, uint32_t now);
+    void arrived(uint32_t now);
+    void cycleEvent(CycleEvent e) { report_->event(Event::Cycle, bowl0_, static_cast<uint8_t>(e)); }
+    bool moveState(proto::State s) const;
+    void nearPoint(int16_t out[proto::kJoints]) const;
+
+    Motion *motion_ = nullptr;
+    ZxSensor *zx_ = nullptr;
+    const Settings *settings_ = nullptr;
+    Report *report_ = nullptr;
+
+    proto::State state_ = proto::State::Starting;
+    proto::State held_ = proto::State::Idle; // what Held interrupted
+    uint8_t bowl0_ = 0;
+    uint8_t phase_ = 0;                       // bowl phase while Scooping
+    uint8_t goal_ = 0;                        // slot of a Moving state
+    int16_t jogTarget_[proto::kJoints] = {};
+    uint32_t lastJog_ = 0;
+    uint32_t since_ = 0;                      // entry into AtMouth, or last presence in Eating
+};
+
+} // namespace spoonful
+
+#endif

@@ -1,0 +1,63 @@
+// hal.h - the hardware seam between the feeding logic and a board.
+//
+// Everything the logic needs from the world goes through this one interface: time, the six
+// servo outputs and the shield's soft-start power line, the serial byte stream, I2C, the
+// settings store and the watchdog. The Uno implements it in the sketch (uno_hal.cpp); the host
+// implements it for tests and for spoonful-sim (firmware/host/). Both run the same logic.
+//
+// Contracts every implementation keeps:
+// - servoFrame() counts 20 ms servo frames. setServo() values are latched at the start of the
+//   next frame, so a value written during frame k is on the wire from frame k+1.
+// - Serial input is split before the logic sees it: real-time bytes (proto::isRealtime) are
+//   taken out at reception (the UART interrupt on the Uno) and queued for serialRealtime(),
+//   so they act even when the ordinary input is backed up.
+// - serialWrite() never blocks: the logic checks serialTxFree() first.
+// - i2cRead()/i2cWrite() return false on a missing device, a NACK or a timeout, never hang.
+#ifndef SPOONFUL_HAL_H
+#define SPOONFUL_HAL_H
+
+#include <stdint.h>
+
+namespace spoonful {
+
+enum class ResetCause : uint8_t { PowerOn = 0, Watchdog = 1, External = 2, Software = 3 };
+
+class Hal {
+public:
+    // Time.
+    virtual uint32_t millis() = 0;
+    virtual uint16_t servoFrame() = 0;
+
+    // Servos: joint 0..5, angle in tenths of a servo degree (0..1800), valid from the next frame.
+    virtual void setServo(uint8_t joint, int16_t decidegrees) = 0;
+    // Shield power through the soft-start line: 0 = off, 255 = full. Pulses start with the
+    // first setServo() of each joint.
+    virtual void setServoPower(uint8_t level) = 0;
+
+    // Serial.
+    virtual int16_t serialRead() = 0;      // next ordinary byte, or -1
+    virtual uint8_t serialRealtime() = 0;  // next real-time byte, or 0
+    virtual uint16_t serialTxFree() = 0;   // bytes serialWrite() can take now
+    virtual void serialWrite(const uint8_t *data, uint8_t length) = 0;
+    virtual uint16_t serialOverruns() = 0; // bytes lost on reception since start
+
+    // I2C, register oriented (write the register number, repeated start, read).
+    virtual bool i2cRead(uint8_t address, uint8_t reg, uint8_t *data, uint8_t length) = 0;
+    virtual bool i2cWrite(uint8_t address, uint8_t reg, uint8_t value) = 0;
+
+    // Settings store (EEPROM on the Uno).
+    virtual uint16_t storeSize() = 0;
+    virtual uint8_t storeRead(uint16_t address) = 0;
+    virtual void storeWrite(uint16_t address, uint8_t value) = 0; // writes only if different
+
+    // Watchdog.
+    virtual void watchdogKick() = 0;
+    virtual ResetCause resetCause() = 0;
+
+protected:
+    ~Hal() = default;
+};
+
+} // namespace spoonful
+
+#endif

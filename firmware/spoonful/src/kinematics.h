@@ -1,0 +1,33 @@
+// kinematics.h - just enough forward kinematics on the robot to keep the spoon off the table.
+//
+// The paper's arm (Table II, Craig's modified DH) is planar once the base has turned: the
+// shoulder, elbow and wrist pitch about parallel axes. So each point of the arm is a radius r
+// from the base axis and a height z, and the spoon's pitch is theta2 + theta3 + theta4.
+// The console has the full Eigen model; this is the firmware's safety check, in floats because
+// it runs once per servo frame at most.
+#ifndef SPOONFUL_KINEMATICS_H
+#define SPOONFUL_KINEMATICS_H
+
+#include <stdint.h>
+#include "settings.h"
+
+namespace spoonful {
+
+struct ArmHeights {
+    float elbow, wrist, tip; // z of each joint and of the spoon tip, inches, base frame
+    float tipReach;          // r of the spoon tip
+    float pitch;             // spoon pitch, degrees above horizontal
+};
+
+// DH theta_i in degrees for joint i (0-based base..wrist pitch) from servo tenths.
+float dhAngle(const Settings &s, uint8_t joint, int16_t servo);
+ArmHeights armHeights(const Settings &s, const int16_t pose[proto::kJoints]);
+// True when the elbow, the wrist and the spoon tip are all above the table plane.
+bool aboveTable(const Settings &s, const int16_t pose[proto::kJoints]);
+// The same along the straight joint-space path from a to b (as Motion drives it), sampled.
+bool pathAboveTable(const Settings &s, const int16_t a[proto::kJoints],
+                    const int16_t b[proto::kJoints]);
+
+} // namespace spoonful
+
+#endif

@@ -1,0 +1,163 @@
+// protocol.h - Spoonful wire protocol v1: the one definition.
+//
+// The firmware speaks it and the console's core includes this same header (and protocol.cpp)
+// from the sketch folder, so the two cannot drift apart. docs/protocol.md explains it in prose.
+//
+// Shape (GRBL-like):
+// - A line starting with '$' is a command. Every other non-empty line is voice text.
+// - Every non-empty line gets exactly one final reply, "ok" or "error:N". A command that
+//   returns data sends one data line, starting with '$', just before its "ok".
+// - Pushes never start with '$', 'o' or 'e': status lines start with '<', events with '['.
+// - Real-time bytes act on arrival, are never part of a line and get no reply.
+#ifndef SPOONFUL_PROTOCOL_H
+#define SPOONFUL_PROTOCOL_H
+
+#include <stdint.h>
+#include <stddef.h>
+
+namespace spoonful {
+namespace proto {
+
+constexpr uint8_t kVersion = 1;          // bumped on any incompatible change
+constexpr uint32_t kDefaultBaud = 9600;  // the HC-06 default; 115200 works unchanged
+constexpr uint8_t kLineMax = 63;         // longest accepted line, terminator excluded
+constexpr uint8_t kReplyMax = 72;        // longest line the firmware sends, newline included
+constexpr uint16_t kPhrasePauseMs = 200; // an unterminated line ends after this much silence
+constexpr uint16_t kJogDeadmanMs = 500;  // jogging stops this long after the last jog line
+constexpr uint8_t kMaxBowls = 4;
+constexpr uint8_t kFoodNameMax = 11;     // characters, a-z, space and '-'
+constexpr uint8_t kTelemetryMaxHz = 25;
+constexpr uint8_t kTelemetryDefaultHz = 20; // what the console asks for with $T
+
+// Real-time bytes: ASCII control codes that no voice app, terminal line or UTF-8 text carries.
+enum Realtime : uint8_t {
+    kRtStatus = 0x05, // ENQ: one verbose status line ($S) now
+    kRtResume = 0x12, // DC2: resume after a stop
+    kRtStop = 0x18,   // CAN: stop every joint within one servo frame
+    kRtReset = 0x19,  // EM: abandon cycle, jog and partial line; hold where the arm is
+};
+inline bool isRealtime(uint8_t b)
+{
+    return b == kRtStatus || b == kRtResume || b == kRtStop || b == kRtReset;
+}
+
+// Error codes in "error:N". Their meanings are in docs/protocol.md and errorName().
+enum class Error : uint8_t {
+    None = 0,
+    UnknownCommand = 1, // no such '$' command or setting
+    Malformed = 2,      // wrong number of arguments, or not a number where one is needed
+    OutOfRange = 3,     // a value outside its range (joint limits included)
+    LineTooLong = 4,    // more than kLineMax bytes before the terminator; the line is dropped
+    BadByte = 5,        // NUL, a control byte, or a non-ASCII byte in a command
+    NoMatch = 6,        // voice text that names no food and no command
+    Ambiguous = 7,      // voice text that names two foods equally well
+    Busy = 8,           // the arm is in a cycle or a move that this command would disturb
+    SensorFault = 9,    // the ZX sensor is missing or failing: no approach to the mouth
+    NotReady = 10,      // still in the power-up soft start
+    BelowTable = 11,    // the spoon would go below the table plane
+    StoreFailed = 12,   // the EEPROM did not read back what was written
+    NothingToResume = 13,
+};
+#if !defined(__AVR__)
+const char *errorName(Error e); // a short English name, for logs and the console
+#endif
+
+// Cycle and arm state, one letter in telemetry.
+enum class State : uint8_t {
+    Starting = 'B',   // power-up soft start towards rest
+    Idle = 'I',       // holding, ready
+    Jogging = 'J',    // moving under jog commands (dead-man)
+    Moving = 'M',     // a commanded move to a pose ($G, $H)
+    Scooping = 'S',   // bowl: approach, dip, scoop, lift
+    Carrying = 'C',   // from the bowl towards the mouth, spoon level
+    Approaching = 'A',// the slow last part before the mouth
+    AtMouth = 'W',    // waiting for the person to come to the spoon
+    Eating = 'E',     // the person is at the spoon; waiting for them to draw back
+    Returning = 'R',  // back to rest
+    Held = 'H',       // stopped; resume continues, any move command starts afresh
+};
+bool isState(uint8_t letter);
+
+// Status flags, 6 bits in telemetry.
+enum StatusFlag : uint8_t {
+    kFlagPresent = 1 << 0,  // the ZX sensor sees a person within the presence threshold
+    kFlagZxOk = 1 << 1,     // the ZX sensor answers and its data are fresh
+    kFlagStoreFault = 1 << 2, // the EEPROM was bad at start-up: defaults in use
+    kFlagUnsaved = 1 << 3,  // settings changed since the last $W or start-up
+    kFlagBowlShift = 4,     // bits 4-5: bowl of the current or last cycle, 0-based
+};
+
+// Poses: servo degrees in tenths, one per joint, in the Braccio's order.
+constexpr uint8_t kJoints = 6;
+enum Joint : uint8_t { Base = 0, Shoulder, Elbow, WristPitch, WristRoll, Gripper };
+
+// Pose slots: rest, mouth, then four per bowl in cycle order.
+enum BowlPhase : uint8_t { Approach = 0, Dip, Scoop, Lift, kPhases };
+constexpr uint8_t kSlotRest = 0;
+constexpr uint8_t kSlotMouth = 1;
+constexpr uint8_t kSlots = 2 + kMaxBowls * kPhases;
+inline uint8_t bowlSlot(uint8_t bowl0, uint8_t phase)
+{
+    return static_cast<uint8_t>(2 + bowl0 * kPhases + phase);
+}
+// "rest", "mouth", "b1.approach" ... "b4.lift". Returns the slot or -1.
+int8_t parseSlot(const char *text, uint8_t length);
+// Writes the slot's name (NUL-terminated) into out (at least 12 bytes); returns its length.
+uint8_t slotName(uint8_t slot, char *out);
+
+// Telemetry, pushed kTelemetryDefaultHz times a second after "$T 20":
+//   '<' state flags j1 j2 j3 j4 j5 j6 z '\n'   (18 bytes)
+// Each value is 12 bits written as two characters 0x30 + 6 bits, high half first: joint angles
+// in tenths of a degree, z the ZX distance 0-240 or 4095 when there is no reading; flags is one
+// character 0x30 + 6 bits. At 20 Hz that is 360 bytes/s, 37.5% of a 9600-baud link.
+constexpr uint8_t kTelemetryLength = 18;
+constexpr uint16_t kNoDistance = 4095;
+struct Telemetry {
+    State state;
+    uint8_t flags;
+    int16_t joints[kJoints];
+    uint16_t z;
+};
+void encodeTelemetry(const Telemetry &t, uint8_t *out); // writes kTelemetryLength bytes
+// Decodes one line without its newline; false if it is not a well-formed status line.
+bool decodeTelemetry(const char *line, size_t length, Telemetry &t);
+
+// Settings, read with "$name" and written with "$name=value" (RAM; "$W" saves to EEPROM).
+// All are integers; food names are text. Ranges and defaults live in protocol.cpp.
+enum class Setting : uint8_t {
+    Speed = 0,  // deg/s, fastest joint of a move (the Braccio library spans 33-100)
+    Approach,   // deg/s for the slow last part of the way to the mouth
+    Near,       // percent of the way to the mouth taken at the approach speed
+    Presence,   // ZX z at or below which a person is at the spoon
+    Drawback,   // ms the person must stay away before the arm leaves the mouth
+    MouthZ,     // ZX z taught with the mouth pose: closer than this on the way in stops the arm
+    Wait,       // s to wait at the mouth for a person before returning; 0 waits for ever
+    Bowls,      // bowls in use, 1-4
+    Table,      // table plane, tenths of an inch in the base frame; the spoon stays above it
+    Off1, Off2, Off3, Off4, // calibration: servo tenths at which DH theta_i is zero
+    Dir1, Dir2, Dir3, Dir4, // calibration: +1 or -1, servo direction against DH theta_i
+    kNumeric,   // the food names follow
+    Food1 = kNumeric, Food2, Food3, Food4,
+    kCount
+};
+constexpr uint8_t kNumericSettings = static_cast<uint8_t>(Setting::kNumeric);
+constexpr uint8_t kSettings = static_cast<uint8_t>(Setting::kCount);
+struct SettingRange {
+    int16_t min, max, def;
+};
+SettingRange settingRange(Setting s);                  // numeric settings only
+int8_t parseSettingName(const char *text, uint8_t length); // -1 if unknown
+uint8_t settingName(Setting s, char *out);             // NUL-terminated, at most 9 bytes
+
+// Numbers: angles are written with at most one decimal ("90", "90.5", "-12.5").
+// Parses into tenths; false on anything else or beyond +/-3276.7.
+bool parseDeci(const char *text, uint8_t length, int16_t &out);
+// Plain integers; false on anything else or beyond the int32 range.
+bool parseInt(const char *text, uint8_t length, int32_t &out);
+// Formats tenths as above into out (at least 8 bytes); returns the length.
+uint8_t formatDeci(int16_t tenths, char *out);
+
+} // namespace proto
+} // namespace spoonful
+
+#endif

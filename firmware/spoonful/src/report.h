@@ -1,0 +1,82 @@
+// report.h - everything the robot sends: replies, data lines, events and telemetry.
+//
+// The loop must never wait for the serial line (a stop byte could sit unread behind it), so
+// output goes to the HAL's transmit ring only when it fits, with room always kept for one
+// reply: a line is executed only when canReply(), events wait in a small queue until there is
+// space beyond that reserve, and a telemetry line is skipped rather than delayed.
+#ifndef SPOONFUL_REPORT_H
+#define SPOONFUL_REPORT_H
+
+#include <stdint.h>
+#include "hal.h"
+#include "protocol.h"
+
+namespace spoonful {
+
+struct Settings;
+
+enum class Event : uint8_t {
+    Boot,        // a = ResetCause
+    Ready,
+    Store,       // a = StoreStatus
+    Zx,          // a = ZxSensor::Fault (0 = ok)
+    VoiceFood,   // a = bowl index
+    VoiceStop,
+    VoiceResume,
+    VoiceNone,
+    VoiceAmbiguous, // a, b = bowl indices
+    VoiceEmpty,
+    Cycle,       // a = bowl index, b = CycleEvent
+    MoveDone,
+    Stop,
+    Resume,
+    Reset,
+    JogTimeout,
+    FaultTable,
+    Gesture,     // a = ZxSensor::Gesture
+};
+
+enum class CycleEvent : uint8_t { Start, Mouth, Eating, Close, Timeout, Done, Abort };
+
+class Report {
+public:
+    void begin(Hal &hal) { hal_ = &hal; }
+
+    // Room for a data line and the final reply?
+    bool canReply() const;
+    void ok();
+    void error(proto::Error e);
+
+    // Builds a data line ('$' ...); send() writes it with a newline.
+    void start(char first);
+    void add(const char *flashText);              // from flash (SF_STR)
+    void addRam(const char *text, uint8_t length); // from RAM
+    void addChar(char c);
+    void addInt(int32_t v);
+    void addDeci(int16_t tenths);
+    void send();
+
+    void event(Event e, uint8_t a = 0, uint8_t b = 0); // queued
+    void flushEvents(const Settings &s);               // writes queued events that fit
+    bool eventsPending() const { return count_ > 0; }
+    uint8_t eventsLost() const { return lost_; }
+
+    // Writes a telemetry line if it fits beyond the reply reserve; false if skipped.
+    bool telemetry(const proto::Telemetry &t);
+
+private:
+    bool writeLine(uint16_t reserve);
+    void formatEvent(const Settings &s, Event e, uint8_t a, uint8_t b);
+
+    Hal *hal_ = nullptr;
+    char buf_[proto::kReplyMax];
+    uint8_t len_ = 0;
+    struct Queued { Event e; uint8_t a, b; };
+    static constexpr uint8_t kQueue = 8;
+    Queued queue_[kQueue];
+    uint8_t head_ = 0, count_ = 0, lost_ = 0;
+};
+
+} // namespace spoonful
+
+#endif

@@ -1,0 +1,65 @@
+// robot.h - the whole feeding robot behind the hardware seam.
+//
+// The sketch and the simulator do the same two things: construct a Robot on their Hal, call
+// begin() once after reset, then poll() as often as they can. poll() never blocks: it reads
+// the serial input, steps the motion once per servo frame, reads the ZX sensor and runs the
+// feeding cycle.
+#ifndef SPOONFUL_ROBOT_H
+#define SPOONFUL_ROBOT_H
+
+#include <stdint.h>
+#include "hal.h"
+#include "protocol.h"
+#include "settings.h"
+#include "store.h"
+#include "zx.h"
+#include "motion.h"
+#include "lineinput.h"
+#include "report.h"
+#include "feeding.h"
+
+namespace spoonful {
+
+class Robot {
+public:
+    explicit Robot(Hal &hal);
+    void begin();
+    void poll();
+
+    // Observers for the host build (simulator, tests). The wire protocol is the interface.
+    proto::State state() const { return feeding_.state(); }
+    const Settings &settings() const { return settings_; }
+    const int16_t *commanded() const { return motion_.output(); }
+    const ZxSensor &zx() const { return zx_; }
+    StoreStatus storeStatus() const { return storeStatus_; }
+
+    void telemetry(proto::Telemetry &t, uint32_t now) const;
+
+private:
+    friend class Commands;
+    friend class CommandRun;
+    void realtime(uint8_t b, uint32_t now);
+    void stop();
+    void onFrame(uint32_t now);
+    void sendTelemetry(uint32_t now);
+    uint8_t statusFlags(uint32_t now) const;
+
+    Hal &hal_;
+    Settings settings_;
+    StoreStatus storeStatus_ = StoreStatus::Ok;
+    bool unsaved_ = false;
+    ZxSensor zx_;
+    Motion motion_;
+    LineInput input_;
+    Report report_;
+    FeedingCycle feeding_;
+    uint16_t lastFrame_ = 0;
+    uint8_t telemetryHz_ = 0;
+    uint32_t lastTelemetry_ = 0;
+    uint32_t startedAt_ = 0;
+    bool statusRequested_ = false;
+};
+
+} // namespace spoonful
+
+#endif

@@ -1,0 +1,141 @@
+// settings.cpp - the factory settings and the checks every stored or received field passes.
+//
+// The default poses come from tools/default_poses.py (inverse kinematics on the paper's Table II
+// geometry with arm.h's default calibration); the numeric defaults and ranges come from
+// proto::settingRange(), so the wire and the store share one definition. Constant tables sit in
+// flash on the AVR (SF_FLASH): the Uno has 2 KB of SRAM and the Settings struct takes 298 bytes.
+#include "settings.h"
+
+#include "arm.h"
+#include "platform.h"
+
+namespace spoonful {
+
+namespace {
+
+using proto::kJoints;
+using proto::kMaxBowls;
+using proto::kPhases;
+using proto::Setting;
+
+// Spoon targets below are in inches in the arm's vertical plane (r from the base axis, z above
+// the table) and spoon pitch in degrees (0 = level, negative = tip down). Every pose holds the
+// spoon with the wrist roll at 90 and the gripper closed on the handle.
+constexpr int16_t kRoll = 900;
+constexpr int16_t kGripClosed = 730;
+
+// Rest and mouth, facing the person (base 90): base, shoulder, elbow, wrist pitch.
+const int16_t kFixedPoses[2][4] SF_FLASH = {
+    // rest: r 7.5, z 11.0, pitch +5. Shoulder leant back and forearm upright keep the 12 in
+    // spoon over the base, about 7.5 in short of the mouth and 10 in above the table.
+    {900, 1570, 210, 70},
+    // mouth: r 15.0, z 12.0, pitch 0 (shoulder upright, elbow-up).
+    {900, 900, 530, 370},
+};
+
+// One bowl's cycle; every bowl sits at the same radius (about 18.5 in), only the base turns.
+// The elbow's 0-180 range keeps the wrist at least 7.07 in from the shoulder, so a nearly level
+// spoon near the table reaches no closer than r = 19 in: the bowls cannot be nearer.
+// Shoulder, elbow, wrist pitch (elbow-up solutions: the arm stays above the table).
+const int16_t kBowlPhases[kPhases][3] SF_FLASH = {
+    {740, 310, 550},  // approach: r 17.5, z 5.0, pitch -20, above the bowl centre
+    {550, 500, 400},  // dip:      r 17.5, z 1.5, pitch -35, into the food
+    {390, 90, 1270},  // scoop:    r 19.5, z 1.75, pitch -5, dragged outward, levelling
+    {580, 180, 1040}, // lift:     r 19.5, z 6.0, pitch 0 exactly, level for the carry
+};
+
+// Base servo of bowls 1-4: two on the left, one on the right, the fourth (not in use by default,
+// bowls = 3) on the far right.
+const int16_t kBowlBase[kMaxBowls] SF_FLASH = {1500, 1800, 300, 0};
+
+const char kDefaultFoods[kMaxBowls][proto::kFoodNameMax + 1] SF_FLASH = {
+    "rice", "soup", "yogurt", "bread",
+};
+
+int16_t flashWord(const int16_t *p) { return static_cast<int16_t>(sf_flash_word(p)); }
+
+void setPose(int16_t *pose, int16_t base, const int16_t *arm3Flash)
+{
+    pose[proto::Base] = base;
+    pose[proto::Shoulder] = flashWord(arm3Flash);
+    pose[proto::Elbow] = flashWord(arm3Flash + 1);
+    pose[proto::WristPitch] = flashWord(arm3Flash + 2);
+    pose[proto::WristRoll] = kRoll;
+    pose[proto::Gripper] = kGripClosed;
+}
+
+bool isDirection(Setting s)
+{
+    return s == Setting::Dir1 || s == Setting::Dir2 || s == Setting::Dir3 || s == Setting::Dir4;
+}
+
+bool isNameChar(char c) { return (c >= 'a' && c <= 'z') || c == ' ' || c == '-'; }
+
+} // namespace
+
+void loadDefaults(Settings &s)
+{
+    for (uint8_t i = 0; i < 2; ++i)
+        setPose(s.poses[i], flashWord(&kFixedPoses[i][0]), &kFixedPoses[i][1]);
+    for (uint8_t b = 0; b < kMaxBowls; ++b)
+        for (uint8_t p = 0; p < kPhases; ++p)
+            setPose(s.poses[proto::bowlSlot(b, p)], flashWord(&kBowlBase[b]), kBowlPhases[p]);
+
+    for (uint8_t i = 0; i < proto::kNumericSettings; ++i)
+        s.values[i] = proto::settingRange(static_cast<Setting>(i)).def;
+
+    // Whole arrays, so the bytes after the NUL are zero and the stored image is canonical.
+    for (uint8_t b = 0; b < kMaxBowls; ++b)
+        for (uint8_t c = 0; c <= proto::kFoodNameMax; ++c)
+            s.foods[b][c] = static_cast<char>(sf_flash_byte(&kDefaultFoods[b][c]));
+}
+
+bool validPose(const int16_t pose[proto::kJoints])
+{
+    for (uint8_t j = 0; j < kJoints; ++j)
+        if (!arm::withinLimits(j, pose[j]))
+            return false;
+    return true;
+}
+
+bool validValue(Setting s, int32_t value)
+{
+    if (static_cast<uint8_t>(s) >= proto::kNumericSettings)
+        return false; // food names are text, and anything past them is no setting
+    if (isDirection(s))
+        return value == -1 || value == 1; // 0 would flatten a joint to one angle
+    proto::SettingRange r = proto::settingRange(s);
+    return value >= r.min && value <= r.max;
+}
+
+bool validFoodName(const char *text, uint8_t length)
+{
+    if (length > proto::kFoodNameMax)
+        return false;
+    if (length > 0 && (text[0] == ' ' || text[length - 1] == ' '))
+        return false;
+    for (uint8_t i = 0; i < length; ++i)
+        if (!isNameChar(text[i]))
+            return false;
+    return true;
+}
+
+bool validSettings(const Settings &s)
+{
+    for (uint8_t slot = 0; slot < proto::kSlots; ++slot)
+        if (!validPose(s.poses[slot]))
+            return false;
+    for (uint8_t i = 0; i < proto::kNumericSettings; ++i)
+        if (!validValue(static_cast<Setting>(i), s.values[i]))
+            return false;
+    for (uint8_t b = 0; b < kMaxBowls; ++b) {
+        uint8_t length = 0;
+        while (length <= proto::kFoodNameMax && s.foods[b][length] != 0)
+            ++length;
+        if (length > proto::kFoodNameMax || !validFoodName(s.foods[b], length))
+            return false; // no NUL inside the array, or a character a name may not hold
+    }
+    return true;
+}
+
+} // namespace spoonful

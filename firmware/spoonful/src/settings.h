@@ -1,0 +1,33 @@
+// settings.h - everything the robot keeps across power-off: poses, tunables, food names.
+//
+// One struct in RAM, loaded from the EEPROM at start-up (store.h) and edited over the wire.
+// Defaults put three bowls (rice, soup, yogurt) in front of the arm as in the paper.
+#ifndef SPOONFUL_SETTINGS_H
+#define SPOONFUL_SETTINGS_H
+
+#include <stdint.h>
+#include "protocol.h"
+
+namespace spoonful {
+
+struct Settings {
+    int16_t poses[proto::kSlots][proto::kJoints];           // servo tenths
+    int16_t values[proto::kNumericSettings];                 // indexed by proto::Setting
+    char foods[proto::kMaxBowls][proto::kFoodNameMax + 1];   // NUL-terminated, lower case
+
+    int16_t value(proto::Setting s) const { return values[static_cast<uint8_t>(s)]; }
+    const int16_t *pose(uint8_t slot) const { return poses[slot]; }
+};
+
+// The factory state: default poses, proto::settingRange() defaults, rice/soup/yogurt/bread.
+void loadDefaults(Settings &s);
+
+// Checks one field before it is stored: the same rules serve the wire and the EEPROM.
+bool validPose(const int16_t pose[proto::kJoints]);
+bool validValue(proto::Setting s, int32_t value);
+bool validFoodName(const char *text, uint8_t length); // 0-11 chars of a-z, space, '-'
+bool validSettings(const Settings &s);                // every field of the struct
+
+} // namespace spoonful
+
+#endif

@@ -1,0 +1,202 @@
+// store.cpp - the settings in the EEPROM: layout v1, CRC-16, write order, read-back check.
+//
+// docs/eeprom.md describes the layout and why the writes come in the order they do. The image is
+// produced and parsed byte by byte, field by field: no buffer (the Uno's SRAM is 2 KB) and no
+// dependence on how a compiler pads the Settings struct (the host and the AVR differ).
+#include "store.h"
+
+namespace spoonful {
+
+namespace {
+
+using proto::kFoodNameMax;
+using proto::kJoints;
+using proto::kMaxBowls;
+using proto::kNumericSettings;
+using proto::kSlots;
+
+// Header at address 0: 'S' 'F', layout version, payload length (LE), CRC of the payload (LE).
+constexpr uint8_t kMagic0 = 'S';
+constexpr uint8_t kMagic1 = 'F';
+constexpr uint8_t kLayoutVersion = 1;
+constexpr uint8_t kVersionWriting = 0; // marks the image invalid while a save is under way
+constexpr uint16_t kAddrVersion = 2;
+constexpr uint16_t kHeaderBytes = 7;
+
+constexpr uint16_t kFoodBytes = kFoodNameMax + 1; // fixed 12 bytes, NUL-padded
+constexpr uint16_t kPoseBytes = kSlots * kJoints * 2;
+constexpr uint16_t kValueBytes = kNumericSettings * 2;
+constexpr uint16_t kPayloadBytes = kPoseBytes + kValueBytes + kMaxBowls * kFoodBytes;
+constexpr uint16_t kTotalBytes = kHeaderBytes + kPayloadBytes;
+
+uint8_t lowByte(int16_t v) { return static_cast<uint8_t>(static_cast<uint16_t>(v) & 0xFF); }
+uint8_t highByte(int16_t v) { return static_cast<uint8_t>(static_cast<uint16_t>(v) >> 8); }
+
+// CRC-16/CCITT-FALSE: polynomial 0x1021, initial 0xFFFF, no reflection, no final xor.
+// Bitwise rather than a 512-byte table: flash matters more than the microseconds here.
+uint16_t crcUpdate(uint16_t crc, uint8_t byte)
+{
+    crc = static_cast<uint16_t>(crc ^ (static_cast<uint16_t>(byte) << 8));
+    for (uint8_t bit = 0; bit < 8; ++bit)
+        crc = (crc & 0x8000) ? static_cast<uint16_t>((crc << 1) ^ 0x1021)
+                             : static_cast<uint16_t>(crc << 1);
+    return crc;
+}
+
+// Byte i of the payload that s serialises to. Food names are written up to their NUL and as
+// zeros after it, so the image does not depend on stale bytes behind a shorter name.
+uint8_t payloadByte(const Settings &s, uint16_t i)
+{
+    if (i < kPoseBytes) {
+        int16_t v = s.poses[i / (2 * kJoints)][(i / 2) % kJoints];
+        return (i & 1) ? highByte(v) : lowByte(v);
+    }
+    i = static_cast<uint16_t>(i - kPoseBytes);
+    if (i < kValueBytes) {
+        int16_t v = s.values[i / 2];
+        return (i & 1) ? highByte(v) : lowByte(v);
+    }
+    i = static_cast<uint16_t>(i - kValueBytes);
+    const char *name = s.foods[i / kFoodBytes];
+    uint16_t at = i % kFoodBytes;
+    for (uint16_t c = 0; c < at; ++c)
+        if (name[c] == 0)
+            return 0;
+    return static_cast<uint8_t>(name[at]);
+}
+
+uint16_t payloadCrc(const Settings &s)
+{
+    uint16_t crc = 0xFFFF;
+    for (uint16_t i = 0; i < kPayloadBytes; ++i)
+        crc = crcUpdate(crc, payloadByte(s, i));
+    return crc;
+}
+
+uint8_t headerByte(uint16_t i, uint16_t crc)
+{
+    switch (i) {
+    case 0: return kMagic0;
+    case 1: return kMagic1;
+    case 2: return kLayoutVersion;
+    case 3: return static_cast<uint8_t>(kPayloadBytes & 0xFF);
+    case 4: return static_cast<uint8_t>(kPayloadBytes >> 8);
+    case 5: return static_cast<uint8_t>(crc & 0xFF);
+    default: return static_cast<uint8_t>(crc >> 8);
+    }
+}
+
+uint8_t imageByte(const Settings &s, uint16_t crc, uint16_t address)
+{
+    return address < kHeaderBytes ? headerByte(address, crc)
+                                  : payloadByte(s, static_cast<uint16_t>(address - kHeaderBytes));
+}
+
+bool storeHolds(Hal &hal, const Settings &s, uint16_t crc)
+{
+    for (uint16_t a = 0; a < kTotalBytes; ++a)
+        if (hal.storeRead(a) != imageByte(s, crc, a))
+            return false;
+    return true;
+}
+
+// Writes only a byte that differs: an EEPROM cell lasts about 100,000 erase/write cycles, and a
+// write takes 3.3 ms on the Uno, long enough that the watchdog is kicked for each one.
+void update(Hal &hal, uint16_t address, uint8_t value)
+{
+    if (hal.storeRead(address) == value)
+        return;
+    hal.storeWrite(address, value);
+    hal.watchdogKick();
+}
+
+int16_t readWord(Hal &hal, uint16_t address)
+{
+    uint16_t lo = hal.storeRead(address);
+    uint16_t hi = hal.storeRead(static_cast<uint16_t>(address + 1));
+    return static_cast<int16_t>(lo | (hi << 8));
+}
+
+StoreStatus checkImage(Hal &hal)
+{
+    if (hal.storeSize() < kTotalBytes)
+        return StoreStatus::BadHeader; // this board cannot hold layout v1 at all
+    uint8_t h[kHeaderBytes];
+    bool blank = true;
+    for (uint16_t i = 0; i < kHeaderBytes; ++i) {
+        h[i] = hal.storeRead(i);
+        blank = blank && h[i] == 0xFF;
+    }
+    if (blank)
+        return StoreStatus::Blank;
+    if (h[0] != kMagic0 || h[1] != kMagic1 || h[2] != kLayoutVersion ||
+        (h[3] | (h[4] << 8)) != kPayloadBytes)
+        return StoreStatus::BadHeader;
+    uint16_t crc = 0xFFFF;
+    for (uint16_t i = 0; i < kPayloadBytes; ++i)
+        crc = crcUpdate(crc, hal.storeRead(static_cast<uint16_t>(kHeaderBytes + i)));
+    if (crc != static_cast<uint16_t>(h[5] | (h[6] << 8)))
+        return StoreStatus::BadChecksum;
+    return StoreStatus::Ok;
+}
+
+void readPayload(Hal &hal, Settings &s)
+{
+    uint16_t a = kHeaderBytes;
+    for (uint8_t slot = 0; slot < kSlots; ++slot)
+        for (uint8_t j = 0; j < kJoints; ++j, a = static_cast<uint16_t>(a + 2))
+            s.poses[slot][j] = readWord(hal, a);
+    for (uint8_t i = 0; i < kNumericSettings; ++i, a = static_cast<uint16_t>(a + 2))
+        s.values[i] = readWord(hal, a);
+    for (uint8_t b = 0; b < kMaxBowls; ++b)
+        for (uint8_t c = 0; c < kFoodBytes; ++c, ++a)
+            s.foods[b][c] = static_cast<char>(hal.storeRead(a));
+}
+
+} // namespace
+
+StoreStatus storeLoad(Hal &hal, Settings &s)
+{
+    // The checksum is computed straight from the EEPROM, so s is only written once the image is
+    // known to be whole; a checksum-good image is then parsed into s and checked field by field.
+    StoreStatus status = checkImage(hal);
+    if (status == StoreStatus::Ok) {
+        readPayload(hal, s);
+        if (!validSettings(s))
+            status = StoreStatus::BadContent;
+    }
+    if (status != StoreStatus::Ok)
+        loadDefaults(s);
+    return status;
+}
+
+bool storeSave(Hal &hal, const Settings &s)
+{
+    // Settings that would load as BadContent are not worth a write: keep what is stored.
+    if (hal.storeSize() < kTotalBytes || !validSettings(s))
+        return false;
+    uint16_t crc = payloadCrc(s);
+    if (storeHolds(hal, s, crc))
+        return true; // nothing to write: no cell is worn by a repeated $W
+
+    // Mark the image invalid, so that no torn write below can leave something that loads.
+    if (hal.storeRead(kAddrVersion) == kLayoutVersion)
+        update(hal, kAddrVersion, kVersionWriting);
+    // The payload, then the header with the version byte last: the image is valid again only
+    // once every other byte is in place (docs/eeprom.md: why this order).
+    for (uint16_t a = kHeaderBytes; a < kTotalBytes; ++a)
+        update(hal, a, payloadByte(s, static_cast<uint16_t>(a - kHeaderBytes)));
+    for (uint16_t a = 0; a < kHeaderBytes; ++a)
+        if (a != kAddrVersion)
+            update(hal, a, headerByte(a, crc));
+    update(hal, kAddrVersion, kLayoutVersion);
+
+    // Read everything back: a worn cell or a failing chip shows here, not at the next boot.
+    return storeHolds(hal, s, crc);
+}
+
+StoreStatus storeCheck(Hal &hal) { return checkImage(hal); }
+
+uint16_t storeBytes() { return kTotalBytes; }
+
+} // namespace spoonful

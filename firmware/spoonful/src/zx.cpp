@@ -1,0 +1,215 @@
+// zx.cpp - the ZX sensor driver: probe, poll, fault tracking and fresh-reading rules.
+//
+// Every I2C access goes through the Hal, which returns false instead of hanging, so a missing
+// or failing sensor turns into a Fault here and never into a stuck loop.
+//
+// I2C bus cost (each register read is address+W, register, address+R, one data byte = 4 bytes
+// on the wire plus start/stop conditions; about 0.4 ms at 100 kHz, Wire blocks for it):
+// - every kPollMs while healthy: STATUS                       4 bytes
+//   + ZPOS when DAV is set                                    4 bytes
+//   + GESTURE when SWP is set                                 4 bytes
+//   + MODEL once every kModelCheckMs                          4 bytes
+//   so 8 bytes a poll with someone in range (400 bytes/s), at worst 16 bytes, about 1.5 ms;
+// - every kRetryMs while faulty, one probe: MODEL, REGVER, DRE write (3 bytes), STATUS,
+//   at most 15 bytes; a missing sensor NACKs its address byte, so 1 byte.
+// Registers are read one at a time, as the vendor library does: multi-byte reads with an
+// auto-incrementing register pointer are not documented for this part.
+#include "zx.h"
+
+#include "protocol.h"
+
+namespace spoonful {
+
+namespace {
+
+// Registers and bits (shared/hardware.md).
+constexpr uint8_t kRegStatus = 0x00;
+constexpr uint8_t kRegDre = 0x01;
+constexpr uint8_t kRegGesture = 0x04;
+constexpr uint8_t kRegZpos = 0x0A;
+constexpr uint8_t kRegRegver = 0xFE;
+constexpr uint8_t kRegModel = 0xFF;
+constexpr uint8_t kModel = 0x01;
+constexpr uint8_t kRegver = 0x01;
+
+constexpr uint8_t kStatusDav = 1 << 0;
+constexpr uint8_t kStatusSwp = 1 << 2;
+constexpr uint8_t kStatusHover = 1 << 3;
+constexpr uint8_t kStatusHvg = 1 << 4;
+
+// DRE: which events raise the DR line. We poll and do not wire DR, but a sensor that raises
+// it for exactly the events we read is the least surprising set-up: range and coordinates
+// (position), swipe, hover and hover-gesture; no edge events.
+constexpr uint8_t kDreEvents = 0x1F;
+
+constexpr uint8_t kMaxCoordinate = 240; // above it the vendor library reports an error
+
+// The vendor's swipe codes equal our enum values; a switch would cost a 3-byte table in SRAM.
+static_assert(static_cast<uint8_t>(ZxSensor::Gesture::Right) == 0x01 &&
+                  static_cast<uint8_t>(ZxSensor::Gesture::Left) == 0x02 &&
+                  static_cast<uint8_t>(ZxSensor::Gesture::Up) == 0x03,
+              "GESTURE codes map straight onto ZxSensor::Gesture");
+
+ZxSensor::Gesture gestureFromCode(uint8_t code)
+{
+    // 0x05-0x08 are called hover codes by some drivers, but that is unconfirmed: an unknown
+    // code is dropped rather than acted on. Hover itself comes from the STATUS bits.
+    if (code >= 0x01 && code <= 0x03)
+        return static_cast<ZxSensor::Gesture>(code);
+    return ZxSensor::Gesture::None;
+}
+
+} // namespace
+
+void ZxSensor::begin(Hal &hal, uint32_t now)
+{
+    failures_ = 0;
+    badRun_ = 0;
+    haveZ_ = false;
+    pending_ = Gesture::None;
+    lastPoll_ = now;
+    lastProbe_ = now;
+    setFault(probe(hal));
+}
+
+// Identity check and set-up. Does not count towards failures_: the caller acts on the result.
+ZxSensor::Fault ZxSensor::probe(Hal &hal)
+{
+    uint8_t value = 0;
+    if (!hal.i2cRead(kAddress, kRegModel, &value, 1))
+        return Fault::NoAnswer;
+    if (value != kModel)
+        return Fault::WrongModel;
+    if (!hal.i2cRead(kAddress, kRegRegver, &value, 1))
+        return Fault::NoAnswer;
+    if (value != kRegver)
+        return Fault::WrongModel; // another register map: the addresses above may not hold
+    if (!hal.i2cWrite(kAddress, kRegDre, kDreEvents))
+        return Fault::NoAnswer;
+    // Reading STATUS clears whatever the sensor collected before we were listening.
+    if (!hal.i2cRead(kAddress, kRegStatus, &value, 1))
+        return Fault::NoAnswer;
+    return Fault::None;
+}
+
+bool ZxSensor::readRegister(Hal &hal, uint8_t reg, uint8_t &value)
+{
+    if (hal.i2cRead(kAddress, reg, &value, 1)) {
+        failures_ = 0;
+        return true;
+    }
+    if (++failures_ >= kFailLimit)
+        setFault(Fault::NoAnswer);
+    return false;
+}
+
+void ZxSensor::setFault(Fault f)
+{
+    const bool wasOk = ok();
+    fault_ = f;
+    if (wasOk == ok())
+        return;
+    faultChanged_ = true;
+    failures_ = 0;
+    badRun_ = 0;
+    if (!ok()) {
+        // Nothing read before the fault is trusted after it: a wrong part may have answered
+        // STATUS with garbage. A lost gesture is safer than an invented one.
+        haveZ_ = false;
+        pending_ = Gesture::None;
+        lastProbe_ = lastPoll_; // the first retry comes kRetryMs after the fault
+    }
+}
+
+void ZxSensor::poll(Hal &hal, uint32_t now)
+{
+    // Unsigned differences keep every timer right across the 49-day millis() wrap.
+    if (!ok()) {
+        if (now - lastProbe_ < kRetryMs)
+            return;
+        lastProbe_ = now;
+        lastPoll_ = now;
+        setFault(probe(hal)); // a good probe clears any fault, BadData included
+        return;
+    }
+
+    if (now - lastPoll_ < kPollMs)
+        return;
+    lastPoll_ = now;
+    if (haveZ_ && now - zAt_ > kFreshMs)
+        haveZ_ = false; // else a reading 49.7 days old would look fresh once millis() wraps
+
+    uint8_t value = 0;
+    // STATUS reads can succeed from any part that ACKs 0x10; MODEL tells a swapped one apart.
+    if (now - lastProbe_ >= kModelCheckMs) {
+        lastProbe_ = now;
+        if (!readRegister(hal, kRegModel, value))
+            return;
+        if (value != kModel) {
+            setFault(Fault::WrongModel);
+            return;
+        }
+    }
+
+    if (!readRegister(hal, kRegStatus, value))
+        return;
+    const uint8_t status = value;
+
+    if (status & kStatusDav) {
+        if (!readRegister(hal, kRegZpos, value))
+            return;
+        if (value > kMaxCoordinate) {
+            if (++badRun_ >= kBadLimit) {
+                setFault(Fault::BadData);
+                return;
+            }
+        } else {
+            z_ = value;
+            zAt_ = now;
+            haveZ_ = true;
+            badRun_ = 0;
+        }
+    }
+
+    // One slot: a newer gesture replaces an unreported one. When a swipe and a hover arrive
+    // in the same STATUS, the swipe wins: it is the deliberate one.
+    Gesture g = Gesture::None;
+    if (status & kStatusSwp) {
+        if (!readRegister(hal, kRegGesture, value))
+            return;
+        g = gestureFromCode(value);
+    }
+    if (g == Gesture::None && (status & (kStatusHover | kStatusHvg)))
+        g = Gesture::Hover;
+    if (g != Gesture::None)
+        pending_ = g;
+}
+
+uint16_t ZxSensor::z(uint32_t now) const
+{
+    if (!ok() || !haveZ_ || now - zAt_ > kFreshMs)
+        return proto::kNoDistance;
+    return z_;
+}
+
+bool ZxSensor::present(uint32_t now, int16_t threshold) const
+{
+    const uint16_t distance = z(now);
+    return distance != proto::kNoDistance && static_cast<int32_t>(distance) <= threshold;
+}
+
+ZxSensor::Gesture ZxSensor::takeGesture()
+{
+    const Gesture g = pending_;
+    pending_ = Gesture::None;
+    return g;
+}
+
+bool ZxSensor::takeFaultChange()
+{
+    const bool changed = faultChanged_;
+    faultChanged_ = false;
+    return changed;
+}
+
+} // namespace spoonful

@@ -1,0 +1,176 @@
+// uno_twi.cpp - polled TWI master with bounded waits (see uno_twi.h).
+//
+// Each step starts a bus action and waits for TWINT, for at most kTimeoutUs. On a timeout
+// or a status other than the expected one (the ATmega328P datasheet's master codes) the bus is
+// released: STOP, TWI off and on again, and if a slave still holds SDA low (a reset that
+// came in the middle of its reply) nine clock pulses let it finish its byte.
+//
+// simavr 1.6 (issue 5 runs this binary there) departs from the chip twice, and we accept both
+// because neither can happen on the chip, so nothing changes there:
+// - it reports the address phase of a write with the data-phase codes (0x28 for an
+//   acknowledged SLA+W, 0x30 for a refused one): 0x28 is accepted after SLA+W as well as 0x18
+//   (a refused address still fails in both, 0x20 on the chip, 0x30 in simavr);
+// - it raises TWINT for SLA+R before the status is there (see sendAddressRead()).
+#include "uno_twi.h"
+
+#include <Arduino.h> // micros() (Timer0, the core's)
+#include <avr/io.h>
+#include <util/delay.h>
+
+namespace uno {
+namespace {
+
+constexpr uint32_t kBusHz = 100000;
+constexpr uint16_t kTimeoutUs = 2000; // a byte at 100 kHz takes 90 us; slaves may stretch
+
+// Status codes (TWSR & 0xF8), master modes.
+constexpr uint8_t kStart = 0x08;
+constexpr uint8_t kRepStart = 0x10;
+constexpr uint8_t kSlaWAck = 0x18;
+constexpr uint8_t kDataSentAck = 0x28;
+constexpr uint8_t kSlaRAck = 0x40;
+constexpr uint8_t kDataGotAck = 0x50;
+constexpr uint8_t kDataGotNack = 0x58;
+
+constexpr uint8_t kSdaBit = _BV(PC4);
+constexpr uint8_t kSclBit = _BV(PC5);
+
+bool waitDone()
+{
+    const uint16_t start = static_cast<uint16_t>(micros());
+    while (!(TWCR & _BV(TWINT))) {
+        if (static_cast<uint16_t>(static_cast<uint16_t>(micros()) - start) > kTimeoutUs)
+            return false;
+    }
+    return true;
+}
+
+inline uint8_t status() { return TWSR & 0xF8; }
+
+// One bus action (TWINT cleared with extra control bits), then its status; 0 on a timeout.
+uint8_t act(uint8_t control)
+{
+    TWCR = static_cast<uint8_t>(_BV(TWINT) | _BV(TWEN) | control);
+    return waitDone() ? status() : 0;
+}
+
+bool sendByte(uint8_t b, uint8_t expected, uint8_t alsoOk = 0xFF)
+{
+    TWDR = b;
+    const uint8_t s = act(0);
+    return s == expected || s == alsoOk;
+}
+
+// SLA+R. simavr 1.6 raises TWINT for it at once, with the repeated-start status still in
+// TWSR, and posts 0x40 some microseconds later: a stale 0x10 is waited out (bounded). On the
+// chip TWINT rises only with the real status, so this loop never runs there.
+bool sendAddressRead(uint8_t address)
+{
+    TWDR = static_cast<uint8_t>((address << 1) | 1);
+    uint8_t s = act(0);
+    const uint16_t start = static_cast<uint16_t>(micros());
+    while (s == kRepStart) {
+        if (static_cast<uint16_t>(static_cast<uint16_t>(micros()) - start) > kTimeoutUs)
+            return false;
+        s = status();
+    }
+    return s == kSlaRAck;
+}
+
+void enable()
+{
+    PORTC |= kSdaBit | kSclBit; // internal pull-ups, as the Wire library does
+    TWSR = 0;                   // prescaler 1
+    TWBR = static_cast<uint8_t>((F_CPU / kBusHz - 16) / 2); // 72: SCL = F_CPU / (16 + 2 TWBR)
+    TWCR = _BV(TWEN);
+}
+
+// Frees a bus held by a slave that is still sending: with the TWI off, clock SCL by hand
+// (open drain: drive low or release to the pull-up) until SDA is released, then a STOP.
+void recoverBus()
+{
+    DDRC &= static_cast<uint8_t>(~(kSdaBit | kSclBit));
+    PORTC |= kSdaBit | kSclBit;
+    for (uint8_t i = 0; i < 9 && !(PINC & kSdaBit); ++i) {
+        PORTC &= static_cast<uint8_t>(~kSclBit);
+        DDRC |= kSclBit;
+        _delay_us(5);
+        DDRC &= static_cast<uint8_t>(~kSclBit);
+        PORTC |= kSclBit;
+        _delay_us(5);
+    }
+    // STOP: SDA low to high while SCL is high.
+    PORTC &= static_cast<uint8_t>(~kSdaBit);
+    DDRC |= kSdaBit;
+    _delay_us(5);
+    DDRC &= static_cast<uint8_t>(~kSdaBit);
+    PORTC |= kSdaBit;
+    _delay_us(5);
+}
+
+void stop()
+{
+    TWCR = _BV(TWINT) | _BV(TWEN) | _BV(TWSTO);
+    // TWSTO clears itself once the STOP is on the bus (no TWINT for a STOP).
+    const uint16_t start = static_cast<uint16_t>(micros());
+    while (TWCR & _BV(TWSTO)) {
+        if (static_cast<uint16_t>(static_cast<uint16_t>(micros()) - start) > kTimeoutUs)
+            break;
+    }
+}
+
+bool fail()
+{
+    stop();
+    TWCR = 0;
+    if (!(PINC & kSdaBit))
+        recoverBus();
+    enable();
+    return false;
+}
+
+bool begin(uint8_t address)
+{
+    return address < 0x80 && act(_BV(TWSTA)) == kStart
+        && sendByte(static_cast<uint8_t>(address << 1), kSlaWAck, kDataSentAck);
+}
+
+} // namespace
+
+void twiBegin()
+{
+    TWCR = 0;
+    if (!(PINC & kSdaBit))
+        recoverBus();
+    enable();
+}
+
+bool twiRead(uint8_t address, uint8_t reg, uint8_t *data, uint8_t length)
+{
+    if (!data || !length || address >= 0x80)
+        return false;
+    if (!begin(address) || !sendByte(reg, kDataSentAck))
+        return fail();
+    if (act(_BV(TWSTA)) != kRepStart || !sendAddressRead(address))
+        return fail();
+    for (uint8_t i = 0; i < length; ++i) {
+        const bool last = i + 1 == length;
+        if (act(last ? 0 : _BV(TWEA)) != (last ? kDataGotNack : kDataGotAck))
+            return fail();
+        data[i] = TWDR;
+    }
+    stop();
+    return true;
+}
+
+bool twiWrite(uint8_t address, uint8_t reg, uint8_t value)
+{
+    if (address >= 0x80)
+        return false;
+    if (!begin(address) || !sendByte(reg, kDataSentAck) || !sendByte(value, kDataSentAck))
+        return fail();
+    stop();
+    return true;
+}
+
+} // namespace uno

@@ -1,0 +1,20 @@
+# Qt Test programs, one per concern, each registered in CTest and run offscreen.
+#   spoonful_add_test(NAME <name> SOURCES <files...> [LIBS <targets...>] [TIMEOUT <s>])
+function(spoonful_add_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE Qt6::Core Qt6::Test ${T_LIBS})
+  set_target_properties(${T_NAME} PROPERTIES AUTOMOC ON)
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SPOONFUL_SIM=$<TARGET_FILE:spoonful-sim>")
+endfunction()
+
+foreach(dir voice zx store firmware sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,6 @@
+# The firmware logic on the host seam: protocol, commands, bad input, safety rules, cycles.
+spoonful_add_test(NAME tst_protocol SOURCES tst_protocol.cpp LIBS spoonful_firmware)
+spoonful_add_test(NAME tst_commands SOURCES tst_commands.cpp harness.h LIBS spoonful_host)
+spoonful_add_test(NAME tst_safety SOURCES tst_safety.cpp harness.h LIBS spoonful_host)
+spoonful_add_test(NAME tst_cycle SOURCES tst_cycle.cpp harness.h LIBS spoonful_host)
+spoonful_add_test(NAME tst_badinput SOURCES tst_badinput.cpp harness.h LIBS spoonful_host)
