@@ -12,3 +12,8 @@ target_compile_options(spoonful_host PRIVATE -Wall -Wextra)
 add_executable(spoonful-sim sim_main.cpp pty.cpp)
 target_link_libraries(spoonful-sim PRIVATE spoonful_host util)
 install(TARGETS spoonful-sim RUNTIME DESTINATION bin)
+
+# Figures of the firmware on the simulated robot (docs/figures.md); run by CTest too.
+add_executable(spoonful-bench bench_main.cpp)
+target_link_libraries(spoonful-bench PRIVATE spoonful_host)
+add_test(NAME bench_firmware COMMAND spoonful-bench 100)

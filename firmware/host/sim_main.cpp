@@ -254,6 +254,8 @@ void Simulator::stepOnce(Pty *pty)
     robot_.run(1);
     if (person_)
         person_->tick();
+    if (c_.monitor && robot_.now() % 1000 == 0)
+        monitor();
     const std::string out = robot_.takeSent();
     if (out.empty())
         return;
@@ -269,8 +271,6 @@ void Simulator::stepOnce(Pty *pty)
             stdoutGone_ = true;
         }
     }
-    if (c_.monitor && robot_.now() % 1000 == 0)
-        monitor();
 }
 
 void Simulator::monitor()

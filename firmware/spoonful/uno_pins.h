@@ -35,23 +35,23 @@ constexpr bool onPortB(uint8_t pin) { return pin >= 8 && pin < 14; }
 constexpr uint8_t portBit(uint8_t pin) { return static_cast<uint8_t>(1u << (pin < 8 ? pin : pin - 8)); }
 
 // The bits of every servo pin on one port, built from the table (C++11 constexpr: recursion).
-constexpr uint8_t servoMaskB(uint8_t i = 0)
+constexpr uint8_t servoMaskB(unsigned i = 0)
 {
     return i == kServoCount ? 0
         : static_cast<uint8_t>((onPortB(kServoPin[i]) ? portBit(kServoPin[i]) : 0) | servoMaskB(i + 1));
 }
-constexpr uint8_t servoMaskD(uint8_t i = 0)
+constexpr uint8_t servoMaskD(unsigned i = 0)
 {
     return i == kServoCount ? 0
         : static_cast<uint8_t>((onPortD(kServoPin[i]) ? portBit(kServoPin[i]) : 0) | servoMaskD(i + 1));
 }
-constexpr bool servoPinsValid(uint8_t i = 0)
+constexpr bool servoPinsValid(unsigned i = 0)
 {
     return i == kServoCount ? true
         : (onPortB(kServoPin[i]) || (onPortD(kServoPin[i]) && kServoPin[i] >= 2))
             && kServoPin[i] != kSoftStartPin && servoPinsValid(i + 1);
 }
-constexpr uint8_t bitCount(uint8_t v) { return v == 0 ? 0 : static_cast<uint8_t>((v & 1) + bitCount(v >> 1)); }
+constexpr unsigned bitCount(unsigned v) { return v == 0 ? 0 : (v & 1) + bitCount(v >> 1); }
 static_assert(servoPinsValid(), "servo pins must be D2-D13 (PORTB/PORTD), not D0/D1 (the UART) or D12");
 static_assert(bitCount(servoMaskB()) + bitCount(servoMaskD()) == kServoCount, "two joints share a pin");
 static_assert(onPortB(kSoftStartPin), "the soft-start driver expects its pin on PORTB");

@@ -38,21 +38,24 @@ volatile uint16_t frames;
 
 // Interrupt-only state.
 uint16_t width[kServoCount];
-uint8_t active;
+uint8_t activeLeft; // the active bits of the channels not yet prepared, next one in bit 0
 uint8_t slot;
 uint16_t edge;        // compare value of the next edge
 uint8_t nextB, nextD; // port bits to raise at the next edge
 
+// The port bits for the rise at slot s (none past the last channel or for a silent one).
 // Inlined, so that the interrupts call nothing and save only the registers they use.
 inline __attribute__((always_inline)) void prepare(uint8_t s)
 {
-    if (s < kServoCount && (active & (1u << s))) {
+    const uint8_t left = activeLeft;
+    if (s < kServoCount && (left & 1)) {
         nextB = pgm_read_byte(&kBitB[s]);
         nextD = pgm_read_byte(&kBitD[s]);
     } else {
         nextB = 0;
         nextD = 0;
     }
+    activeLeft = static_cast<uint8_t>(left >> 1);
 }
 
 } // namespace
@@ -68,7 +71,7 @@ void servosBegin()
     for (uint8_t j = 0; j < kServoCount; ++j)
         pendingWidth[j] = servoTicks(900);
     pendingActive = 0;
-    active = 0;
+    activeLeft = 0;
     TIMSK1 = 0;
     TCCR1B = 0;                     // stop while configuring (the core set up 8-bit PWM)
     TCCR1A = 0;                     // no hardware output on OC1A/OC1B (D9/D10): we drive them
@@ -133,7 +136,7 @@ ISR(TIMER1_COMPA_vect)
     width[3] = pendingWidth[3];
     width[4] = pendingWidth[4];
     width[5] = pendingWidth[5];
-    active = pendingActive;
+    activeLeft = pendingActive;
     frames = static_cast<uint16_t>(frames + 1);
     slot = 0;
     prepare(0);

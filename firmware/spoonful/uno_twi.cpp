@@ -10,7 +10,8 @@
 // - it reports the address phase of a write with the data-phase codes (0x28 for an
 //   acknowledged SLA+W, 0x30 for a refused one): 0x28 is accepted after SLA+W as well as 0x18
 //   (a refused address still fails in both, 0x20 on the chip, 0x30 in simavr);
-// - it raises TWINT for SLA+R before the status is there (see sendAddressRead()).
+// - in reads it sets TWINT as soon as an action starts, with the old status still in TWSR,
+//   and posts the new one some microseconds later (see act()).
 #include "uno_twi.h"
 
 #include <Arduino.h> // micros() (Timer0, the core's)
@@ -22,6 +23,7 @@ namespace {
 
 constexpr uint32_t kBusHz = 100000;
 constexpr uint16_t kTimeoutUs = 2000; // a byte at 100 kHz takes 90 us; slaves may stretch
+constexpr uint16_t kSimSettleUs = 50;  // simavr only, see act()
 
 // Status codes (TWSR & 0xF8), master modes.
 constexpr uint8_t kStart = 0x08;
@@ -50,7 +52,18 @@ inline uint8_t status() { return TWSR & 0xF8; }
 // One bus action (TWINT cleared with extra control bits), then its status; 0 on a timeout.
 uint8_t act(uint8_t control)
 {
+    const uint8_t before = status();
     TWCR = static_cast<uint8_t>(_BV(TWINT) | _BV(TWEN) | control);
+    if (TWCR & _BV(TWINT)) {
+        // TWINT still set right after clearing it: never on the chip (the shortest action is
+        // a bit time, 160 cycles), but simavr 1.6 sets it at once for reads and posts the
+        // status about 9 us later. Wait for that status, or for kSimSettleUs.
+        const uint16_t start = static_cast<uint16_t>(micros());
+        while (status() == before
+               && static_cast<uint16_t>(static_cast<uint16_t>(micros()) - start) < kSimSettleUs) {
+        }
+        return status();
+    }
     return waitDone() ? status() : 0;
 }
 
@@ -59,22 +72,6 @@ bool sendByte(uint8_t b, uint8_t expected, uint8_t alsoOk = 0xFF)
     TWDR = b;
     const uint8_t s = act(0);
     return s == expected || s == alsoOk;
-}
-
-// SLA+R. simavr 1.6 raises TWINT for it at once, with the repeated-start status still in
-// TWSR, and posts 0x40 some microseconds later: a stale 0x10 is waited out (bounded). On the
-// chip TWINT rises only with the real status, so this loop never runs there.
-bool sendAddressRead(uint8_t address)
-{
-    TWDR = static_cast<uint8_t>((address << 1) | 1);
-    uint8_t s = act(0);
-    const uint16_t start = static_cast<uint16_t>(micros());
-    while (s == kRepStart) {
-        if (static_cast<uint16_t>(static_cast<uint16_t>(micros()) - start) > kTimeoutUs)
-            return false;
-        s = status();
-    }
-    return s == kSlaRAck;
 }
 
 void enable()
@@ -151,7 +148,7 @@ bool twiRead(uint8_t address, uint8_t reg, uint8_t *data, uint8_t length)
         return false;
     if (!begin(address) || !sendByte(reg, kDataSentAck))
         return fail();
-    if (act(_BV(TWSTA)) != kRepStart || !sendAddressRead(address))
+    if (act(_BV(TWSTA)) != kRepStart || !sendByte(static_cast<uint8_t>((address << 1) | 1), kSlaRAck))
         return fail();
     for (uint8_t i = 0; i < length; ++i) {
         const bool last = i + 1 == length;

@@ -51,18 +51,22 @@ ISR(USART_RX_vect)
         if (rtStopHeld) {
             ++lost; // nothing may overtake the held STOP
         } else if (static_cast<uint8_t>(rtHead - rtTail) < kRtSize) {
-            rtQueue[rtHead & (kRtSize - 1)] = b;
-            rtHead = static_cast<uint8_t>(rtHead + 1);
+            const uint8_t head = rtHead;
+            rtQueue[head & (kRtSize - 1)] = b;
+            rtHead = static_cast<uint8_t>(head + 1);
+        } else if (b == spoonful::proto::kRtStop) {
+            rtStopHeld = true; // kept, not lost
         } else {
             ++lost;
-            if (b == spoonful::proto::kRtStop)
-                rtStopHeld = true;
         }
-    } else if (static_cast<uint8_t>(rxHead - rxTail) < kRxSize) {
-        rxRing[rxHead & (kRxSize - 1)] = b;
-        rxHead = static_cast<uint8_t>(rxHead + 1);
     } else {
-        ++lost;
+        const uint8_t head = rxHead;
+        if (static_cast<uint8_t>(head - rxTail) < kRxSize) {
+            rxRing[head & (kRxSize - 1)] = b;
+            rxHead = static_cast<uint8_t>(head + 1);
+        } else {
+            ++lost;
+        }
     }
     if (lost)
         overruns = static_cast<uint16_t>(overruns + lost);

@@ -269,6 +269,35 @@ private slots:
             QVERIFY2(r.error() == 1, line);
         }
     }
+    void gesturesAreEvents()
+    {
+        auto rest = h->pulses();
+        h->sim.zx().setDistance(100);
+        h->run(100);
+        h->sim.zx().swipe(0x01);
+        QVERIFY(h->waitEvent("gesture right", 200));
+        h->sim.zx().swipe(0x02);
+        QVERIFY(h->waitEvent("gesture left", 200));
+        h->sim.zx().swipe(0x03);
+        QVERIFY(h->waitEvent("gesture up", 200));
+        h->sim.zx().hover();
+        QVERIFY(h->waitEvent("gesture hover", 200));
+        QCOMPARE(h->pulses(), rest); // gestures are reported, not acted on (yet)
+    }
+    void resetByte()
+    {
+        QVERIFY(h->command("*rice#").ok());
+        h->run(1000);
+        h->send("$spe"); // half a line, then the reset
+        h->send(QByteArray(1, char(proto::kRtReset)));
+        QVERIFY(h->waitEvent("reset", 200));
+        QCOMPARE(h->sim.robot().state(), proto::State::Idle);
+        auto held = h->pulses();
+        h->run(1000);
+        QCOMPARE(h->pulses(), held);
+        QCOMPARE(h->command("$V").final, QString("ok")); // the half line was dropped
+        QCOMPARE(h->command("$R").error(), 13);
+    }
     void oneReplyPerLine()
     {
         const int before = h->finalReplies();

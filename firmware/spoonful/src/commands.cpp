@@ -133,7 +133,7 @@ void CommandRun::voice(const LineInput::Line &line)
     switch (m.kind) {
     case voice::Kind::Stop:
         out.event(Event::VoiceStop);
-        r_.stop();
+        r_.stop(now_);
         break;
     case voice::Kind::Resume:
         out.event(Event::VoiceResume);
@@ -193,7 +193,7 @@ Error CommandRun::run(const Parsed &p)
     if (is(n, SF_STR("x"))) {
         if (!noArgs)
             return Error::Malformed;
-        r_.stop();
+        r_.stop(now_);
         return Error::None;
     }
     if (is(n, SF_STR("r"))) {

@@ -73,7 +73,7 @@ void Robot::realtime(uint8_t b, uint32_t now)
 {
     switch (b) {
     case proto::kRtStop:
-        stop();
+        stop(now);
         break;
     case proto::kRtResume:
         if (feeding_.resume(now) == proto::Error::None)
@@ -92,8 +92,15 @@ void Robot::realtime(uint8_t b, uint32_t now)
     }
 }
 
-void Robot::stop()
+void Robot::stop(uint32_t now)
 {
+    // A frame may have begun since the last look: step it first, so that "what is on the wire"
+    // below is really what the servos are getting now.
+    uint16_t frame = hal_.servoFrame();
+    if (frame != lastFrame_) {
+        lastFrame_ = frame;
+        onFrame(now);
+    }
     feeding_.stop();
     // Rewrite what is on the wire now, so the step planned for the next frame never shows.
     for (uint8_t j = 0; j < proto::kJoints; ++j)

@@ -39,7 +39,7 @@ private:
     friend class Commands;
     friend class CommandRun;
     void realtime(uint8_t b, uint32_t now);
-    void stop();
+    void stop(uint32_t now);
     void onFrame(uint32_t now);
     void sendTelemetry(uint32_t now);
     uint8_t statusFlags(uint32_t now) const;

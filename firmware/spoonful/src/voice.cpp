@@ -83,31 +83,18 @@ char decode(const char *text, uint8_t length, uint8_t &i)
     return t == 0xBF ? 'y' : static_cast<char>(sf_flash_byte(&kLatin1[t & 0x1F]));
 }
 
-// The first index from i on whose character is (letters) or is not (!letters) a word character.
-uint8_t skip(const char *text, uint8_t length, uint8_t i, bool letters)
-{
-    while (i < length) {
-        const uint8_t at = i;
-        if ((decode(text, length, i) != 0) == letters)
-            return at;
-    }
-    return length;
-}
-
-// Where the word after the one starting at i starts (or length).
-uint8_t nextWord(const char *text, uint8_t length, uint8_t i)
-{
-    return skip(text, length, skip(text, length, i, false), true);
-}
-
-// Folds up to `words` words of text into out, each cut to kMaxWord characters, with joiner
-// between them (0: run together); returns the characters written, at most cap. A result of
-// cap may have been cut short.
-uint8_t fold(const char *text, uint8_t length, uint8_t words, char joiner, char *out, uint8_t cap)
+// Folds the next `words` words of text from at on into out: each word cut to kMaxWord
+// characters, joiner between words (0: run them together), separators before the first word
+// skipped. Returns the characters written (0: no word left); what does not fit in cap is
+// dropped. Moves at past the words read, so that folding one word at a time walks the phrase.
+uint8_t fold(const char *text, uint8_t length, uint8_t &at, uint8_t words, char joiner,
+             char *out, uint8_t cap)
 {
     uint8_t n = 0;
     uint8_t word = 0; // characters seen of the current word, 0 between words
-    for (uint8_t i = 0; i < length;) {
+    bool full = false;
+    uint8_t i = at;
+    while (i < length) {
         char c = decode(text, length, i);
         if (c == 0) {
             if (word > 0 && --words == 0)
@@ -125,13 +112,15 @@ uint8_t fold(const char *text, uint8_t length, uint8_t words, char joiner, char 
         }
         for (; c != 0 && word < kMaxWord; c = second, second = 0, ++word) {
             const bool join = word == 0 && n > 0 && joiner != 0;
-            if (n + (join ? 2 : 1) > cap)
-                return n;
+            full = full || n + (join ? 2 : 1) > cap;
+            if (full)
+                continue; // never a joiner without the word after it
             if (join)
                 out[n++] = joiner;
             out[n++] = c;
         }
     }
+    at = i;
     return n;
 }
 
@@ -153,13 +142,18 @@ uint8_t distance(const char *a, uint8_t na, const char *b, uint8_t nb, uint8_t b
         cur[0] = i;
         uint8_t rowMin = i;
         for (uint8_t j = 1; j <= nb; ++j) {
-            uint8_t v = static_cast<uint8_t>(prev[j - 1] + (ai == b[j - 1] ? 0 : 1));
-            if (prev[j] + 1 < v)
-                v = static_cast<uint8_t>(prev[j] + 1);
-            if (cur[j - 1] + 1 < v)
-                v = static_cast<uint8_t>(cur[j - 1] + 1);
-            if (i > 1 && j > 1 && ai == b[j - 2] && a[i - 2] == b[j - 1] && before[j - 2] + 1 < v)
-                v = static_cast<uint8_t>(before[j - 2] + 1);
+            // Neighbouring cells differ by at most one, so a matching character simply
+            // carries the diagonal; otherwise the cheapest neighbour plus one edit.
+            uint8_t v = prev[j - 1];
+            if (ai != b[j - 1]) {
+                if (prev[j] < v)
+                    v = prev[j];
+                if (cur[j - 1] < v)
+                    v = cur[j - 1];
+                if (i > 1 && j > 1 && ai == b[j - 2] && a[i - 2] == b[j - 1] && before[j - 2] < v)
+                    v = before[j - 2];
+                ++v;
+            }
             cur[j] = v;
             if (v < rowMin)
                 rowMin = v;
@@ -176,25 +170,30 @@ uint8_t distance(const char *a, uint8_t na, const char *b, uint8_t nb, uint8_t b
     return prev[nb] > bound ? over : prev[nb];
 }
 
-// Whether word (n characters) is within bound edits of a constant word in flash, copied into
-// scratch (kMaxName characters) to be compared.
-bool near(const char *word, uint8_t n, const char *flashWord, char *scratch, uint8_t bound)
+// distance() from word (n characters) to a constant word of len characters in flash, copied
+// into scratch (kMaxName characters) to be compared. The lengths are checked first: most
+// words are not worth the copy. (Ending in the call keeps this frame off the stack's peak.)
+uint8_t distanceTo(const char *word, uint8_t n, const char *flashWord, uint8_t len,
+                   char *scratch, uint8_t bound)
 {
-    uint8_t len = 0;
-    for (char c; len < kMaxName && (c = static_cast<char>(sf_flash_byte(flashWord + len))) != 0;)
-        scratch[len++] = c;
-    return distance(word, n, scratch, len, bound) <= bound;
+    if (n + bound < len || n > len + bound)
+        return kNoScore;
+    for (uint8_t j = 0; j < len; ++j)
+        scratch[j] = static_cast<char>(sf_flash_byte(flashWord + j));
+    return distance(word, n, scratch, len, bound);
 }
 
 bool isStop(const char *word, uint8_t n, char *scratch)
 {
-    return (n == 4 && (near(word, n, kStop, scratch, 1) || near(word, n, kHalt, scratch, 0)))
-        || (n == 5 && near(word, n, kStopp, scratch, 0));
+    return (n == 4 && distanceTo(word, n, kStop, 4, scratch, 1) <= 1)
+        || (n == 4 && distanceTo(word, n, kHalt, 4, scratch, 0) == 0)
+        || (n == 5 && distanceTo(word, n, kStopp, 5, scratch, 0) == 0);
 }
 
 bool isResume(const char *word, uint8_t n, char *scratch)
 {
-    return near(word, n, kResume, scratch, 1) || near(word, n, kContinue, scratch, 1);
+    return distanceTo(word, n, kResume, 6, scratch, 1) <= 1
+        || distanceTo(word, n, kContinue, 8, scratch, 1) <= 1;
 }
 
 // The edits allowed for a name of this many letters (see the header comment).
@@ -204,38 +203,52 @@ uint8_t boundFor(uint8_t letters)
 }
 
 // The best distance of the folded food name (nb characters) over the first `words` words of
-// the phrase, or kNoScore if none is within the name's bound. heard: kMaxWord of scratch.
-uint8_t scoreFood(const char *phrase, uint8_t length, uint8_t words, const char *name,
-                  uint8_t nb, char *heard)
+// the phrase, whose folded lengths are in lengths, or kNoScore if none is within the name's
+// bound or within limit (the best score of the foods before: a worse one cannot win, so the
+// search narrows as it goes). heard: kMaxWord characters of scratch.
+uint8_t scoreFood(const char *phrase, uint8_t length, const uint8_t *lengths, uint8_t words,
+                  const char *name, uint8_t nb, uint8_t limit, char *heard)
 {
     uint8_t nameWords = 1;
     for (uint8_t j = 0; j < nb; ++j)
         nameWords = static_cast<uint8_t>(nameWords + (name[j] == ' ' ? 1 : 0));
     const uint8_t bound = boundFor(static_cast<uint8_t>(nb - (nameWords - 1)));
-    uint8_t best = static_cast<uint8_t>(bound + 1);
-    uint8_t at = skip(phrase, length, 0, true);
-    for (uint8_t w = 0; w < words && best > 0; ++w, at = nextWord(phrase, length, at)) {
-        const char *text = phrase + at;
-        const uint8_t left = static_cast<uint8_t>(length - at);
+    const uint8_t most = limit < bound ? limit : bound;
+    uint8_t best = static_cast<uint8_t>(most + 1);
+    uint8_t at = 0;
+    for (uint8_t w = 0; w < words && best > 0; ++w) {
+        const uint8_t start = at;
+        const uint8_t len = fold(phrase, length, at, 1, 0, heard, kMaxWord);
+        // A word cut short by the recogniser (only while nothing is within bound, and so only
+        // when limit allows the bound). Scores are minima: the order of the checks is free.
+        if (best > bound && len >= 4 && len < nb && heard[0] == name[0]
+            && heard[1] == name[1] && heard[2] == name[2] && distance(heard, len, name, len, 1) <= 1)
+            best = bound;
         // k 0: as many words as the name has, joined by spaces. k 1: a multi-word name
         // against one word fewer, a one-word name against two words run together.
         for (uint8_t k = 0; k < 2; ++k) {
             const bool together = k == 1 && nameWords == 1;
-            const uint8_t run = static_cast<uint8_t>(k == 0 ? nameWords : together ? 2 : nameWords - 1);
+            const uint8_t run =
+                static_cast<uint8_t>(k == 0 ? nameWords : together ? 2 : nameWords - 1);
             if (w + run > words)
                 continue;
-            const uint8_t na = fold(text, left, run, together ? 0 : ' ', heard, kMaxWord);
-            const uint8_t d = distance(heard, na, name, nb, bound);
+            // Lengths first: most runs are too long or too short to be folded at all.
+            uint8_t na = static_cast<uint8_t>(together ? 0 : run - 1);
+            for (uint8_t r = 0; r < run; ++r)
+                na = static_cast<uint8_t>(na + lengths[w + r]);
+            const uint8_t within = static_cast<uint8_t>(best - 1); // only better runs matter
+            if (best == 0 || na + within < nb || na > nb + within)
+                continue;
+            if (run > 1 || k > 0) { // one word is in heard already, until a run replaces it
+                uint8_t from = start;
+                fold(phrase, length, from, run, together ? 0 : ' ', heard, kMaxWord);
+            }
+            const uint8_t d = distance(heard, na, name, nb, within);
             if (d < best)
                 best = d;
         }
-        // A word cut short by the recogniser.
-        const uint8_t na = fold(text, left, 1, 0, heard, kMaxWord);
-        if (best > bound && na >= 4 && na < nb && heard[0] == name[0] && heard[1] == name[1]
-            && heard[2] == name[2] && distance(heard, na, name, na, 1) <= 1)
-            best = bound;
     }
-    return best > bound ? kNoScore : best;
+    return best > most ? kNoScore : best;
 }
 
 } // namespace
@@ -248,20 +261,21 @@ Match match(const char *phrase, uint8_t length, const char *const *foods, uint8_
     if (length > kMaxPhrase)
         length = kMaxPhrase;
 
-    char heard[kMaxWord]; // one or a few words of the phrase, folded
-    char name[kMaxName];  // a constant word or a food name, folded
+    char heard[kMaxWord];          // one or a few words of the phrase, folded
+    char name[kMaxName];           // a constant word or a food name, folded
+    uint8_t lengths[kMaxWords];    // folded length of each word matched against foods
     bool resume = false;
     uint8_t words = 0;
-    for (uint8_t at = skip(phrase, length, 0, true); at < length;
-         at = nextWord(phrase, length, at)) {
-        const uint8_t n = fold(phrase + at, static_cast<uint8_t>(length - at), 1, 0, heard,
-                               kMaxWord);
+    for (uint8_t at = 0;;) {
+        const uint8_t n = fold(phrase, length, at, 1, 0, heard, kMaxWord);
+        if (n == 0)
+            break; // no word left
         if (isStop(heard, n, name)) {
             m.kind = Kind::Stop;
             return m;
         }
         if (words < kMaxWords) {
-            ++words;
+            lengths[words++] = n;
             resume = resume || isResume(heard, n, name);
         }
     }
@@ -277,10 +291,11 @@ Match match(const char *phrase, uint8_t length, const char *const *foods, uint8_
         uint8_t raw = 0;
         while (raw < kMaxPhrase && food[raw] != 0)
             ++raw;
-        const uint8_t nb = fold(food, raw, kAllWords, ' ', name, kMaxName);
+        uint8_t from = 0;
+        const uint8_t nb = fold(food, raw, from, kAllWords, ' ', name, kMaxName);
         if (nb == 0)
             continue; // a bowl not in use
-        const uint8_t score = scoreFood(phrase, length, words, name, nb, heard);
+        const uint8_t score = scoreFood(phrase, length, lengths, words, name, nb, best, heard);
         if (score < best) {
             best = score;
             m.food = f;

@@ -1,0 +1,976 @@
+// tst_sim_pty.cpp - spoonful-sim end to end through a real QSerialPort on its pseudo-terminal.
+//
+// The firmware logic has its own in-process tests; these prove the path a console takes: a
+// separate simulator process, a pty, QSerialPort at 9600 8N1, and a client that reads the
+// protocol only as docs/protocol.md describes it. The simulator runs 20 times faster than
+// real time, so a feeding cycle (about 15 s simulated) takes under a second here. Telemetry
+// comes every 50 ms of simulated time, so counting telemetry lines is the tests' clock.
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QRandomGenerator>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <memory>
+
+#include "line_client.h"
+#include "protocol.h"
+#include "sim_process.h"
+
+using simtest::Item;
+using simtest::LineClient;
+using simtest::Reply;
+using simtest::SimProcess;
+namespace proto = spoonful::proto;
+
+namespace {
+
+// Real-time timeouts, generous: the simulator runs at 20x.
+constexpr int kReplyMs = 5000;
+constexpr int kCycleMs = 20000;
+constexpr int kStartMs = 15000;
+constexpr int kTelemetrySimMs = 50;  // $T 20
+constexpr int kLinesPerSimSecond = 1000 / kTelemetrySimMs;
+
+using Pose = std::array<int, proto::kJoints>; // tenths
+
+Pose jointsOf(const Item *t)
+{
+    Pose p{};
+    for (int j = 0; j < proto::kJoints; ++j)
+        p[j] = t->t.joints[j];
+    return p;
+}
+
+QString poseText(const Pose &p)
+{
+    QStringList parts;
+    for (int v : p)
+        parts << QString::number(v / 10.0, 'f', 1);
+    return parts.join(' ');
+}
+
+// "$P slot a1 .. a6" -> tenths.
+bool parsePoseData(const QByteArray &data, const QByteArray &slot, Pose &out)
+{
+    const QList<QByteArray> w = data.split(' ');
+    if (w.size() != 2 + proto::kJoints || w[0] != "$P" || w[1] != slot)
+        return false;
+    for (int j = 0; j < proto::kJoints; ++j) {
+        bool ok = false;
+        const double v = w[2 + j].toDouble(&ok);
+        if (!ok)
+            return false;
+        out[j] = qRound(v * 10);
+    }
+    return true;
+}
+
+int maxDifference(const Pose &a, const Pose &b)
+{
+    int d = 0;
+    for (int j = 0; j < proto::kJoints; ++j)
+        d = std::max(d, std::abs(a[j] - b[j]));
+    return d;
+}
+
+// The sequence of states, each run of equal states written once.
+QByteArray stateRuns(const QVector<const Item *> &t)
+{
+    QByteArray s;
+    for (const Item *i : t)
+        if (s.isEmpty() || s.back() != i->state())
+            s.append(i->state());
+    return s;
+}
+
+// Safety rule 1 as telemetry shows it: between two telemetry lines that are both Idle or
+// Held, no joint may change. Returns a description of the first breach, or nothing.
+QString movedWhileStill(const QVector<const Item *> &t)
+{
+    for (int i = 1; i < t.size(); ++i) {
+        const bool still = QByteArray("IH").contains(t[i - 1]->state()) &&
+                           QByteArray("IH").contains(t[i]->state());
+        if (still && jointsOf(t[i - 1]) != jointsOf(t[i]))
+            return QString("joints moved while %1->%2: %3 -> %4")
+                .arg(t[i - 1]->state()).arg(t[i]->state())
+                .arg(poseText(jointsOf(t[i - 1])), poseText(jointsOf(t[i])));
+    }
+    return QString();
+}
+
+// How many lines a byte stream makes by the rules of docs/protocol.md: CR or LF ends a line;
+// a line starting with '*' also ends at '#' or '.'; the pause ends the last one; blanks before
+// a line are not part of it; real-time bytes are not part of any line, and RESET drops the
+// line half received. starts gets the offset of each line's first byte.
+int modelLines(const QByteArray &bytes, QVector<int> *starts)
+{
+    bool started = false, starred = false;
+    int count = 0, start = -1;
+    auto end = [&] {
+        ++count;
+        if (starts)
+            starts->append(start);
+        started = starred = false;
+    };
+    for (int i = 0; i < bytes.size(); ++i) {
+        const uint8_t c = static_cast<uint8_t>(bytes[i]);
+        if (proto::isRealtime(c)) {
+            if (c == proto::kRtReset)
+                started = starred = false;
+            continue;
+        }
+        if (c == '\r' || c == '\n') {
+            if (started)
+                end();
+            continue;
+        }
+        if (!started) {
+            if (c == ' ' || c == '\t')
+                continue;
+            started = true;
+            starred = c == '*';
+            start = i;
+            continue;
+        }
+        if (starred && (c == '#' || c == '.'))
+            end();
+    }
+    if (started)
+        end();
+    return count;
+}
+
+QByteArray printable(const QByteArray &b)
+{
+    QByteArray out;
+    for (char c : b) {
+        const uint8_t u = static_cast<uint8_t>(c);
+        if (u >= 0x20 && u < 0x7F)
+            out += c;
+        else
+            out += "\\x" + QByteArray::number(u, 16).rightJustified(2, '0');
+    }
+    return out.size() > 40 ? out.left(37) + "..." : out;
+}
+
+} // namespace
+
+namespace QTest {
+template <> char *toString(const Pose &p)
+{
+    return qstrdup(qPrintable(poseText(p)));
+}
+} // namespace QTest
+
+class TestSimPty : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init();
+    void cleanup();
+
+    void optionsAndScripts();
+    void stdioMode();
+    void handshakeAndEveryCommand();
+    void feedingCycleForEachBowl();
+    void stopDuringCarryHoldsAndResumes();
+    void badInputWhileIdle();
+    void badInputDuringMove();
+    void zxUnpluggedThenReplugged();
+    void zxMissingAtStart();
+    void controlChannel();
+    void reconnectThroughLink();
+    void eepromKeptBetweenRuns();
+    void line115200();
+
+private:
+    bool startSim(QString &why, const QStringList &extra = {}, qint32 baud = 9600);
+    bool readPose(const QByteArray &slot, Pose &out);
+    Pose idleJoints();
+
+    QTemporaryDir dir_;
+    int runs_ = 0;
+    std::unique_ptr<SimProcess> sim_;
+    std::unique_ptr<LineClient> client_;
+};
+
+#define START_SIM(...)                                                                 \
+    do {                                                                               \
+        QString why_;                                                                  \
+        QVERIFY2(startSim(why_, ##__VA_ARGS__), qPrintable(why_));                     \
+    } while (0)
+
+void TestSimPty::init()
+{
+    QVERIFY(dir_.isValid());
+    QVERIFY2(!SimProcess::program().isEmpty(), "SPOONFUL_SIM is not set: run through ctest");
+}
+
+void TestSimPty::cleanup()
+{
+    if (client_) {
+        const QStringList v = client_->violations();
+        client_->close();
+        client_.reset();
+        QVERIFY2(v.isEmpty(), qPrintable("protocol violations:\n" + v.join('\n')));
+    }
+    if (sim_) {
+        const bool clean = sim_->terminate();
+        sim_.reset();
+        QVERIFY2(clean, "spoonful-sim did not exit cleanly on SIGTERM");
+    }
+}
+
+bool TestSimPty::startSim(QString &why, const QStringList &extra, qint32 baud)
+{
+    QStringList args{"--pty", "--speed", "20"};
+    if (!extra.contains("--eeprom"))
+        args << "--eeprom" << dir_.filePath(QString("eeprom-%1.bin").arg(++runs_));
+    args << extra;
+    client_.reset();
+    sim_.reset(new SimProcess);
+    if (!sim_->start(args, &why))
+        return false;
+    client_.reset(new LineClient);
+    if (!client_->open(sim_->ptyPath(), baud, &why)) {
+        why = "cannot open " + sim_->ptyPath() + ": " + why;
+        return false;
+    }
+    // The soft start (state B) takes a few simulated seconds; $S answers throughout.
+    QElapsedTimer timer;
+    timer.start();
+    bool idle = false;
+    while (!idle && timer.elapsed() < kStartMs) {
+        const Reply r = client_->command("$S", 1000);
+        idle = r.ok && r.data.startsWith("$S state=I ");
+        if (!idle)
+            client_->pump(20);
+    }
+    if (!idle) {
+        why = "the robot did not become idle";
+        return false;
+    }
+    const int mark = client_->size();
+    const Reply t = client_->command("$T 20");
+    if (!t.ok || !client_->waitForTelemetry(mark, 2, kReplyMs)) {
+        why = "no telemetry after $T 20: " + t.text();
+        return false;
+    }
+    return true;
+}
+
+bool TestSimPty::readPose(const QByteArray &slot, Pose &out)
+{
+    const Reply r = client_->command("$P " + slot);
+    return r.ok && parsePoseData(r.data, slot, out);
+}
+
+Pose TestSimPty::idleJoints()
+{
+    client_->waitForTelemetry(client_->size(), 2, kReplyMs);
+    const Item *t = client_->lastTelemetry();
+    return t ? jointsOf(t) : Pose{};
+}
+
+// ---------------------------------------------------------------------------------------
+
+void TestSimPty::optionsAndScripts()
+{
+    auto run = [](const QStringList &args, QByteArray *out = nullptr, QByteArray *err = nullptr) {
+        QProcess p;
+        p.start(SimProcess::program(), args);
+        if (!p.waitForFinished(5000)) {
+            p.kill();
+            p.waitForFinished();
+            return -1;
+        }
+        if (out)
+            *out = p.readAllStandardOutput();
+        if (err)
+            *err = p.readAllStandardError();
+        return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    };
+    QByteArray out, err;
+    QCOMPARE(run({"--help"}, &out), 0);
+    for (const char *option : {"--pty", "--link", "--stdio", "--speed", "--baud", "--eeprom", "--person",
+                               "--no-person", "--no-zx", "--monitor"})
+        QVERIFY2(out.contains(option), option);
+
+    QCOMPARE(run({"--bogus"}), 2);
+    QCOMPARE(run({"--baud", "4800"}), 2);
+    QCOMPARE(run({"--speed", "-1"}), 2);
+    QCOMPARE(run({"--speed", "fast"}), 2);
+
+    // A bad person script is refused with the step that is wrong.
+    QCOMPARE(run({"--person", "away; glide 40; repeat"}, nullptr, &err), 2);
+    QVERIFY2(err.contains("step 2") && err.contains("glide 40"), err.constData());
+    QCOMPARE(run({"--person", "away;until-mouth;jump 3"}, nullptr, &err), 2);
+    QVERIFY2(err.contains("step 3") && err.contains("jump"), err.constData());
+    QCOMPARE(run({"--person", "z 241"}, nullptr, &err), 2);
+    QVERIFY2(err.contains("step 1"), err.constData());
+    QCOMPARE(run({"--person", "wait -1"}, nullptr, &err), 2);
+    QCOMPARE(run({"--person", " ; "}, nullptr, &err), 2);
+
+    // --link never overwrites a regular file.
+    const QString file = dir_.filePath("not-a-link");
+    {
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("keep me");
+    }
+    QCOMPARE(run({"--link", file, "--eeprom", dir_.filePath("x.bin")}, nullptr, &err), 1);
+    QVERIFY2(err.contains("not a symlink"), err.constData());
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), QByteArray("keep me"));
+}
+
+void TestSimPty::stdioMode()
+{
+    // The protocol on stdin/stdout, for pipes: the run ends a second after the input does.
+    QProcess p;
+    p.start(SimProcess::program(), {"--stdio", "--speed", "0", "--no-person"});
+    QVERIFY(p.waitForStarted(5000));
+    p.write("$V\r$Q\r");
+    p.closeWriteChannel();
+    QVERIFY(p.waitForFinished(10000));
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(p.exitCode(), 0);
+    const QByteArray out = p.readAllStandardOutput();
+    QVERIFY2(!out.contains("pty:"), out.constData());
+    const QList<QByteArray> lines = out.split('\n');
+    const QRegularExpression version("^\\$V spoonful proto=1 fw=\\d+\\.\\d+\\.\\d+ bowls=4 slots=18$");
+    int at = -1;
+    for (int i = 0; i < lines.size(); ++i)
+        if (version.match(QString::fromLatin1(lines[i])).hasMatch())
+            at = i;
+    QVERIFY2(at >= 0 && at + 2 < lines.size(), out.constData());
+    QCOMPARE(lines[at + 1], QByteArray("ok"));
+    QVERIFY2(lines.mid(at + 2).contains(QByteArray("error:1")), out.constData());
+}
+
+void TestSimPty::handshakeAndEveryCommand()
+{
+    START_SIM({"--no-person"});
+    LineClient &c = *client_;
+
+    // $V, in either case.
+    const QRegularExpression version("^\\$V spoonful proto=1 fw=\\d+\\.\\d+\\.\\d+ bowls=4 slots=18$");
+    for (const QByteArray cmd : {QByteArray("$V"), QByteArray("$v")}) {
+        const Reply r = c.command(cmd);
+        QVERIFY2(r.ok, r.text().constData());
+        QVERIFY2(version.match(QString::fromLatin1(r.data)).hasMatch(), r.data.constData());
+    }
+
+    // $S agrees with telemetry.
+    {
+        const Pose now = idleJoints();
+        const Reply r = c.command("$S");
+        QVERIFY(r.ok);
+        const QRegularExpression status("^\\$S state=I j=([-0-9.,]+) z=4095 flags=(\\d+)$");
+        const QRegularExpressionMatch m = status.match(QString::fromLatin1(r.data));
+        QVERIFY2(m.hasMatch(), r.data.constData());
+        const QStringList j = m.captured(1).split(',');
+        QCOMPARE(j.size(), proto::kJoints);
+        for (int i = 0; i < proto::kJoints; ++i)
+            QCOMPARE(qRound(j[i].toDouble() * 10), now[i]);
+    }
+
+    // $T: off, one line on STATUS, out of range, malformed, on again.
+    {
+        Reply r = c.command("$T 0");
+        QVERIFY(r.ok);
+        const int after = r.index + 1;
+        c.pump(200); // 4 s simulated
+        QCOMPARE(int(c.telemetry(after).size()), 0);
+        c.send(QByteArray(1, char(proto::kRtStatus)));
+        QVERIFY(c.waitForTelemetry(after, 1, kReplyMs));
+        c.pump(100);
+        QCOMPARE(int(c.telemetry(after).size()), 1);
+        QCOMPARE(c.command("$T 26").error, 3);
+        QCOMPARE(c.command("$T x").error, 2);
+        r = c.command("$T 20");
+        QVERIFY(r.ok);
+        QVERIFY(c.waitForTelemetry(r.index, kLinesPerSimSecond, kReplyMs));
+    }
+
+    // $P: read, write, read back, teach.
+    Pose rest{}, mouth{};
+    QVERIFY(readPose("rest", rest));
+    QVERIFY(readPose("mouth", mouth));
+    QCOMPARE(idleJoints(), rest);
+    Pose dip = rest;
+    dip[0] += 100; // turning the base keeps the spoon's height
+    {
+        const Reply r = c.command("$P b4.dip " + poseText(dip).toLatin1());
+        QVERIFY2(r.ok, r.text().constData());
+        Pose back{};
+        QVERIFY(readPose("b4.dip", back));
+        QCOMPARE(back, dip);
+    }
+
+    // $J and $JP: a short jog arrives and the arm is idle again.
+    auto jogDone = [&](int mark) {
+        return c.waitFor([&] { return stateRuns(c.telemetry(mark)).contains("JI"); }, kReplyMs);
+    };
+    {
+        const int mark = c.size();
+        const Reply r = c.command("$J 1 5");
+        QVERIFY2(r.ok, r.text().constData());
+        QVERIFY(jogDone(mark));
+        Pose want = rest;
+        want[0] += 50;
+        QCOMPARE(idleJoints(), want);
+    }
+    Pose jogged = rest;
+    jogged[0] -= 50;
+    {
+        const int mark = c.size();
+        const Reply r = c.command("$JP " + poseText(jogged).toLatin1());
+        QVERIFY2(r.ok, r.text().constData());
+        QVERIFY(jogDone(mark));
+        QCOMPARE(idleJoints(), jogged);
+    }
+    // $P slot here: the slot takes the present pose.
+    {
+        QVERIFY(c.command("$P b4.lift here").ok);
+        Pose lift{};
+        QVERIFY(readPose("b4.lift", lift));
+        QCOMPARE(lift, jogged);
+    }
+    // The dead-man: 60 degrees take a second at $speed 60, but jog lines stop after one, so
+    // 500 ms later the arm holds about half way.
+    {
+        const int mark = c.size();
+        QVERIFY(c.command("$J 1 60").ok);
+        QVERIFY(c.waitForEvent("[jog timeout]", mark, kReplyMs));
+        const Pose stopped = idleJoints();
+        QCOMPARE(c.lastTelemetry()->state(), 'I');
+        QVERIFY2(stopped[0] > jogged[0] + 100 && stopped[0] < jogged[0] + 500, qPrintable(poseText(stopped)));
+        QVERIFY(c.waitForTelemetry(c.size(), kLinesPerSimSecond / 2, kReplyMs));
+        QCOMPARE(idleJoints(), stopped);
+    }
+
+    // $G and $H.
+    {
+        int mark = c.size();
+        QVERIFY(c.command("$G b4.dip").ok);
+        QVERIFY(c.waitForEvent("[move done]", mark, kReplyMs));
+        QVERIFY(stateRuns(c.telemetry(mark)).contains('M'));
+        QCOMPARE(idleJoints(), dip);
+        mark = c.size();
+        QVERIFY(c.command("$H").ok);
+        QVERIFY(c.waitForEvent("[move done]", mark, kReplyMs));
+        QCOMPARE(idleJoints(), rest);
+    }
+
+    // $F, $X, $R, and $H abandoning the cycle. With nobody in front of the sensor the cycle
+    // would wait at the mouth for ever ($wait 0).
+    {
+        int mark = c.size();
+        Reply r = c.command("$F 1");
+        QVERIFY2(r.ok, r.text().constData());
+        QVERIFY(c.waitForEvent("[cycle 1 start]", mark, kReplyMs));
+        QVERIFY(c.waitForState("S", mark, kReplyMs));
+        mark = c.size();
+        QVERIFY(c.command("$X").ok);
+        QVERIFY(c.waitForEvent("[stop]", mark, kReplyMs));
+        QVERIFY(c.waitForState("H", mark, kReplyMs));
+        mark = c.size();
+        QVERIFY(c.command("$R").ok);
+        QVERIFY(c.waitForEvent("[resume]", mark, kReplyMs));
+        QVERIFY(c.waitForState("SC", mark, kReplyMs));
+        mark = c.size();
+        QVERIFY(c.command("$H").ok);
+        QVERIFY(c.waitForEvent("[cycle 1 abort]", mark, kReplyMs));
+        QVERIFY(c.waitForEvent("[move done]", mark, kCycleMs));
+        QCOMPARE(idleJoints(), rest);
+        QCOMPARE(c.lastTelemetry()->state(), 'I');
+        QCOMPARE(c.command("$R").error, 13);
+        QCOMPARE(c.command("$F 4").error, 3); // three bowls in use by default
+        QCOMPARE(c.command("$F 0").error, 3);
+    }
+
+    // Settings: read, write, save, reload, defaults.
+    auto value = [&](const QByteArray &name) {
+        const Reply r = c.command("$" + name);
+        return r.ok ? r.data : QByteArray("(" + r.text() + ")");
+    };
+    auto flags = [&] {
+        c.waitForTelemetry(c.size(), 2, kReplyMs);
+        return c.lastTelemetry()->t.flags;
+    };
+    QVERIFY(flags() & proto::kFlagStoreFault); // a blank EEPROM: defaults in use
+    QCOMPARE(value("speed"), QByteArray("$speed=60"));
+    QVERIFY(c.command("$SPEED=90").ok);
+    QCOMPARE(value("speed"), QByteArray("$speed=90"));
+    QVERIFY(flags() & proto::kFlagUnsaved);
+    QCOMPARE(value("food4"), QByteArray("$food4=bread"));
+    QVERIFY(c.command("$food4=toast").ok);
+    QCOMPARE(value("Food4"), QByteArray("$food4=toast"));
+    QVERIFY(c.command("$W").ok);
+    QCOMPARE(flags() & (proto::kFlagUnsaved | proto::kFlagStoreFault), 0);
+    QVERIFY(c.command("$speed=120").ok);
+    QVERIFY(c.command("$L").ok);
+    QCOMPARE(value("speed"), QByteArray("$speed=90"));
+    QCOMPARE(flags() & proto::kFlagUnsaved, 0);
+    QVERIFY(c.command("$D").ok);
+    QCOMPARE(value("speed"), QByteArray("$speed=60"));
+    QCOMPARE(value("food4"), QByteArray("$food4=bread"));
+    QVERIFY(c.command("$L").ok);
+    QCOMPARE(value("speed"), QByteArray("$speed=90"));
+    QCOMPARE(value("food4"), QByteArray("$food4=toast"));
+    Pose lift{};
+    QVERIFY(readPose("b4.lift", lift)); // $L brought back what $W saved
+    QCOMPARE(lift, jogged);
+
+    // Every setting of the table reads back as name=value.
+    for (const char *name : {"speed", "approach", "near", "presence", "drawback", "mouthz", "wait",
+                             "bowls", "table", "off1", "off2", "off3", "off4", "dir1", "dir2", "dir3",
+                             "dir4", "food1", "food2", "food3", "food4"}) {
+        const QByteArray v = value(name);
+        QVERIFY2(v.startsWith("$" + QByteArray(name) + "="), v.constData());
+    }
+    QCOMPARE(value("bowls"), QByteArray("$bowls=3"));
+    QCOMPARE(value("presence"), QByteArray("$presence=80"));
+}
+
+void TestSimPty::feedingCycleForEachBowl()
+{
+    START_SIM();
+    LineClient &c = *client_;
+    Pose mouth{};
+    QVERIFY(readPose("mouth", mouth));
+
+    struct Case {
+        int bowl;
+        const char *food;
+        QByteArray phrase; // as some phone app sends it
+    };
+    const Case cases[] = {
+        {1, "rice", "*Rice please#"},
+        {2, "soup", "soup\r\n"},
+        {3, "yogurt", "yogurt"}, // no terminator: the pause ends it
+        {4, "bread", "*bread."},
+    };
+    for (const Case &k : cases) {
+        const QByteArray n = QByteArray::number(k.bowl);
+        if (k.bowl == 4) {
+            QVERIFY(c.command("$bowls=4").ok);
+            QVERIFY(c.command("$food4=bread").ok);
+        }
+        const int mark = c.size();
+        const Reply r = c.request(k.phrase, kReplyMs);
+        QVERIFY2(r.ok, (printable(k.phrase) + ": " + r.text()).constData());
+        QVERIFY2(c.waitForEvent("[cycle " + n + " done]", mark, kCycleMs),
+                 ("no [cycle " + n + " done]; events: " + c.events(mark).join(' ')).constData());
+        const int done = c.indexOfEvent("[cycle " + n + " done]", mark);
+        QVERIFY(c.waitForTelemetry(done, 3, kReplyMs));
+
+        // Events in order, nothing else about this cycle.
+        QList<QByteArray> cycle;
+        for (const QByteArray &e : c.events(mark))
+            if (e.startsWith("[cycle " + n + " "))
+                cycle << e;
+        const QList<QByteArray> want{"[cycle " + n + " start]", "[cycle " + n + " mouth]",
+                                     "[cycle " + n + " eating]", "[cycle " + n + " done]"};
+        QCOMPARE(cycle, want);
+        const int voice = c.indexOfEvent("[voice food " + n + " " + k.food + "]", mark);
+        QVERIFY2(voice >= 0 && voice < c.indexOfEvent(want[0], mark), c.events(mark).join(' ').constData());
+
+        // States: scoop, carry, approach, at the mouth, eating, return, idle.
+        QByteArray runs = stateRuns(c.telemetry(mark));
+        while (runs.startsWith('I'))
+            runs.remove(0, 1);
+        QCOMPARE(runs, QByteArray("SCAWERI"));
+
+        // At the mouth the arm is at the taught mouth pose, and the bowl is in the flags.
+        int atMouth = 0;
+        for (const Item *t : c.telemetry(mark, done)) {
+            if (t->state() != 'I')
+                QCOMPARE(t->t.flags >> proto::kFlagBowlShift, k.bowl - 1);
+            if (t->state() != 'W')
+                continue;
+            ++atMouth;
+            QVERIFY2(maxDifference(jointsOf(t), mouth) <= 10,
+                     qPrintable(poseText(jointsOf(t)) + " vs mouth " + poseText(mouth)));
+        }
+        QVERIFY(atMouth > 0);
+        QCOMPARE(c.finals(mark), 1); // the phrase's reply and nothing else (the LF is blank)
+        QVERIFY2(movedWhileStill(c.telemetry(mark)).isEmpty(), qPrintable(movedWhileStill(c.telemetry(mark))));
+
+        const int lines = c.telemetry(c.indexOfEvent(want[0], mark), done).size();
+        qInfo("bowl %d (%s): cycle %.2f s simulated (%d telemetry lines start..done)", k.bowl,
+              printable(k.phrase).constData(), lines * kTelemetrySimMs / 1000.0, lines);
+    }
+}
+
+void TestSimPty::stopDuringCarryHoldsAndResumes()
+{
+    START_SIM();
+    LineClient &c = *client_;
+    Pose mouth{};
+    QVERIFY(readPose("mouth", mouth));
+
+    int mark = c.size();
+    QVERIFY(c.command("$F 1").ok);
+    QVERIFY(c.waitForState("C", mark, kCycleMs));
+    // Well inside the carry.
+    QVERIFY(c.waitForTelemetry(c.size(), 3, kReplyMs));
+    QCOMPARE(c.lastTelemetry()->state(), 'C');
+
+    c.pump(0);
+    const int sent = c.size();
+    c.send(QByteArray(1, char(proto::kRtStop)));
+    QVERIFY(c.waitForEvent("[stop]", sent, kReplyMs));
+    const int stopAt = c.indexOfEvent("[stop]", sent);
+    // Lines generated after the stop byte acted come after its event: every one is Held, and
+    // the first of them is the next telemetry period. The few lines before the event were on
+    // their way already (transmit ring, pty).
+    QVERIFY(c.waitForTelemetry(stopAt, kLinesPerSimSecond + 1, kReplyMs));
+    const QVector<const Item *> before = c.telemetry(sent, stopAt);
+    QVERIFY2(before.size() <= 2, qPrintable(QString("%1 telemetry lines between the stop byte and its event")
+                                                .arg(before.size())));
+    const QVector<const Item *> held = c.telemetry(stopAt);
+    const Pose heldAt = jointsOf(held.first());
+    for (const Item *t : held) {
+        QCOMPARE(t->state(), 'H');
+        QCOMPARE(jointsOf(t), heldAt); // one simulated second and more without a twitch
+    }
+    QVERIFY2(maxDifference(heldAt, mouth) > 10, "stopped at the mouth, not in the carry");
+    if (!before.isEmpty())
+        qInfo("stop: last line before it %c, first after it %c; %d line(s) in flight",
+              before.last()->state(), held.first()->state(), int(before.size()));
+
+    // RESUME carries on from there to the mouth, not from the bowl.
+    mark = c.size();
+    c.send(QByteArray(1, char(proto::kRtResume)));
+    QVERIFY(c.waitForEvent("[resume]", mark, kReplyMs));
+    QVERIFY(c.waitForEvent("[cycle 1 mouth]", mark, kCycleMs));
+    QByteArray runs = stateRuns(c.telemetry(c.indexOfEvent("[resume]", mark)));
+    while (runs.startsWith('H'))
+        runs.remove(0, 1);
+    QVERIFY2(runs.startsWith('C') || runs.startsWith('A'), runs.constData());
+    QVERIFY(!runs.contains('S'));
+    QVERIFY(c.waitForEvent("[cycle 1 done]", mark, kCycleMs));
+    for (const Item *t : c.telemetry(mark))
+        if (t->state() == 'W')
+            QVERIFY2(maxDifference(jointsOf(t), mouth) <= 10, qPrintable(poseText(jointsOf(t))));
+    QCOMPARE(c.indexOfEvent("[cycle 1 abort]", 0), -1);
+}
+
+namespace {
+struct Bad {
+    QByteArray bytes;
+    int error;
+    bool lineLevel; // rejected before the line is looked at: the same code during a move
+};
+
+QVector<Bad> badLines()
+{
+    return {
+        {QByteArray(200, 'a') + "\r", 4, true},
+        {"$J 1 " + QByteArray(195, '1') + "\r", 4, true},
+        {QByteArray("$V\0\r", 4), 5, true},
+        {QByteArray("$J 1\0 5\r", 8), 5, true},
+        {"$S\xff\r", 5, true},
+        {"$J 1 \xff" "5\r", 5, true},
+        {QByteArray("ri\0ce\r", 6), 5, true},
+        {"$J 1 abc\r", 2, false},
+        {"$J 1 1e5\r", 2, false},
+        {"$J 1 5.25\r", 2, false},
+        {"$J 1\r", 2, false},
+        {"$P rest 1 2 3\r", 2, false},
+        {"$T\r", 2, false},
+        {"$speed=1000\r", 3, false},
+        {"$speed=abc\r", 2, false},
+        {"$J 2 170\r", 3, false},
+        {"$J 7 5\r", 3, false},
+        {"$P rest 90 170 90 90 90 73\r", 3, false},
+        {"$T 26\r", 3, false},
+        {"$F 9\r", 3, false},
+        {"$Q\r", 1, true},
+        {"$nosuch\r", 1, true},
+        {"$nosuch=5\r", 1, true},
+        {"pizza\r", 6, false},
+    };
+}
+} // namespace
+
+void TestSimPty::badInputWhileIdle()
+{
+    START_SIM({"--no-person"});
+    LineClient &c = *client_;
+    Pose rest{};
+    QVERIFY(readPose("rest", rest));
+    const int mark = c.size();
+    const QVector<Bad> bad = badLines();
+    for (const Bad &b : bad) {
+        const Reply r = c.request(b.bytes, kReplyMs);
+        QVERIFY2(r.received && !r.ok && r.error == b.error,
+                 (printable(b.bytes) + " -> " + r.text() + ", want error:" + QByteArray::number(b.error)).constData());
+    }
+    const Reply v = c.command("$V");
+    QVERIFY(v.ok && v.data.startsWith("$V spoonful proto=1 "));
+    // One reply per line, also a second later.
+    QVERIFY(c.waitForTelemetry(c.size(), kLinesPerSimSecond, kReplyMs));
+    QCOMPARE(c.finals(mark), int(bad.size()) + 1);
+
+    // Nothing moved, nothing changed.
+    const QVector<const Item *> t = c.telemetry(mark);
+    QVERIFY(t.size() > kLinesPerSimSecond);
+    for (const Item *i : t) {
+        QCOMPARE(i->state(), 'I');
+        QCOMPARE(jointsOf(i), rest);
+        QCOMPARE(i->t.flags & proto::kFlagUnsaved, 0);
+    }
+    Pose after{};
+    QVERIFY(readPose("rest", after));
+    QCOMPARE(after, rest);
+    QCOMPARE(c.command("$speed").data, QByteArray("$speed=60"));
+}
+
+void TestSimPty::badInputDuringMove()
+{
+    START_SIM();
+    LineClient &c = *client_;
+    const int mark0 = c.size();
+    QVERIFY(c.command("$F 1").ok);
+    QVERIFY(c.waitForState("S", mark0, kReplyMs));
+
+    // Each bad line gets its one reply and the cycle goes on. Which check answers first
+    // (the value, or "busy") is not the protocol's business, so both are accepted there.
+    for (const Bad &b : badLines()) {
+        const Reply r = c.request(b.bytes, kReplyMs);
+        const bool right = r.received && !r.ok && (r.error == b.error || (!b.lineLevel && r.error == 8));
+        QVERIFY2(right, (printable(b.bytes) + " -> " + r.text()).constData());
+    }
+    QVERIFY(QByteArray("SCAWER").contains(c.lastTelemetry()->state()));
+
+    // 2 KB of noise without line ends or real-time bytes: one line, far too long.
+    QRandomGenerator random(20240613);
+    QByteArray noise;
+    while (noise.size() < 2048) {
+        const uint8_t b = static_cast<uint8_t>(random.bounded(256));
+        if (b != '\r' && b != '\n' && !proto::isRealtime(b))
+            noise.append(static_cast<char>(b));
+    }
+    noise[0] = 'x'; // not a '*' phrase, which '#' or '.' could end
+    QCOMPARE(modelLines(noise, nullptr), 1);
+    int before = c.finals();
+    int mark = c.size();
+    c.send(noise);
+    QVERIFY(c.waitFor([&] { return c.finals() > before; }, 15000));
+    QCOMPARE(c.reply(before).error, 4);
+    QVERIFY(c.waitForTelemetry(c.size(), kLinesPerSimSecond, kReplyMs));
+    QCOMPARE(c.finals(), before + 1);
+    // 2 KB take 2.1 s at 9600 baud: the robot went on reporting meanwhile.
+    QVERIFY2(c.telemetry(mark).size() >= 2 * kLinesPerSimSecond,
+             qPrintable(QString::number(c.telemetry(mark).size())));
+    Reply v = c.command("$V");
+    QVERIFY2(v.ok && v.data.startsWith("$V spoonful proto=1 "), v.text().constData());
+
+    // 2 KB of noise with everything in it: line ends, '*' phrases, STOP, RESUME, STATUS and
+    // RESET. Lines that would be commands are defused ('$' -> '!'): the point is the
+    // framing, not what a lucky "$H" would do.
+    QByteArray burst;
+    while (burst.size() < 2048)
+        burst.append(static_cast<char>(random.bounded(256)));
+    QVector<int> starts;
+    modelLines(burst, &starts);
+    for (int s : starts)
+        if (burst[s] == '$')
+            burst[s] = '!';
+    starts.clear();
+    const int expected = modelLines(burst, &starts);
+    QVERIFY(expected > 5);
+    before = c.finals();
+    mark = c.size();
+    c.send(burst);
+    const bool all = c.waitFor([&] { return c.finals() >= before + expected; }, 20000);
+    QVERIFY(c.waitForTelemetry(c.size(), kLinesPerSimSecond, kReplyMs));
+    QVERIFY2(all && c.finals() == before + expected,
+             qPrintable(QString("%1 replies to %2 lines").arg(c.finals() - before).arg(expected)));
+    v = c.command("$V");
+    QVERIFY2(v.ok && v.data.startsWith("$V spoonful proto=1 "), v.text().constData());
+    QVERIFY(c.command("$S").ok);
+    QVERIFY(c.waitForTelemetry(c.size(), 2, kReplyMs)); // still reporting
+    int resets = 0;
+    for (char b : burst)
+        resets += static_cast<uint8_t>(b) == proto::kRtReset;
+    qInfo("burst: %d lines, %d RESET bytes, %d events", expected, resets, int(c.events(mark).size()));
+
+    // Whatever the noise did, the arm never moved while idle or held.
+    const QString moved = movedWhileStill(c.telemetry(mark0));
+    QVERIFY2(moved.isEmpty(), qPrintable(moved));
+}
+
+void TestSimPty::zxUnpluggedThenReplugged()
+{
+    START_SIM({"--no-person"});
+    LineClient &c = *client_;
+    auto zxOk = [&] { return c.lastTelemetry() && (c.lastTelemetry()->t.flags & proto::kFlagZxOk); };
+    QVERIFY(c.waitFor(zxOk, kReplyMs));
+
+    int mark = c.size();
+    QCOMPARE(sim_->control("zx unplug"), QByteArray("ok"));
+    QVERIFY(c.waitFor([&] { return !zxOk(); }, kReplyMs));
+    QVERIFY(c.waitForEvent("[zx fault none]", mark, kReplyMs));
+
+    mark = c.size();
+    QCOMPARE(c.request("*rice#", kReplyMs).error, 9);
+    QCOMPARE(c.command("$F 2").error, 9);
+    QVERIFY(c.waitForTelemetry(c.size(), kLinesPerSimSecond, kReplyMs));
+    const QVector<const Item *> t = c.telemetry(mark);
+    for (const Item *i : t) {
+        QCOMPARE(i->state(), 'I');
+        QCOMPARE(jointsOf(i), jointsOf(t.first()));
+    }
+
+    mark = c.size();
+    QCOMPARE(sim_->control("zx plug"), QByteArray("ok"));
+    QVERIFY(c.waitFor(zxOk, kReplyMs));
+    QVERIFY(c.waitForEvent("[zx ok]", mark, kReplyMs));
+    mark = c.size();
+    QVERIFY(c.request("*rice#", kReplyMs).ok);
+    QVERIFY(c.waitForEvent("[cycle 1 start]", mark, kReplyMs));
+    QVERIFY(c.waitForState("S", mark, kReplyMs));
+}
+
+void TestSimPty::zxMissingAtStart()
+{
+    START_SIM({"--no-zx", "--no-person"});
+    LineClient &c = *client_;
+    QCOMPARE(c.lastTelemetry()->t.flags & proto::kFlagZxOk, 0);
+    int mark = c.size();
+    QCOMPARE(c.request("*rice#", kReplyMs).error, 9);
+    QVERIFY(c.waitForTelemetry(c.size(), kLinesPerSimSecond, kReplyMs));
+    for (const Item *i : c.telemetry(mark)) {
+        QCOMPARE(i->state(), 'I');
+        QCOMPARE(jointsOf(i), jointsOf(c.telemetry(mark).first()));
+    }
+    mark = c.size();
+    QCOMPARE(sim_->control("zx plug"), QByteArray("ok"));
+    QVERIFY(c.waitForEvent("[zx ok]", mark, kReplyMs));
+    QVERIFY(c.request("*rice#", kReplyMs).ok);
+}
+
+void TestSimPty::controlChannel()
+{
+    START_SIM({"--no-person"});
+    LineClient &c = *client_;
+    auto zIs = [&](int z) { return [&c, z] { return c.lastTelemetry() && c.lastTelemetry()->t.z == z; }; };
+
+    QCOMPARE(sim_->control("z 50"), QByteArray("ok"));
+    QVERIFY(c.waitFor(zIs(50), kReplyMs));
+    QVERIFY(sim_->control("z 300").startsWith("error: "));
+    QCOMPARE(sim_->control("z away"), QByteArray("ok"));
+    QVERIFY(c.waitFor(zIs(proto::kNoDistance), kReplyMs));
+    QVERIFY(sim_->control("bogus").startsWith("error: "));
+    const QByteArray bad = sim_->control("person glide 40");
+    QVERIFY2(bad.startsWith("error: ") && bad.contains("step 1"), bad.constData());
+
+    // A person script, timed through the serial line: one simulated second is 20 lines.
+    int mark = c.size();
+    QCOMPARE(sim_->control("person z 60; wait 1; z 70"), QByteArray("ok"));
+    QVERIFY(c.waitFor(zIs(70), kReplyMs));
+    int first60 = -1, first70 = -1;
+    const QVector<const Item *> t = c.telemetry(mark);
+    for (int i = 0; i < t.size(); ++i) {
+        if (first60 < 0 && t[i]->t.z == 60)
+            first60 = i;
+        if (first70 < 0 && t[i]->t.z == 70)
+            first70 = i;
+    }
+    QVERIFY(first60 >= 0);
+    QVERIFY2(std::abs(first70 - first60 - kLinesPerSimSecond) <= 2, qPrintable(QString::number(first70 - first60)));
+
+    // Reset button and watchdog: the robot restarts (telemetry off again) and reports why.
+    mark = c.size();
+    QCOMPARE(sim_->control("reset"), QByteArray("ok"));
+    QVERIFY(c.waitForEvent("[boot reset]", mark, kReplyMs));
+    QVERIFY(c.waitForEvent("[ready]", mark, kStartMs));
+    mark = c.size();
+    QCOMPARE(sim_->control("watchdog"), QByteArray("ok"));
+    QVERIFY(c.waitForEvent("[boot watchdog]", mark, kReplyMs));
+    QVERIFY(c.waitForEvent("[ready]", mark, kStartMs));
+    QVERIFY(c.command("$V").ok);
+
+    // End of the control channel is not the end of the simulation; quit is.
+    QCOMPARE(sim_->control("quit"), QByteArray("ok"));
+    QCOMPARE(sim_->waitForExit(5000), 0);
+}
+
+void TestSimPty::reconnectThroughLink()
+{
+    const QString link = dir_.filePath("spoonful-tty");
+    START_SIM({"--no-person", "--link", link});
+    LineClient &c = *client_;
+    QVERIFY(QFileInfo(link).isSymLink());
+    QCOMPARE(QFileInfo(link).symLinkTarget(), sim_->ptyPath());
+
+    c.close();
+    QString why;
+    QVERIFY2(c.open(link, 9600, &why), qPrintable(why));
+    QVERIFY(c.command("$V").ok);
+
+    // A reply nobody waits for is gone, not waiting for the next client.
+    c.send("$V\r");
+    c.close();
+    c.pump(200); // 4 s simulated without a client
+    QVERIFY2(c.open(link, 9600, &why), qPrintable(why));
+    const int mark = c.size();
+    const Reply r = c.command("$S");
+    QVERIFY2(r.ok && r.data.startsWith("$S state="), (r.text() + " " + r.data).constData());
+    QCOMPARE(c.finals(mark), 1);
+
+    // Telemetry flows again after a reconnect.
+    c.close();
+    c.pump(100);
+    QVERIFY2(c.open(sim_->ptyPath(), 9600, &why), qPrintable(why));
+    QVERIFY(c.waitForTelemetry(c.size(), 3, kReplyMs));
+
+    // SIGTERM ends it cleanly and takes the link away.
+    c.close();
+    QVERIFY(sim_->terminate());
+    QVERIFY(!QFileInfo(link).isSymLink());
+    QVERIFY(!QFileInfo::exists(link));
+}
+
+void TestSimPty::eepromKeptBetweenRuns()
+{
+    const QString file = dir_.filePath("kept.bin");
+    START_SIM({"--no-person", "--eeprom", file});
+    LineClient &c = *client_;
+    QVERIFY(QFileInfo::exists(file)); // created at start, blank
+    QCOMPARE(QFileInfo(file).size(), qint64(1024));
+    QVERIFY(c.lastTelemetry()->t.flags & proto::kFlagStoreFault);
+    QVERIFY(c.command("$speed=90").ok);
+    QVERIFY(c.command("$food2=broth").ok);
+    QVERIFY(c.command("$W").ok);
+    client_.reset();
+    QVERIFY(sim_->terminate());
+
+    START_SIM({"--no-person", "--eeprom", file});
+    LineClient &d = *client_;
+    QCOMPARE(d.lastTelemetry()->t.flags & proto::kFlagStoreFault, 0);
+    QCOMPARE(d.command("$speed").data, QByteArray("$speed=90"));
+    QCOMPARE(d.command("$food2").data, QByteArray("$food2=broth"));
+}
+
+void TestSimPty::line115200()
+{
+    START_SIM({"--no-person", "--baud", "115200"}, 115200);
+    LineClient &c = *client_;
+    const Reply r = c.command("$V");
+    QVERIFY(r.ok && r.data.startsWith("$V spoonful proto=1 "));
+    const int mark = c.size();
+    for (int i = 0; i < 20; ++i)
+        QVERIFY(c.command("$P mouth").ok);
+    QVERIFY(c.waitForTelemetry(mark, 3, kReplyMs));
+}
+
+QTEST_GUILESS_MAIN(TestSimPty)
+#include "tst_sim_pty.moc"
