@@ -16,10 +16,12 @@ option(SPOONFUL_AVR "Build the Uno image with avr-gcc as a test" ON)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Test)
 
+if(SPOONFUL_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(firmware)
 add_subdirectory(core)
 add_subdirectory(app)
 if(SPOONFUL_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

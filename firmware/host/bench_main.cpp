@@ -129,9 +129,9 @@ void telemetry()
 // Worst |pitch - start pitch| along a sequence of poses.
 double worstTilt(const Settings &s, const std::vector<std::array<int16_t, 6>> &path)
 {
-    double start = armHeights(s, path.front().data()).pitch, worst = 0;
+    double start = armHeights(s, path.front().data()).pitch / 10.0, worst = 0;
     for (const auto &p : path)
-        worst = std::max(worst, std::fabs(double(armHeights(s, p.data()).pitch) - start));
+        worst = std::max(worst, std::fabs(armHeights(s, p.data()).pitch / 10.0 - start));
     return worst;
 }
 

@@ -23,8 +23,8 @@ public:
     uint16_t servoFrame() override { return r_.frame_; }
     void setServo(uint8_t joint, int16_t d) override
     {
-        if (joint >= proto::kJoints)
-            return;
+        if (joint >= proto::kJoints || d < 0 || d > 1800)
+            return; // as the Uno's driver: an impossible pulse is ignored, not clamped
         r_.pending_[joint] = d;
         if (!r_.attached_[joint]) {
             // The first pulse of a channel comes with the next frame, like the Uno's driver.

@@ -56,7 +56,7 @@ void UnoHal::storeWrite(uint16_t address, uint8_t value)
         return;
     // eeprom_update_byte() first waits for the previous write, up to 3.4 ms. A save that
     // changes every byte of the ~300-byte layout takes about a second, the watchdog's
-    // timeout; each of these waits is bounded, so the wait counts as progress.
+    // timeout: each wait is bounded, so it counts as progress (store.cpp kicks as well).
     uno::watchdogKick();
     eeprom_update_byte(reinterpret_cast<uint8_t *>(address), value);
 }

@@ -30,7 +30,7 @@ class TestCycle : public QObject {
                 int16_t p[6];
                 for (int j = 0; j < 6; ++j)
                     p[j] = h.sim.pulse(uint8_t(j));
-                worstPitch = std::max(worstPitch, std::abs(double(armHeights(h.sim.robot().settings(), p).pitch)));
+                worstPitch = std::max(worstPitch, std::abs(armHeights(h.sim.robot().settings(), p).pitch / 10.0));
             }
             if (s == proto::State::AtMouth && toMouthMs == 0) {
                 toMouthMs = h.sim.now() - start;

@@ -1,41 +1,68 @@
 // kinematics.cpp - see kinematics.h.
 #include "kinematics.h"
-#include "arm.h"
-#include <math.h>
+#include "platform.h"
 
 namespace spoonful {
 
 namespace {
-const float kDegToRad = 0.017453292f;
 const uint8_t kPathSamples = 16; // 1/16 of a move is at most ~11 degrees of any joint
+
+// Link lengths of Table II in 1/1000 in: d1, a2, a3, a4 (the spoon).
+const int32_t kBase = 3000, kUpper = 5000, kFore = 5000, kSpoon = 12000;
+
+// round(16384 sin(i degrees)), i = 0..90.
+const int16_t kSin[91] SF_FLASH = {0,286,572,857,1143,1428,1713,1997,2280,2563,2845,3126,3406,3686,3964,4240,4516,4790,5063,5334,5604,5872,6138,6402,6664,6924,7182,7438,7692,7943,8192,8438,8682,8923,9162,9397,9630,9860,10087,10311,10531,10749,10963,11174,11381,11585,11786,11982,12176,12365,12551,12733,12911,13085,13255,13421,13583,13741,13894,14044,14189,14330,14466,14598,14726,14849,14968,15082,15191,15296,15396,15491,15582,15668,15749,15826,15897,15964,16026,16083,16135,16182,16225,16262,16294,16322,16344,16362,16374,16382,16384};
+
+int32_t sinTable(uint8_t degree) { return static_cast<int16_t>(sf_flash_word(&kSin[degree])); }
+
+// length * sin(angle) with the angle in tenths of a degree.
+int32_t scaledSin(int32_t length, int32_t tenths) { return length * sinTenths(tenths) / 16384; }
+int32_t scaledCos(int32_t length, int32_t tenths) { return scaledSin(length, tenths + 900); }
+} // namespace
+
+int32_t sinTenths(int32_t a)
+{
+    a %= 3600;
+    if (a < 0)
+        a += 3600;
+    int32_t sign = 1;
+    if (a >= 1800) { // sin(a) = -sin(a - 180)
+        a -= 1800;
+        sign = -1;
+    }
+    if (a > 900) // sin(a) = sin(180 - a)
+        a = 1800 - a;
+    uint8_t whole = static_cast<uint8_t>(a / 10);
+    int32_t frac = a % 10;
+    int32_t lo = sinTable(whole);
+    int32_t v = frac == 0 ? lo : lo + (sinTable(static_cast<uint8_t>(whole + 1)) - lo) * frac / 10;
+    return sign * v;
 }
 
-float dhAngle(const Settings &s, uint8_t joint, int16_t servo)
+int16_t dhTenths(const Settings &s, uint8_t joint, int16_t servo)
 {
-    uint8_t off = static_cast<uint8_t>(proto::Setting::Off1) + joint;
-    uint8_t dir = static_cast<uint8_t>(proto::Setting::Dir1) + joint;
-    return static_cast<float>(s.values[dir] * (servo - s.values[off])) * 0.1f;
+    uint8_t off = static_cast<uint8_t>(static_cast<uint8_t>(proto::Setting::Off1) + joint);
+    uint8_t dir = static_cast<uint8_t>(static_cast<uint8_t>(proto::Setting::Dir1) + joint);
+    return static_cast<int16_t>(s.values[dir] * (servo - s.values[off]));
 }
 
 ArmHeights armHeights(const Settings &s, const int16_t pose[proto::kJoints])
 {
-    float t2 = dhAngle(s, proto::Shoulder, pose[proto::Shoulder]);
-    float t23 = t2 + dhAngle(s, proto::Elbow, pose[proto::Elbow]);
-    float t234 = t23 + dhAngle(s, proto::WristPitch, pose[proto::WristPitch]);
+    int32_t t2 = dhTenths(s, proto::Shoulder, pose[proto::Shoulder]);
+    int32_t t23 = t2 + dhTenths(s, proto::Elbow, pose[proto::Elbow]);
+    int32_t t234 = t23 + dhTenths(s, proto::WristPitch, pose[proto::WristPitch]);
     ArmHeights h;
-    float elbowR = arm::kUpperArm * cosf(t2 * kDegToRad);
-    h.elbow = arm::kBaseHeight + arm::kUpperArm * sinf(t2 * kDegToRad);
-    float wristR = elbowR + arm::kForearm * cosf(t23 * kDegToRad);
-    h.wrist = h.elbow + arm::kForearm * sinf(t23 * kDegToRad);
-    h.tipReach = wristR + arm::kSpoon * cosf(t234 * kDegToRad);
-    h.tip = h.wrist + arm::kSpoon * sinf(t234 * kDegToRad);
-    h.pitch = t234;
+    h.elbow = kBase + scaledSin(kUpper, t2);
+    h.wrist = h.elbow + scaledSin(kFore, t23);
+    h.tip = h.wrist + scaledSin(kSpoon, t234);
+    h.tipReach = scaledCos(kUpper, t2) + scaledCos(kFore, t23) + scaledCos(kSpoon, t234);
+    h.pitch = static_cast<int16_t>(t234);
     return h;
 }
 
 bool aboveTable(const Settings &s, const int16_t pose[proto::kJoints])
 {
-    float table = static_cast<float>(s.value(proto::Setting::Table)) * 0.1f;
+    int32_t table = static_cast<int32_t>(s.value(proto::Setting::Table)) * 100;
     ArmHeights h = armHeights(s, pose);
     return h.elbow >= table && h.wrist >= table && h.tip >= table;
 }

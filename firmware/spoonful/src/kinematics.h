@@ -3,8 +3,8 @@
 // The paper's arm (Table II, Craig's modified DH) is planar once the base has turned: the
 // shoulder, elbow and wrist pitch about parallel axes. So each point of the arm is a radius r
 // from the base axis and a height z, and the spoon's pitch is theta2 + theta3 + theta4.
-// The console has the full Eigen model; this is the firmware's safety check, in floats because
-// it runs once per servo frame at most.
+// The console has the full Eigen model (core/kinematics.h); this is the firmware's safety
+// check, in integers (a sine table in flash): floating point would cost the Uno 2 KB of flash.
 #ifndef SPOONFUL_KINEMATICS_H
 #define SPOONFUL_KINEMATICS_H
 
@@ -14,13 +14,15 @@
 namespace spoonful {
 
 struct ArmHeights {
-    float elbow, wrist, tip; // z of each joint and of the spoon tip, inches, base frame
-    float tipReach;          // r of the spoon tip
-    float pitch;             // spoon pitch, degrees above horizontal
+    int32_t elbow, wrist, tip; // z of each joint and of the spoon tip, 1/1000 in, base frame
+    int32_t tipReach;          // r of the spoon tip, 1/1000 in
+    int16_t pitch;             // spoon pitch, tenths of a degree above horizontal
 };
 
-// DH theta_i in degrees for joint i (0-based base..wrist pitch) from servo tenths.
-float dhAngle(const Settings &s, uint8_t joint, int16_t servo);
+// sin of an angle in tenths of a degree, scaled by 16384 (exact at whole degrees).
+int32_t sinTenths(int32_t tenths);
+// DH theta_i in tenths of a degree for joint i (0-based base..wrist pitch) from servo tenths.
+int16_t dhTenths(const Settings &s, uint8_t joint, int16_t servo);
 ArmHeights armHeights(const Settings &s, const int16_t pose[proto::kJoints]);
 // True when the elbow, the wrist and the spoon tip are all above the table plane.
 bool aboveTable(const Settings &s, const int16_t pose[proto::kJoints]);

@@ -11,22 +11,23 @@ uint16_t absDiff(int16_t a, int16_t b)
     return static_cast<uint16_t>(d < 0 ? -d : d);
 }
 
-// Minimum-jerk position at s = k/n, in 1/65536ths. 64-bit products keep the rounding of each
-// step far below a tenth of a degree (a Q12 version jittered by a degree per second).
-int32_t profileQ16(uint16_t k, uint16_t n)
+// Minimum-jerk position at s = k/n, in 1/32768ths, in 32-bit integers (64-bit arithmetic
+// would cost the Uno half a kilobyte of flash). The last product drops three bits of the
+// polynomial's 19 to stay in range: far below a tenth of a degree.
+int32_t profileQ15(uint16_t k, uint16_t n)
 {
-    int64_t s = (static_cast<int64_t>(k) << 16) / n;
-    int64_t s2 = (s * s) >> 16;
-    int64_t s3 = (s2 * s) >> 16;
-    int64_t inner = (10LL << 16) - 15 * s + 6 * s2;
-    return static_cast<int32_t>((s3 * inner) >> 16);
+    int32_t s = static_cast<int32_t>((static_cast<uint32_t>(k) << 15) / n);
+    int32_t s2 = (s * s) >> 15;
+    int32_t s3 = (s2 * s) >> 15;
+    int32_t inner = 10 * 32768 - 15 * s + 6 * s2; // 10 - 15 s + 6 s^2, at most 10 in Q15
+    return (s3 * (inner >> 3)) >> 12;
 }
 
-int16_t lerpQ16(int16_t a, int16_t b, int32_t q)
+int16_t lerpQ15(int16_t a, int16_t b, int32_t q)
 {
     int32_t d = static_cast<int32_t>(b) - a; // |d| <= 1800, so d * q fits in 32 bits
     int32_t v = d * q;
-    v = (v >= 0 ? v + 32768 : v - 32768) / 65536; // round half away from zero
+    v = (v >= 0 ? v + 16384 : v - 16384) / 32768; // round half away from zero
     return static_cast<int16_t>(a + v);
 }
 
@@ -96,9 +97,9 @@ bool Motion::step()
     copy(shown_, out_); // what was written last frame is on the wire now
     if (mode_ == Mode::Profile) {
         ++frame_;
-        int32_t q = profileQ16(frame_, frames_);
+        int32_t q = profileQ15(frame_, frames_);
         for (uint8_t j = 0; j < proto::kJoints; ++j)
-            out_[j] = frame_ >= frames_ ? to_[j] : lerpQ16(from_[j], to_[j], q);
+            out_[j] = frame_ >= frames_ ? to_[j] : lerpQ15(from_[j], to_[j], q);
         if (frame_ >= frames_) {
             mode_ = Mode::Still;
             return true;

@@ -30,9 +30,11 @@
 // - A food beats "resume" ("continue with the rice" feeds rice). Two foods equally close are
 //   ambiguous: the robot asks rather than guesses.
 //
-// Memory: no heap, no tables in SRAM (SF_FLASH), no copy of the phrase: words are folded from
-// it when compared, into a 16-byte candidate and an 11-byte name buffer; distance() keeps three
-// 12-byte rows. Worst-case stack on the Uno is in tests/voice/tst_voice.cpp's header.
+// Memory and time: no heap, no tables in SRAM (SF_FLASH), no copy of the phrase: words are
+// folded from it when compared, into a 16-byte buffer (plus 11 bytes for a name, 12 for word
+// lengths), and distance() keeps two 12-byte rows. Runs whose lengths already rule them out
+// are never folded, and each food is only searched for a better score than the foods before
+// it. The Uno figures (stack, flash, time) are in the header of tests/voice/tst_voice.cpp.
 #include "voice.h"
 
 #include "platform.h"
@@ -125,54 +127,76 @@ uint8_t fold(const char *text, uint8_t length, uint8_t &at, uint8_t words, char 
 }
 
 // Optimal-string-alignment distance between a (na characters) and b (nb <= kMaxName), or
-// bound + 1 as soon as it is sure to exceed bound. Rows run over b: three fit in 36 bytes.
+// bound + 1 as soon as it is sure to exceed bound. Rows run over b, and only the band of
+// columns within bound of the diagonal is computed: a cell further out is over the bound
+// anyway, and the cells just outside the band are written as over so that the band's edges
+// read them so. A swap needs the cell two rows up and two columns left, so row i is written
+// over row i - 2, whose cells wait in twoBack and oneBack until they are used: two rows of
+// 12 bytes whatever the phrase.
 uint8_t distance(const char *a, uint8_t na, const char *b, uint8_t nb, uint8_t bound)
 {
     const uint8_t over = static_cast<uint8_t>(bound + 1);
     if (nb > kMaxName || (na > nb ? na - nb : nb - na) > bound)
         return over;
-    uint8_t rows[3][kMaxName + 1];
-    uint8_t *before = rows[0]; // row i - 2, for swaps
-    uint8_t *prev = rows[1];   // row i - 1
-    uint8_t *cur = rows[2];
+    uint8_t rows[2][kMaxName + 1];
+    uint8_t *prev = rows[0]; // row i - 1
+    uint8_t *row = rows[1];  // row i - 2, becoming row i
     for (uint8_t j = 0; j <= nb; ++j)
-        prev[j] = j;
+        prev[j] = j <= bound ? j : over;
+    char last = 0; // a[i - 2]; 0 matches nothing, as no folded text holds a NUL
     for (uint8_t i = 1; i <= na; ++i) {
         const char ai = a[i - 1];
-        cur[0] = i;
-        uint8_t rowMin = i;
-        for (uint8_t j = 1; j <= nb; ++j) {
+        const uint8_t lo = i > bound ? static_cast<uint8_t>(i - bound) : 1;
+        const uint8_t hi = nb - i > bound ? static_cast<uint8_t>(i + bound) : nb;
+        uint8_t twoBack = lo >= 2 ? row[lo - 2] : 0; // row i - 2, column j - 2
+        uint8_t oneBack = row[lo - 1];               // row i - 2, column j - 1
+        uint8_t left = lo == 1 ? i : over;           // row i, column j - 1
+        row[lo - 1] = left;
+        uint8_t diag = prev[lo - 1];                 // row i - 1, column j - 1
+        char bLast = lo >= 2 ? b[lo - 2] : 0;        // b[j - 2]
+        uint8_t rowMin = over;
+        for (uint8_t j = lo; j <= hi; ++j) {
+            const uint8_t up = prev[j];
+            const uint8_t up2 = row[j]; // row i - 2, column j
+            const char bj = b[j - 1];
             // Neighbouring cells differ by at most one, so a matching character simply
             // carries the diagonal; otherwise the cheapest neighbour plus one edit.
-            uint8_t v = prev[j - 1];
-            if (ai != b[j - 1]) {
-                if (prev[j] < v)
-                    v = prev[j];
-                if (cur[j - 1] < v)
-                    v = cur[j - 1];
-                if (i > 1 && j > 1 && ai == b[j - 2] && a[i - 2] == b[j - 1] && before[j - 2] < v)
-                    v = before[j - 2];
+            uint8_t v = diag;
+            if (ai != bj) {
+                if (up < v)
+                    v = up;
+                if (left < v)
+                    v = left;
+                if (ai == bLast && last == bj && twoBack < v)
+                    v = twoBack; // the swap of two neighbours
                 ++v;
             }
-            cur[j] = v;
+            row[j] = v;
             if (v < rowMin)
                 rowMin = v;
+            left = v;
+            diag = up;
+            bLast = bj;
+            twoBack = oneBack;
+            oneBack = up2;
         }
+        if (hi < nb)
+            row[hi + 1] = over;
         // No row's minimum is below the one before it (a swap reaches back two rows, but the
         // row between already holds a cell no larger), so the distance can only be larger.
         if (rowMin > bound)
             return over;
-        uint8_t *spare = before;
-        before = prev;
-        prev = cur;
-        cur = spare;
+        uint8_t *spare = prev;
+        prev = row;
+        row = spare;
+        last = ai;
     }
     return prev[nb] > bound ? over : prev[nb];
 }
 
 // distance() from word (n characters) to a constant word of len characters in flash, copied
 // into scratch (kMaxName characters) to be compared. The lengths are checked first: most
-// words are not worth the copy. (Ending in the call keeps this frame off the stack's peak.)
+// words are not worth the copy.
 uint8_t distanceTo(const char *word, uint8_t n, const char *flashWord, uint8_t len,
                    char *scratch, uint8_t bound)
 {
