@@ -2,15 +2,6 @@
 # (Debian's gcc-avr, avr-libc, arduino-core-avr) and fails when the image is over budget
 # (flash 24000 bytes, static SRAM 1400 bytes). A machine without the AVR toolchain gets a test
 # that fails and says what to install: the image's size is never silently left unchecked.
-# The top-level file enables testing after it has read firmware/, so a test added here would
-# not be registered. Until that order changes, enable testing here and have the top-level
-# CTestTestfile include this directory's. (CMAKE_TESTING_ENABLED is what enable_testing() sets.)
-if(SPOONFUL_TESTS AND NOT CMAKE_TESTING_ENABLED)
-  enable_testing()
-  set_property(DIRECTORY ${CMAKE_SOURCE_DIR} APPEND PROPERTY
-    TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/CTestTestfile.cmake)
-endif()
-
 find_program(SPOONFUL_AVR_GXX avr-g++)
 find_program(SPOONFUL_BASH bash REQUIRED)
 set(SPOONFUL_ARDUINO_AVR /usr/share/arduino/hardware/arduino/avr CACHE PATH
@@ -34,5 +25,11 @@ else()
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(firmware_avr_size PROPERTIES
     ENVIRONMENT "ARDUINO_AVR=${SPOONFUL_ARDUINO_AVR}")
+  # The stock Arduino IDE compiles with -std=gnu++11: the sketch must build that way too.
+  add_test(NAME firmware_avr_gnu11
+    COMMAND ${SPOONFUL_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/build.sh ${CMAKE_CURRENT_BINARY_DIR}/uno11
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(firmware_avr_gnu11 PROPERTIES TIMEOUT 300 LABELS "firmware;avr"
+    ENVIRONMENT "ARDUINO_AVR=${SPOONFUL_ARDUINO_AVR};SPOONFUL_CXXSTD=gnu++11")
 endif()
 set_tests_properties(firmware_avr_size PROPERTIES TIMEOUT 300 LABELS "firmware;avr")

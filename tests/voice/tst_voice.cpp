@@ -7,13 +7,17 @@
 // Unicode decomposition, distances by an unbounded table), so the Uno-sized version - folded
 // on the fly, bounded, cut short - is checked against the obvious one on many inputs.
 //
-// Figures for the Uno (measured by hand, see the report of the issue):
-//   avr-g++ -std=gnu++14 -Os -mmcu=atmega328p -fstack-usage -c voice.cpp: worst call chain
-//   match 65 + near 4 + distance 66 = 135 bytes of stack (return addresses included);
-//   no .data, no .bss.
+// Figures for the Uno, measured by hand (avr-gcc 5.4, -Os):
+// - Stack: avr-g++ -std=gnu++14 -Os -mmcu=atmega328p -fstack-usage: the deepest call chain is
+//   match 81 + distanceTo 11 + distance 52 = 144 bytes, return addresses included.
+// - Flash 2010 bytes of .text, no .data, no .bss (avr-size on voice.o).
+// - Time under simavr at 16 MHz: everyday phrases 0.6-7 ms; a phrase with "stop" under 1 ms;
+//   gibberish searched to be slow, 10 ms with the factory foods and 34 ms with food names
+//   built to be slow too.
+
 #include <QtTest>
 
-#include <cstring>
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -589,7 +593,7 @@ void TestVoice::agreesWithPlainRules()
 {
     PhraseMaker maker(20240611);
     int foodsSeen = 0, stops = 0, ambiguous = 0, resumes = 0;
-    for (int i = 0; i < 30000; ++i) {
+    for (int i = 0; i < 60000; ++i) {
         const QByteArrayList foods = maker.foods();
         const QByteArray phrase = maker.phrase(foods);
         const Match got = run(phrase, foods);
@@ -608,10 +612,10 @@ void TestVoice::agreesWithPlainRules()
         resumes += got.kind == Kind::Resume;
     }
     // The generator must exercise the interesting answers, not only None.
-    QVERIFY(foodsSeen > 3000);
-    QVERIFY(stops > 1000);
-    QVERIFY(ambiguous > 300);
-    QVERIFY(resumes > 300);
+    QVERIFY(foodsSeen > 10000);
+    QVERIFY(stops > 2000);
+    QVERIFY(ambiguous > 1000);
+    QVERIFY(resumes > 1000);
 }
 
 void TestVoice::anyBytes()

@@ -140,7 +140,8 @@ uint8_t distance(const char *a, uint8_t na, const char *b, uint8_t nb, uint8_t b
         return over;
     uint8_t rows[2][kMaxName + 1];
     uint8_t *prev = rows[0]; // row i - 1
-    uint8_t *row = rows[1];  // row i - 2, becoming row i
+    uint8_t *row = rows[1];  // row i - 2, becoming row i (row 1 reads garbage here, but only
+                             // into twoBack and oneBack, which no swap uses before row 2)
     for (uint8_t j = 0; j <= nb; ++j)
         prev[j] = j <= bound ? j : over;
     char last = 0; // a[i - 2]; 0 matches nothing, as no folded text holds a NUL
