@@ -4,18 +4,23 @@
 // is what openpty() does inside: glibc's <pty.h> cannot be included here, because this
 // directory's own pty.h comes first on the include path.
 //
-// Linux semantics this relies on (checked by hand): once the last slave descriptor is closed,
-// read() on the master fails with EIO until a client opens the slave again, and the master
-// stays usable throughout. So we close our own slave descriptor right after openpty(): EIO
-// then simply means "nobody is connected". Bytes written to the master while nobody is
-// connected would wait in the slave's input queue for the next client, so we do not write
-// then, and when a client goes we flush what it left unread.
+// Linux pty semantics that shape this (checked by hand):
+// - Bytes written to the master wait in the slave's input queue for whoever reads the slave
+//   next, even across a client's close and reopen; a real serial port drops them at close.
+//   So we write only while a client is connected, and flush the queue when the last one goes.
+// - Once no descriptor of the slave is open, read() on the master fails with EIO. We keep a
+//   slave descriptor of our own instead: the master then stays quiet (EAGAIN) and valid with
+//   no client, and we can flush the queue through it even when a client has made the slave
+//   exclusive (TIOCEXCL, as QSerialPort does) and a new open() would be refused.
+// - Who else has the slave open is not visible from either side, so clients are counted
+//   with inotify's open and close events on the slave's path.
 #include "pty.h"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
-#include <cstdlib>
+#include <sys/inotify.h>
 #include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
@@ -25,9 +30,9 @@ namespace sim {
 
 namespace {
 
-std::string systemError(const char *what)
+std::string systemError(const std::string &what)
 {
-    return std::string(what) + ": " + std::strerror(errno);
+    return what + ": " + std::strerror(errno);
 }
 
 } // namespace
@@ -52,30 +57,36 @@ bool Pty::open(std::string &error)
         ::close(master);
         return false;
     }
-    const int slave = ::open(name, O_RDWR | O_NOCTTY | O_CLOEXEC);
+    const int flags = ::fcntl(master, F_GETFL);
+    if (flags < 0 || ::fcntl(master, F_SETFL, flags | O_NONBLOCK) < 0) {
+        error = systemError("fcntl");
+        ::close(master);
+        return false;
+    }
+    const int slave = ::open(name, O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
     if (slave < 0) {
         error = systemError(name);
         ::close(master);
         return false;
     }
     // Raw: no echo, no line editing, no CR/LF translation, every byte passes as it is. The
-    // settings stay with the terminal after we close our descriptor; clients may change them.
+    // settings belong to the terminal, so clients see them; they may change them.
     termios tio{};
     if (::tcgetattr(slave, &tio) == 0) {
         ::cfmakeraw(&tio);
         ::tcsetattr(slave, TCSANOW, &tio);
     }
-    const int flags = ::fcntl(master, F_GETFL);
-    if (flags < 0 || ::fcntl(master, F_SETFL, flags | O_NONBLOCK) < 0) {
-        error = systemError("fcntl");
-        ::close(master);
-        ::close(slave);
-        return false;
-    }
-    ::close(slave);
     master_ = master;
+    slave_ = slave;
     slavePath_ = name;
-    client_ = false;
+    clients_ = 0;
+    countLost_ = false;
+    // Watch from now on: our own open above is not a client.
+    inotify_ = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+    if (inotify_ >= 0 && ::inotify_add_watch(inotify_, name, IN_OPEN | IN_CLOSE) < 0) {
+        ::close(inotify_); // without it we cannot tell whether anyone listens: assume so
+        inotify_ = -1;
+    }
     return true;
 }
 
@@ -92,12 +103,12 @@ bool Pty::link(const std::string &path, std::string &error)
             return false;
         }
         if (::unlink(path.c_str()) != 0) {
-            error = systemError(("cannot remove the old link " + path).c_str());
+            error = systemError("cannot remove the old link " + path);
             return false;
         }
     }
     if (::symlink(slavePath_.c_str(), path.c_str()) != 0) {
-        error = systemError(("cannot make the link " + path).c_str());
+        error = systemError("cannot make the link " + path);
         return false;
     }
     link_ = path;
@@ -117,55 +128,62 @@ void Pty::close()
         }
         link_.clear();
     }
-    if (master_ >= 0)
-        ::close(master_);
-    master_ = -1;
-    client_ = false;
+    for (int *fd : {&inotify_, &slave_, &master_}) {
+        if (*fd >= 0)
+            ::close(*fd);
+        *fd = -1;
+    }
+    clients_ = 0;
 }
 
-void Pty::clientLeft()
+void Pty::watchClients()
 {
-    client_ = false;
-    // Drop what the client left unread, so the next one does not get old replies. Opening
-    // the slave for a moment is the only way to reach its input queue.
-    const int fd = ::open(slavePath_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-    if (fd >= 0) {
-        ::tcflush(fd, TCIFLUSH);
-        ::close(fd);
+    if (inotify_ < 0)
+        return;
+    bool lastLeft = false;
+    alignas(inotify_event) char buffer[1024];
+    ssize_t n;
+    while ((n = ::read(inotify_, buffer, sizeof buffer)) > 0) {
+        for (char *p = buffer; p < buffer + n;) {
+            const inotify_event *e = reinterpret_cast<const inotify_event *>(p);
+            if (e->mask & IN_Q_OVERFLOW)
+                countLost_ = true;
+            if (e->mask & IN_OPEN)
+                ++clients_;
+            if ((e->mask & IN_CLOSE) && clients_ > 0 && --clients_ == 0)
+                lastLeft = true;
+            p += sizeof(inotify_event) + e->len;
+        }
     }
+    // The last client went (perhaps another has come since): what it left unread is old.
+    if (lastLeft)
+        ::tcflush(slave_, TCIFLUSH);
 }
 
 size_t Pty::read(uint8_t *buffer, size_t size)
 {
     if (master_ < 0 || size == 0)
         return 0;
+    watchClients();
     const ssize_t n = ::read(master_, buffer, size);
-    if (n > 0) {
-        client_ = true;
-        return static_cast<size_t>(n);
-    }
-    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
-        client_ = true; // someone holds the slave open, they just have nothing to say
-    } else if (n < 0 && errno == EIO) {
-        if (client_)
-            clientLeft();
-    }
-    return 0;
+    if (n <= 0)
+        return 0; // EAGAIN: nothing said; nothing else is expected while we hold the slave
+    if (clients_ == 0)
+        clients_ = 1; // someone wrote, so someone is there, whatever we counted
+    return static_cast<size_t>(n);
 }
 
 size_t Pty::write(const uint8_t *data, size_t size)
 {
     if (size == 0)
         return 0;
-    if (master_ < 0 || !client_) {
+    if (master_ < 0 || !clientConnected()) {
         dropped_ += size;
         return 0;
     }
     const ssize_t n = ::write(master_, data, size);
     if (n < 0) {
-        if (errno == EIO)
-            clientLeft();
-        dropped_ += size;
+        dropped_ += size; // EAGAIN: the client does not keep up; a real line loses bytes too
         return 0;
     }
     dropped_ += size - static_cast<size_t>(n);

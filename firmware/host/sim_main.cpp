@@ -178,7 +178,7 @@ double monotonicMs()
 {
     timespec ts{};
     clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec * 1000.0 + ts.tv_nsec / 1e6;
+    return static_cast<double>(ts.tv_sec) * 1000.0 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
 // Lines from a descriptor that is read only when poll() says so (stdin is never made
@@ -285,7 +285,7 @@ void Simulator::monitor()
                  robot_.now() / 1000.0, static_cast<char>(robot_.robot().state()),
                  robot_.physical(0) / 10, robot_.physical(1) / 10, robot_.physical(2) / 10,
                  robot_.physical(3) / 10, robot_.physical(4) / 10, robot_.physical(5) / 10,
-                 zText, robot_.zx().connected() ? "" : " (unplugged)", robot_.power());
+                 zText, robot_.zx().connected() ? "" : " (unplugged)", static_cast<unsigned>(robot_.power()));
 }
 
 void Simulator::control(const std::string &raw)

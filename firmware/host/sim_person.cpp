@@ -228,8 +228,8 @@ bool SimPerson::atPose(uint8_t slot) const
 
 void SimPerson::tick()
 {
-    // Steps that take no time run back to back within one tick; a step that waits, or a
-    // repeat, ends the tick (so "away; repeat" cannot loop for ever inside one millisecond).
+    // Steps that take no time run back to back within one tick, until one has to wait; the
+    // guard ends the tick after one pass over the script, so "away; repeat" cannot spin.
     for (size_t guard = 0; guard <= steps_.size() && index_ < steps_.size(); ++guard) {
         const Step &step = steps_[index_];
         const uint32_t now = robot_.now();
@@ -281,7 +281,7 @@ void SimPerson::tick()
             break;
         case Action::Repeat:
             begin(0);
-            return;
+            continue; // takes no time; the guard stops a script that never waits
         }
         begin(index_ + 1);
     }

@@ -127,6 +127,8 @@ private:
             QByteArray line = buffer_.left(nl);
             buffer_.remove(0, nl + 1);
             proto::Telemetry t;
+            if (line.isEmpty())
+                continue; // blank lines mean nothing (the robot ends a cut line at boot)
             if (line.startsWith('<') && proto::decodeTelemetry(line.constData(), size_t(line.size()), t))
                 telemetry.push_back({sim.now(), t});
             else if (line.startsWith('[') && line.endsWith(']'))

@@ -159,8 +159,24 @@ void LineClient::handleLine(QByteArray line)
             return; // the tail of a line that was on its way when we opened the port
     }
     if (!valid) {
-        violation(why);
+        const int boot = line.indexOf("[boot ");
+        if (boot >= 0) {
+            // A line cut short by a reset, with the boot event right behind it.
+            ++cut_;
+            handleLine(line.mid(boot));
+            return;
+        }
+        if (!suspect_.isEmpty())
+            violation(suspect_);
+        suspect_ = why;
         return;
+    }
+    if (!suspect_.isEmpty()) {
+        if (item.kind == Item::Event && line.startsWith("[boot "))
+            ++cut_;
+        else
+            violation(suspect_);
+        suspect_.clear();
     }
     const bool afterData = !items_.isEmpty() && items_.last().kind == Item::Data;
     if (afterData && !item.isFinal())
@@ -171,6 +187,14 @@ void LineClient::handleLine(QByteArray line)
     items_.append(item);
     if (item.isFinal())
         finalAt_.append(items_.size() - 1);
+}
+
+QStringList LineClient::violations() const
+{
+    QStringList v = violations_;
+    if (!suspect_.isEmpty())
+        v << suspect_;
+    return v;
 }
 
 int LineClient::finals(int from) const

@@ -5,6 +5,11 @@
 // which must come immediately before their "ok") and final replies ("ok", "error:N").
 // Anything else is a protocol violation, kept for the test to assert on. Everything received
 // stays in one ordered log, so tests can check the order of events, replies and telemetry.
+//
+// One exception, because it is physics rather than protocol: a reset stops the UART in the
+// middle of whatever it was sending, and the robot's first line after any reset is a
+// "[boot ...]" event. So a line that does not parse (or is empty) is excused if a boot event
+// follows it or is glued to its end; it is counted in cutByReset().
 #ifndef SPOONFUL_TESTS_SIM_LINE_CLIENT_H
 #define SPOONFUL_TESTS_SIM_LINE_CLIENT_H
 
@@ -76,7 +81,8 @@ public:
     bool waitForState(const char *states, int from, int timeoutMs);
     QList<QByteArray> events(int from = 0, int to = -1) const;
 
-    const QStringList &violations() const { return violations_; }
+    QStringList violations() const;
+    int cutByReset() const { return cut_; }
     uint64_t bytesReceived() const { return bytes_; }
 
 private:
@@ -90,6 +96,8 @@ private:
     QVector<Item> items_;
     QVector<int> finalAt_;     // indices into items_ of the final replies
     QStringList violations_;
+    QString suspect_;          // why the last line did not parse, until we know if a boot follows
+    int cut_ = 0;
     uint64_t bytes_ = 0;
 };
 

@@ -45,10 +45,11 @@ bool LineInput::finish()
     while (line_.length > 0 && (line_.text[line_.length - 1] == ' ' || line_.text[line_.length - 1] == '\t'))
         --line_.length;
     line_.text[line_.length] = 0;
-    line_.error = overflow_ ? proto::Error::LineTooLong
+    line_.error = lost_       ? proto::Error::Overrun
+                : overflow_ ? proto::Error::LineTooLong
                 : badByte_  ? proto::Error::BadByte
                             : proto::Error::None;
-    started_ = starred_ = overflow_ = badByte_ = false;
+    started_ = starred_ = overflow_ = badByte_ = lost_ = false;
     ready_ = true;
     return true;
 }
@@ -63,7 +64,7 @@ void LineInput::consume()
 void LineInput::reset()
 {
     consume();
-    started_ = starred_ = overflow_ = badByte_ = false;
+    started_ = starred_ = overflow_ = badByte_ = lost_ = false;
 }
 
 } // namespace spoonful

@@ -32,6 +32,9 @@ public:
     const Line &line() const { return line_; }
     void consume();
     void reset(); // drop any partial line (the RESET real-time byte)
+    // Bytes were lost on reception: the line being received (or the next one, if none is)
+    // cannot be trusted, whatever it looks like.
+    void lost() { lost_ = true; }
 
 private:
     bool finish();
@@ -42,6 +45,7 @@ private:
     bool ready_ = false;
     bool overflow_ = false;
     bool badByte_ = false;
+    bool lost_ = false;
     uint32_t lastByte_ = 0;
 };
 

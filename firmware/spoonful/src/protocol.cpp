@@ -107,6 +107,7 @@ const char *errorName(Error e)
     case Error::BelowTable: return "below table";
     case Error::StoreFailed: return "store failed";
     case Error::NothingToResume: return "nothing to resume";
+    case Error::Overrun: return "overrun";
     }
     return "unknown error";
 }

@@ -31,7 +31,7 @@ constexpr uint8_t kTelemetryDefaultHz = 20; // what the console asks for with $T
 
 // Real-time bytes: ASCII control codes that no voice app, terminal line or UTF-8 text carries.
 enum Realtime : uint8_t {
-    kRtStatus = 0x05, // ENQ: one verbose status line ($S) now
+    kRtStatus = 0x05, // ENQ: one telemetry line now, even with telemetry off
     kRtResume = 0x12, // DC2: resume after a stop
     kRtStop = 0x18,   // CAN: stop every joint within one servo frame
     kRtReset = 0x19,  // EM: abandon cycle, jog and partial line; hold where the arm is
@@ -57,6 +57,7 @@ enum class Error : uint8_t {
     BelowTable = 11,    // the spoon would go below the table plane
     StoreFailed = 12,   // the EEPROM did not read back what was written
     NothingToResume = 13,
+    Overrun = 14,       // bytes of the line were lost on reception: it is dropped unread
 };
 #if !defined(__AVR__)
 const char *errorName(Error e); // a short English name, for logs and the console

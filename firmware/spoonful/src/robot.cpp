@@ -18,6 +18,10 @@ void Robot::begin()
 {
     uint32_t now = hal_.millis();
     report_.begin(hal_);
+    // A reset can cut a line in half on the wire: end it, so the boot event stands alone.
+    const uint8_t newline = '\n';
+    if (hal_.serialTxFree() > 0)
+        hal_.serialWrite(&newline, 1);
     report_.event(Event::Boot, static_cast<uint8_t>(hal_.resetCause()));
     storeStatus_ = storeLoad(hal_, settings_);
     report_.event(Event::Store, static_cast<uint8_t>(storeStatus_));
@@ -33,6 +37,7 @@ void Robot::begin()
         hal_.setServo(j, motion_.output()[j]);
     startedAt_ = now;
     lastFrame_ = hal_.servoFrame();
+    overruns_ = hal_.serialOverruns();
     telemetryHz_ = 0;
 }
 
@@ -42,6 +47,13 @@ void Robot::poll()
     hal_.watchdogKick();
     for (uint8_t b; (b = hal_.serialRealtime()) != 0;)
         realtime(b, now);
+    // Rule 1 holds for a client that floods us too: a line that lost bytes on reception is
+    // answered error:14 and never executed, whatever the remaining bytes spell.
+    uint16_t overruns = hal_.serialOverruns();
+    if (overruns != overruns_) {
+        overruns_ = overruns;
+        input_.lost();
+    }
     // Ordinary bytes wait in the HAL while a finished line waits for room to reply.
     while (!input_.ready()) {
         int16_t c = hal_.serialRead();

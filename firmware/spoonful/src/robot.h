@@ -58,6 +58,7 @@ private:
     uint32_t lastTelemetry_ = 0;
     uint32_t startedAt_ = 0;
     bool statusRequested_ = false;
+    uint16_t overruns_ = 0;
 };
 
 } // namespace spoonful

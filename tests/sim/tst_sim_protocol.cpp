@@ -1,104 +1,20 @@
-// tst_sim_pty.cpp - spoonful-sim end to end through a real QSerialPort on its pseudo-terminal.
+// tst_sim_protocol.cpp - wire protocol v1 end to end: spoonful-sim through a real QSerialPort.
 //
 // The firmware logic has its own in-process tests; these prove the path a console takes: a
 // separate simulator process, a pty, QSerialPort at 9600 8N1, and a client that reads the
 // protocol only as docs/protocol.md describes it. The simulator runs 20 times faster than
 // real time, so a feeding cycle (about 15 s simulated) takes under a second here. Telemetry
 // comes every 50 ms of simulated time, so counting telemetry lines is the tests' clock.
-#include <QElapsedTimer>
-#include <QFile>
-#include <QFileInfo>
 #include <QRandomGenerator>
 #include <QRegularExpression>
-#include <QTemporaryDir>
 #include <QtTest>
-#include <memory>
 
-#include "line_client.h"
-#include "protocol.h"
-#include "sim_process.h"
+#include "sim_fixture.h"
 
-using simtest::Item;
-using simtest::LineClient;
-using simtest::Reply;
-using simtest::SimProcess;
+using namespace simtest;
 namespace proto = spoonful::proto;
 
 namespace {
-
-// Real-time timeouts, generous: the simulator runs at 20x.
-constexpr int kReplyMs = 5000;
-constexpr int kCycleMs = 20000;
-constexpr int kStartMs = 15000;
-constexpr int kTelemetrySimMs = 50;  // $T 20
-constexpr int kLinesPerSimSecond = 1000 / kTelemetrySimMs;
-
-using Pose = std::array<int, proto::kJoints>; // tenths
-
-Pose jointsOf(const Item *t)
-{
-    Pose p{};
-    for (int j = 0; j < proto::kJoints; ++j)
-        p[j] = t->t.joints[j];
-    return p;
-}
-
-QString poseText(const Pose &p)
-{
-    QStringList parts;
-    for (int v : p)
-        parts << QString::number(v / 10.0, 'f', 1);
-    return parts.join(' ');
-}
-
-// "$P slot a1 .. a6" -> tenths.
-bool parsePoseData(const QByteArray &data, const QByteArray &slot, Pose &out)
-{
-    const QList<QByteArray> w = data.split(' ');
-    if (w.size() != 2 + proto::kJoints || w[0] != "$P" || w[1] != slot)
-        return false;
-    for (int j = 0; j < proto::kJoints; ++j) {
-        bool ok = false;
-        const double v = w[2 + j].toDouble(&ok);
-        if (!ok)
-            return false;
-        out[j] = qRound(v * 10);
-    }
-    return true;
-}
-
-int maxDifference(const Pose &a, const Pose &b)
-{
-    int d = 0;
-    for (int j = 0; j < proto::kJoints; ++j)
-        d = std::max(d, std::abs(a[j] - b[j]));
-    return d;
-}
-
-// The sequence of states, each run of equal states written once.
-QByteArray stateRuns(const QVector<const Item *> &t)
-{
-    QByteArray s;
-    for (const Item *i : t)
-        if (s.isEmpty() || s.back() != i->state())
-            s.append(i->state());
-    return s;
-}
-
-// Safety rule 1 as telemetry shows it: between two telemetry lines that are both Idle or
-// Held, no joint may change. Returns a description of the first breach, or nothing.
-QString movedWhileStill(const QVector<const Item *> &t)
-{
-    for (int i = 1; i < t.size(); ++i) {
-        const bool still = QByteArray("IH").contains(t[i - 1]->state()) &&
-                           QByteArray("IH").contains(t[i]->state());
-        if (still && jointsOf(t[i - 1]) != jointsOf(t[i]))
-            return QString("joints moved while %1->%2: %3 -> %4")
-                .arg(t[i - 1]->state()).arg(t[i]->state())
-                .arg(poseText(jointsOf(t[i - 1])), poseText(jointsOf(t[i])));
-    }
-    return QString();
-}
 
 // How many lines a byte stream makes by the rules of docs/protocol.md: CR or LF ends a line;
 // a line starting with '*' also ends at '#' or '.'; the pause ends the last one; blanks before
@@ -142,37 +58,55 @@ int modelLines(const QByteArray &bytes, QVector<int> *starts)
     return count;
 }
 
-QByteArray printable(const QByteArray &b)
+struct Bad {
+    QByteArray bytes;
+    int error;
+    bool lineLevel; // rejected before the line is looked at: the same code during a move
+};
+
+QVector<Bad> badLines()
 {
-    QByteArray out;
-    for (char c : b) {
-        const uint8_t u = static_cast<uint8_t>(c);
-        if (u >= 0x20 && u < 0x7F)
-            out += c;
-        else
-            out += "\\x" + QByteArray::number(u, 16).rightJustified(2, '0');
-    }
-    return out.size() > 40 ? out.left(37) + "..." : out;
+    return {
+        {QByteArray(200, 'a') + "\r", 4, true},
+        {"$J 1 " + QByteArray(195, '1') + "\r", 4, true},
+        {QByteArray("$V\0\r", 4), 5, true},
+        {QByteArray("$J 1\0 5\r", 8), 5, true},
+        {"$S\xff\r", 5, true},
+        {"$J 1 \xff" "5\r", 5, true},
+        {QByteArray("ri\0ce\r", 6), 5, true},
+        {"$J 1 abc\r", 2, false},
+        {"$J 1 1e5\r", 2, false},
+        {"$J 1 5.25\r", 2, false},
+        {"$J 1\r", 2, false},
+        {"$P rest 1 2 3\r", 2, false},
+        {"$T\r", 2, false},
+        {"$speed=1000\r", 3, false},
+        {"$speed=abc\r", 2, false},
+        {"$J 2 170\r", 3, false},
+        {"$J 7 5\r", 3, false},
+        {"$P rest 90 170 90 90 90 73\r", 3, false},
+        {"$T 26\r", 3, false},
+        {"$F 9\r", 3, false},
+        {"$Q\r", 1, true},
+        {"$nosuch\r", 1, true},
+        {"$nosuch=5\r", 1, true},
+        {"pizza\r", 6, false},
+    };
 }
 
 } // namespace
 
-namespace QTest {
-template <> char *toString(const Pose &p)
-{
-    return qstrdup(qPrintable(poseText(p)));
-}
-} // namespace QTest
-
-class TestSimPty : public QObject {
+class TestSimProtocol : public QObject {
     Q_OBJECT
 
 private slots:
-    void init();
-    void cleanup();
+    void init() { QVERIFY2(!SimProcess::program().isEmpty(), "SPOONFUL_SIM is not set: run through ctest"); }
+    void cleanup()
+    {
+        const QString problems = f_.finish();
+        QVERIFY2(problems.isEmpty(), qPrintable(problems));
+    }
 
-    void optionsAndScripts();
-    void stdioMode();
     void handshakeAndEveryCommand();
     void feedingCycleForEachBowl();
     void stopDuringCarryHoldsAndResumes();
@@ -180,181 +114,17 @@ private slots:
     void badInputDuringMove();
     void zxUnpluggedThenReplugged();
     void zxMissingAtStart();
-    void controlChannel();
-    void reconnectThroughLink();
-    void eepromKeptBetweenRuns();
+    void teachMouthTakesZ();
     void line115200();
 
 private:
-    bool startSim(QString &why, const QStringList &extra = {}, qint32 baud = 9600);
-    bool readPose(const QByteArray &slot, Pose &out);
-    Pose idleJoints();
-
-    QTemporaryDir dir_;
-    int runs_ = 0;
-    std::unique_ptr<SimProcess> sim_;
-    std::unique_ptr<LineClient> client_;
+    SimFixture f_;
 };
 
-#define START_SIM(...)                                                                 \
-    do {                                                                               \
-        QString why_;                                                                  \
-        QVERIFY2(startSim(why_, ##__VA_ARGS__), qPrintable(why_));                     \
-    } while (0)
-
-void TestSimPty::init()
-{
-    QVERIFY(dir_.isValid());
-    QVERIFY2(!SimProcess::program().isEmpty(), "SPOONFUL_SIM is not set: run through ctest");
-}
-
-void TestSimPty::cleanup()
-{
-    if (client_) {
-        const QStringList v = client_->violations();
-        client_->close();
-        client_.reset();
-        QVERIFY2(v.isEmpty(), qPrintable("protocol violations:\n" + v.join('\n')));
-    }
-    if (sim_) {
-        const bool clean = sim_->terminate();
-        sim_.reset();
-        QVERIFY2(clean, "spoonful-sim did not exit cleanly on SIGTERM");
-    }
-}
-
-bool TestSimPty::startSim(QString &why, const QStringList &extra, qint32 baud)
-{
-    QStringList args{"--pty", "--speed", "20"};
-    if (!extra.contains("--eeprom"))
-        args << "--eeprom" << dir_.filePath(QString("eeprom-%1.bin").arg(++runs_));
-    args << extra;
-    client_.reset();
-    sim_.reset(new SimProcess);
-    if (!sim_->start(args, &why))
-        return false;
-    client_.reset(new LineClient);
-    if (!client_->open(sim_->ptyPath(), baud, &why)) {
-        why = "cannot open " + sim_->ptyPath() + ": " + why;
-        return false;
-    }
-    // The soft start (state B) takes a few simulated seconds; $S answers throughout.
-    QElapsedTimer timer;
-    timer.start();
-    bool idle = false;
-    while (!idle && timer.elapsed() < kStartMs) {
-        const Reply r = client_->command("$S", 1000);
-        idle = r.ok && r.data.startsWith("$S state=I ");
-        if (!idle)
-            client_->pump(20);
-    }
-    if (!idle) {
-        why = "the robot did not become idle";
-        return false;
-    }
-    const int mark = client_->size();
-    const Reply t = client_->command("$T 20");
-    if (!t.ok || !client_->waitForTelemetry(mark, 2, kReplyMs)) {
-        why = "no telemetry after $T 20: " + t.text();
-        return false;
-    }
-    return true;
-}
-
-bool TestSimPty::readPose(const QByteArray &slot, Pose &out)
-{
-    const Reply r = client_->command("$P " + slot);
-    return r.ok && parsePoseData(r.data, slot, out);
-}
-
-Pose TestSimPty::idleJoints()
-{
-    client_->waitForTelemetry(client_->size(), 2, kReplyMs);
-    const Item *t = client_->lastTelemetry();
-    return t ? jointsOf(t) : Pose{};
-}
-
-// ---------------------------------------------------------------------------------------
-
-void TestSimPty::optionsAndScripts()
-{
-    auto run = [](const QStringList &args, QByteArray *out = nullptr, QByteArray *err = nullptr) {
-        QProcess p;
-        p.start(SimProcess::program(), args);
-        if (!p.waitForFinished(5000)) {
-            p.kill();
-            p.waitForFinished();
-            return -1;
-        }
-        if (out)
-            *out = p.readAllStandardOutput();
-        if (err)
-            *err = p.readAllStandardError();
-        return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    };
-    QByteArray out, err;
-    QCOMPARE(run({"--help"}, &out), 0);
-    for (const char *option : {"--pty", "--link", "--stdio", "--speed", "--baud", "--eeprom", "--person",
-                               "--no-person", "--no-zx", "--monitor"})
-        QVERIFY2(out.contains(option), option);
-
-    QCOMPARE(run({"--bogus"}), 2);
-    QCOMPARE(run({"--baud", "4800"}), 2);
-    QCOMPARE(run({"--speed", "-1"}), 2);
-    QCOMPARE(run({"--speed", "fast"}), 2);
-
-    // A bad person script is refused with the step that is wrong.
-    QCOMPARE(run({"--person", "away; glide 40; repeat"}, nullptr, &err), 2);
-    QVERIFY2(err.contains("step 2") && err.contains("glide 40"), err.constData());
-    QCOMPARE(run({"--person", "away;until-mouth;jump 3"}, nullptr, &err), 2);
-    QVERIFY2(err.contains("step 3") && err.contains("jump"), err.constData());
-    QCOMPARE(run({"--person", "z 241"}, nullptr, &err), 2);
-    QVERIFY2(err.contains("step 1"), err.constData());
-    QCOMPARE(run({"--person", "wait -1"}, nullptr, &err), 2);
-    QCOMPARE(run({"--person", " ; "}, nullptr, &err), 2);
-
-    // --link never overwrites a regular file.
-    const QString file = dir_.filePath("not-a-link");
-    {
-        QFile f(file);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("keep me");
-    }
-    QCOMPARE(run({"--link", file, "--eeprom", dir_.filePath("x.bin")}, nullptr, &err), 1);
-    QVERIFY2(err.contains("not a symlink"), err.constData());
-    QFile f(file);
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    QCOMPARE(f.readAll(), QByteArray("keep me"));
-}
-
-void TestSimPty::stdioMode()
-{
-    // The protocol on stdin/stdout, for pipes: the run ends a second after the input does.
-    QProcess p;
-    p.start(SimProcess::program(), {"--stdio", "--speed", "0", "--no-person"});
-    QVERIFY(p.waitForStarted(5000));
-    p.write("$V\r$Q\r");
-    p.closeWriteChannel();
-    QVERIFY(p.waitForFinished(10000));
-    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
-    QCOMPARE(p.exitCode(), 0);
-    const QByteArray out = p.readAllStandardOutput();
-    QVERIFY2(!out.contains("pty:"), out.constData());
-    const QList<QByteArray> lines = out.split('\n');
-    const QRegularExpression version("^\\$V spoonful proto=1 fw=\\d+\\.\\d+\\.\\d+ bowls=4 slots=18$");
-    int at = -1;
-    for (int i = 0; i < lines.size(); ++i)
-        if (version.match(QString::fromLatin1(lines[i])).hasMatch())
-            at = i;
-    QVERIFY2(at >= 0 && at + 2 < lines.size(), out.constData());
-    QCOMPARE(lines[at + 1], QByteArray("ok"));
-    QVERIFY2(lines.mid(at + 2).contains(QByteArray("error:1")), out.constData());
-}
-
-void TestSimPty::handshakeAndEveryCommand()
+void TestSimProtocol::handshakeAndEveryCommand()
 {
     START_SIM({"--no-person"});
-    LineClient &c = *client_;
+    LineClient &c = *f_.client;
 
     // $V, in either case.
     const QRegularExpression version("^\\$V spoonful proto=1 fw=\\d+\\.\\d+\\.\\d+ bowls=4 slots=18$");
@@ -366,7 +136,7 @@ void TestSimPty::handshakeAndEveryCommand()
 
     // $S agrees with telemetry.
     {
-        const Pose now = idleJoints();
+        const Pose now = f_.idleJoints();
         const Reply r = c.command("$S");
         QVERIFY(r.ok);
         const QRegularExpression status("^\\$S state=I j=([-0-9.,]+) z=4095 flags=(\\d+)$");
@@ -398,16 +168,16 @@ void TestSimPty::handshakeAndEveryCommand()
 
     // $P: read, write, read back, teach.
     Pose rest{}, mouth{};
-    QVERIFY(readPose("rest", rest));
-    QVERIFY(readPose("mouth", mouth));
-    QCOMPARE(idleJoints(), rest);
+    QVERIFY(f_.readPose("rest", rest));
+    QVERIFY(f_.readPose("mouth", mouth));
+    QCOMPARE(f_.idleJoints(), rest);
     Pose dip = rest;
     dip[0] += 100; // turning the base keeps the spoon's height
     {
         const Reply r = c.command("$P b4.dip " + poseText(dip).toLatin1());
         QVERIFY2(r.ok, r.text().constData());
         Pose back{};
-        QVERIFY(readPose("b4.dip", back));
+        QVERIFY(f_.readPose("b4.dip", back));
         QCOMPARE(back, dip);
     }
 
@@ -422,7 +192,7 @@ void TestSimPty::handshakeAndEveryCommand()
         QVERIFY(jogDone(mark));
         Pose want = rest;
         want[0] += 50;
-        QCOMPARE(idleJoints(), want);
+        QCOMPARE(f_.idleJoints(), want);
     }
     Pose jogged = rest;
     jogged[0] -= 50;
@@ -431,13 +201,13 @@ void TestSimPty::handshakeAndEveryCommand()
         const Reply r = c.command("$JP " + poseText(jogged).toLatin1());
         QVERIFY2(r.ok, r.text().constData());
         QVERIFY(jogDone(mark));
-        QCOMPARE(idleJoints(), jogged);
+        QCOMPARE(f_.idleJoints(), jogged);
     }
     // $P slot here: the slot takes the present pose.
     {
         QVERIFY(c.command("$P b4.lift here").ok);
         Pose lift{};
-        QVERIFY(readPose("b4.lift", lift));
+        QVERIFY(f_.readPose("b4.lift", lift));
         QCOMPARE(lift, jogged);
     }
     // The dead-man: 60 degrees take a second at $speed 60, but jog lines stop after one, so
@@ -446,11 +216,11 @@ void TestSimPty::handshakeAndEveryCommand()
         const int mark = c.size();
         QVERIFY(c.command("$J 1 60").ok);
         QVERIFY(c.waitForEvent("[jog timeout]", mark, kReplyMs));
-        const Pose stopped = idleJoints();
+        const Pose stopped = f_.idleJoints();
         QCOMPARE(c.lastTelemetry()->state(), 'I');
         QVERIFY2(stopped[0] > jogged[0] + 100 && stopped[0] < jogged[0] + 500, qPrintable(poseText(stopped)));
         QVERIFY(c.waitForTelemetry(c.size(), kLinesPerSimSecond / 2, kReplyMs));
-        QCOMPARE(idleJoints(), stopped);
+        QCOMPARE(f_.idleJoints(), stopped);
     }
 
     // $G and $H.
@@ -459,11 +229,11 @@ void TestSimPty::handshakeAndEveryCommand()
         QVERIFY(c.command("$G b4.dip").ok);
         QVERIFY(c.waitForEvent("[move done]", mark, kReplyMs));
         QVERIFY(stateRuns(c.telemetry(mark)).contains('M'));
-        QCOMPARE(idleJoints(), dip);
+        QCOMPARE(f_.idleJoints(), dip);
         mark = c.size();
         QVERIFY(c.command("$H").ok);
         QVERIFY(c.waitForEvent("[move done]", mark, kReplyMs));
-        QCOMPARE(idleJoints(), rest);
+        QCOMPARE(f_.idleJoints(), rest);
     }
 
     // $F, $X, $R, and $H abandoning the cycle. With nobody in front of the sensor the cycle
@@ -486,7 +256,7 @@ void TestSimPty::handshakeAndEveryCommand()
         QVERIFY(c.command("$H").ok);
         QVERIFY(c.waitForEvent("[cycle 1 abort]", mark, kReplyMs));
         QVERIFY(c.waitForEvent("[move done]", mark, kCycleMs));
-        QCOMPARE(idleJoints(), rest);
+        QCOMPARE(f_.idleJoints(), rest);
         QCOMPARE(c.lastTelemetry()->state(), 'I');
         QCOMPARE(c.command("$R").error, 13);
         QCOMPARE(c.command("$F 4").error, 3); // three bowls in use by default
@@ -523,7 +293,7 @@ void TestSimPty::handshakeAndEveryCommand()
     QCOMPARE(value("speed"), QByteArray("$speed=90"));
     QCOMPARE(value("food4"), QByteArray("$food4=toast"));
     Pose lift{};
-    QVERIFY(readPose("b4.lift", lift)); // $L brought back what $W saved
+    QVERIFY(f_.readPose("b4.lift", lift)); // $L brought back what $W saved
     QCOMPARE(lift, jogged);
 
     // Every setting of the table reads back as name=value.
@@ -537,12 +307,12 @@ void TestSimPty::handshakeAndEveryCommand()
     QCOMPARE(value("presence"), QByteArray("$presence=80"));
 }
 
-void TestSimPty::feedingCycleForEachBowl()
+void TestSimProtocol::feedingCycleForEachBowl()
 {
     START_SIM();
-    LineClient &c = *client_;
+    LineClient &c = *f_.client;
     Pose mouth{};
-    QVERIFY(readPose("mouth", mouth));
+    QVERIFY(f_.readPose("mouth", mouth));
 
     struct Case {
         int bowl;
@@ -607,12 +377,12 @@ void TestSimPty::feedingCycleForEachBowl()
     }
 }
 
-void TestSimPty::stopDuringCarryHoldsAndResumes()
+void TestSimProtocol::stopDuringCarryHoldsAndResumes()
 {
     START_SIM();
-    LineClient &c = *client_;
+    LineClient &c = *f_.client;
     Pose mouth{};
-    QVERIFY(readPose("mouth", mouth));
+    QVERIFY(f_.readPose("mouth", mouth));
 
     int mark = c.size();
     QVERIFY(c.command("$F 1").ok);
@@ -640,9 +410,8 @@ void TestSimPty::stopDuringCarryHoldsAndResumes()
         QCOMPARE(jointsOf(t), heldAt); // one simulated second and more without a twitch
     }
     QVERIFY2(maxDifference(heldAt, mouth) > 10, "stopped at the mouth, not in the carry");
-    if (!before.isEmpty())
-        qInfo("stop: last line before it %c, first after it %c; %d line(s) in flight",
-              before.last()->state(), held.first()->state(), int(before.size()));
+    qInfo("stop: %d telemetry line(s) between the byte and its event, first line after it %c",
+          int(before.size()), held.first()->state());
 
     // RESUME carries on from there to the mouth, not from the bowl.
     mark = c.size();
@@ -661,50 +430,12 @@ void TestSimPty::stopDuringCarryHoldsAndResumes()
     QCOMPARE(c.indexOfEvent("[cycle 1 abort]", 0), -1);
 }
 
-namespace {
-struct Bad {
-    QByteArray bytes;
-    int error;
-    bool lineLevel; // rejected before the line is looked at: the same code during a move
-};
-
-QVector<Bad> badLines()
-{
-    return {
-        {QByteArray(200, 'a') + "\r", 4, true},
-        {"$J 1 " + QByteArray(195, '1') + "\r", 4, true},
-        {QByteArray("$V\0\r", 4), 5, true},
-        {QByteArray("$J 1\0 5\r", 8), 5, true},
-        {"$S\xff\r", 5, true},
-        {"$J 1 \xff" "5\r", 5, true},
-        {QByteArray("ri\0ce\r", 6), 5, true},
-        {"$J 1 abc\r", 2, false},
-        {"$J 1 1e5\r", 2, false},
-        {"$J 1 5.25\r", 2, false},
-        {"$J 1\r", 2, false},
-        {"$P rest 1 2 3\r", 2, false},
-        {"$T\r", 2, false},
-        {"$speed=1000\r", 3, false},
-        {"$speed=abc\r", 2, false},
-        {"$J 2 170\r", 3, false},
-        {"$J 7 5\r", 3, false},
-        {"$P rest 90 170 90 90 90 73\r", 3, false},
-        {"$T 26\r", 3, false},
-        {"$F 9\r", 3, false},
-        {"$Q\r", 1, true},
-        {"$nosuch\r", 1, true},
-        {"$nosuch=5\r", 1, true},
-        {"pizza\r", 6, false},
-    };
-}
-} // namespace
-
-void TestSimPty::badInputWhileIdle()
+void TestSimProtocol::badInputWhileIdle()
 {
     START_SIM({"--no-person"});
-    LineClient &c = *client_;
+    LineClient &c = *f_.client;
     Pose rest{};
-    QVERIFY(readPose("rest", rest));
+    QVERIFY(f_.readPose("rest", rest));
     const int mark = c.size();
     const QVector<Bad> bad = badLines();
     for (const Bad &b : bad) {
@@ -727,15 +458,15 @@ void TestSimPty::badInputWhileIdle()
         QCOMPARE(i->t.flags & proto::kFlagUnsaved, 0);
     }
     Pose after{};
-    QVERIFY(readPose("rest", after));
+    QVERIFY(f_.readPose("rest", after));
     QCOMPARE(after, rest);
     QCOMPARE(c.command("$speed").data, QByteArray("$speed=60"));
 }
 
-void TestSimPty::badInputDuringMove()
+void TestSimProtocol::badInputDuringMove()
 {
     START_SIM();
-    LineClient &c = *client_;
+    LineClient &c = *f_.client;
     const int mark0 = c.size();
     QVERIFY(c.command("$F 1").ok);
     QVERIFY(c.waitForState("S", mark0, kReplyMs));
@@ -807,15 +538,15 @@ void TestSimPty::badInputDuringMove()
     QVERIFY2(moved.isEmpty(), qPrintable(moved));
 }
 
-void TestSimPty::zxUnpluggedThenReplugged()
+void TestSimProtocol::zxUnpluggedThenReplugged()
 {
     START_SIM({"--no-person"});
-    LineClient &c = *client_;
+    LineClient &c = *f_.client;
     auto zxOk = [&] { return c.lastTelemetry() && (c.lastTelemetry()->t.flags & proto::kFlagZxOk); };
     QVERIFY(c.waitFor(zxOk, kReplyMs));
 
     int mark = c.size();
-    QCOMPARE(sim_->control("zx unplug"), QByteArray("ok"));
+    QCOMPARE(f_.sim->control("zx unplug"), QByteArray("ok"));
     QVERIFY(c.waitFor([&] { return !zxOk(); }, kReplyMs));
     QVERIFY(c.waitForEvent("[zx fault none]", mark, kReplyMs));
 
@@ -830,7 +561,7 @@ void TestSimPty::zxUnpluggedThenReplugged()
     }
 
     mark = c.size();
-    QCOMPARE(sim_->control("zx plug"), QByteArray("ok"));
+    QCOMPARE(f_.sim->control("zx plug"), QByteArray("ok"));
     QVERIFY(c.waitFor(zxOk, kReplyMs));
     QVERIFY(c.waitForEvent("[zx ok]", mark, kReplyMs));
     mark = c.size();
@@ -839,10 +570,10 @@ void TestSimPty::zxUnpluggedThenReplugged()
     QVERIFY(c.waitForState("S", mark, kReplyMs));
 }
 
-void TestSimPty::zxMissingAtStart()
+void TestSimProtocol::zxMissingAtStart()
 {
     START_SIM({"--no-zx", "--no-person"});
-    LineClient &c = *client_;
+    LineClient &c = *f_.client;
     QCOMPARE(c.lastTelemetry()->t.flags & proto::kFlagZxOk, 0);
     int mark = c.size();
     QCOMPARE(c.request("*rice#", kReplyMs).error, 9);
@@ -852,118 +583,30 @@ void TestSimPty::zxMissingAtStart()
         QCOMPARE(jointsOf(i), jointsOf(c.telemetry(mark).first()));
     }
     mark = c.size();
-    QCOMPARE(sim_->control("zx plug"), QByteArray("ok"));
+    QCOMPARE(f_.sim->control("zx plug"), QByteArray("ok"));
     QVERIFY(c.waitForEvent("[zx ok]", mark, kReplyMs));
     QVERIFY(c.request("*rice#", kReplyMs).ok);
 }
 
-void TestSimPty::controlChannel()
+void TestSimProtocol::teachMouthTakesZ()
 {
+    // "$P mouth here" also takes the present ZX z, less a margin of 5, as mouthz
+    // (docs/protocol.md, Commands).
     START_SIM({"--no-person"});
-    LineClient &c = *client_;
-    auto zIs = [&](int z) { return [&c, z] { return c.lastTelemetry() && c.lastTelemetry()->t.z == z; }; };
-
-    QCOMPARE(sim_->control("z 50"), QByteArray("ok"));
-    QVERIFY(c.waitFor(zIs(50), kReplyMs));
-    QVERIFY(sim_->control("z 300").startsWith("error: "));
-    QCOMPARE(sim_->control("z away"), QByteArray("ok"));
-    QVERIFY(c.waitFor(zIs(proto::kNoDistance), kReplyMs));
-    QVERIFY(sim_->control("bogus").startsWith("error: "));
-    const QByteArray bad = sim_->control("person glide 40");
-    QVERIFY2(bad.startsWith("error: ") && bad.contains("step 1"), bad.constData());
-
-    // A person script, timed through the serial line: one simulated second is 20 lines.
-    int mark = c.size();
-    QCOMPARE(sim_->control("person z 60; wait 1; z 70"), QByteArray("ok"));
-    QVERIFY(c.waitFor(zIs(70), kReplyMs));
-    int first60 = -1, first70 = -1;
-    const QVector<const Item *> t = c.telemetry(mark);
-    for (int i = 0; i < t.size(); ++i) {
-        if (first60 < 0 && t[i]->t.z == 60)
-            first60 = i;
-        if (first70 < 0 && t[i]->t.z == 70)
-            first70 = i;
-    }
-    QVERIFY(first60 >= 0);
-    QVERIFY2(std::abs(first70 - first60 - kLinesPerSimSecond) <= 2, qPrintable(QString::number(first70 - first60)));
-
-    // Reset button and watchdog: the robot restarts (telemetry off again) and reports why.
-    mark = c.size();
-    QCOMPARE(sim_->control("reset"), QByteArray("ok"));
-    QVERIFY(c.waitForEvent("[boot reset]", mark, kReplyMs));
-    QVERIFY(c.waitForEvent("[ready]", mark, kStartMs));
-    mark = c.size();
-    QCOMPARE(sim_->control("watchdog"), QByteArray("ok"));
-    QVERIFY(c.waitForEvent("[boot watchdog]", mark, kReplyMs));
-    QVERIFY(c.waitForEvent("[ready]", mark, kStartMs));
-    QVERIFY(c.command("$V").ok);
-
-    // End of the control channel is not the end of the simulation; quit is.
-    QCOMPARE(sim_->control("quit"), QByteArray("ok"));
-    QCOMPARE(sim_->waitForExit(5000), 0);
+    LineClient &c = *f_.client;
+    QCOMPARE(f_.sim->control("z 50"), QByteArray("ok"));
+    QVERIFY(c.waitFor([&] { return c.lastTelemetry()->t.z == 50; }, kReplyMs));
+    QVERIFY(c.command("$P mouth here").ok);
+    Pose mouth{};
+    QVERIFY(f_.readPose("mouth", mouth));
+    QCOMPARE(mouth, f_.idleJoints());
+    QCOMPARE(c.command("$mouthz").data, QByteArray("$mouthz=45"));
 }
 
-void TestSimPty::reconnectThroughLink()
-{
-    const QString link = dir_.filePath("spoonful-tty");
-    START_SIM({"--no-person", "--link", link});
-    LineClient &c = *client_;
-    QVERIFY(QFileInfo(link).isSymLink());
-    QCOMPARE(QFileInfo(link).symLinkTarget(), sim_->ptyPath());
-
-    c.close();
-    QString why;
-    QVERIFY2(c.open(link, 9600, &why), qPrintable(why));
-    QVERIFY(c.command("$V").ok);
-
-    // A reply nobody waits for is gone, not waiting for the next client.
-    c.send("$V\r");
-    c.close();
-    c.pump(200); // 4 s simulated without a client
-    QVERIFY2(c.open(link, 9600, &why), qPrintable(why));
-    const int mark = c.size();
-    const Reply r = c.command("$S");
-    QVERIFY2(r.ok && r.data.startsWith("$S state="), (r.text() + " " + r.data).constData());
-    QCOMPARE(c.finals(mark), 1);
-
-    // Telemetry flows again after a reconnect.
-    c.close();
-    c.pump(100);
-    QVERIFY2(c.open(sim_->ptyPath(), 9600, &why), qPrintable(why));
-    QVERIFY(c.waitForTelemetry(c.size(), 3, kReplyMs));
-
-    // SIGTERM ends it cleanly and takes the link away.
-    c.close();
-    QVERIFY(sim_->terminate());
-    QVERIFY(!QFileInfo(link).isSymLink());
-    QVERIFY(!QFileInfo::exists(link));
-}
-
-void TestSimPty::eepromKeptBetweenRuns()
-{
-    const QString file = dir_.filePath("kept.bin");
-    START_SIM({"--no-person", "--eeprom", file});
-    LineClient &c = *client_;
-    QVERIFY(QFileInfo::exists(file)); // created at start, blank
-    QCOMPARE(QFileInfo(file).size(), qint64(1024));
-    QVERIFY(c.lastTelemetry()->t.flags & proto::kFlagStoreFault);
-    QVERIFY(c.command("$speed=90").ok);
-    QVERIFY(c.command("$food2=broth").ok);
-    QVERIFY(c.command("$W").ok);
-    client_.reset();
-    QVERIFY(sim_->terminate());
-
-    START_SIM({"--no-person", "--eeprom", file});
-    LineClient &d = *client_;
-    QCOMPARE(d.lastTelemetry()->t.flags & proto::kFlagStoreFault, 0);
-    QCOMPARE(d.command("$speed").data, QByteArray("$speed=90"));
-    QCOMPARE(d.command("$food2").data, QByteArray("$food2=broth"));
-}
-
-void TestSimPty::line115200()
+void TestSimProtocol::line115200()
 {
     START_SIM({"--no-person", "--baud", "115200"}, 115200);
-    LineClient &c = *client_;
+    LineClient &c = *f_.client;
     const Reply r = c.command("$V");
     QVERIFY(r.ok && r.data.startsWith("$V spoonful proto=1 "));
     const int mark = c.size();
@@ -972,5 +615,5 @@ void TestSimPty::line115200()
     QVERIFY(c.waitForTelemetry(mark, 3, kReplyMs));
 }
 
-QTEST_GUILESS_MAIN(TestSimPty)
-#include "tst_sim_pty.moc"
+QTEST_GUILESS_MAIN(TestSimProtocol)
+#include "tst_sim_protocol.moc"
