@@ -108,6 +108,28 @@ private slots:
         h->run(2000);
         QCOMPARE(h->pulses(), h->slot(proto::bowlSlot(1, proto::Dip)));
     }
+    void overrunLinesAreNeverExecuted()
+    {
+        // At 115200 a client that never waits overruns the 64-byte receive ring; what is left
+        // of the damaged lines could spell anything (once it spelled "soup"). They must be
+        // answered error:14 and nothing else may happen.
+        sim::Options o;
+        o.baud = 115200;
+        h.reset(new Harness(o));
+        QVERIFY(h->boot());
+        auto rest = h->pulses();
+        QByteArray flood;
+        for (int i = 0; i < 1000; ++i)
+            flood += "$P mouth\n";
+        h->send(flood);
+        h->run(8000);
+        QVERIFY(h->replies.contains("error:14"));
+        for (const QString &e : h->events)
+            QVERIFY2(!e.startsWith("cycle") && !e.startsWith("voice food"), qPrintable(e));
+        QCOMPARE(h->pulses(), rest);
+        QCOMPARE(h->sim.robot().state(), proto::State::Idle);
+        expectStillWorks();
+    }
     void floodWithoutWaitingLosesNoReply()
     {
         // A client that ignores flow control: 40 commands at once. The robot reads them as fast
