@@ -1,8 +1,28 @@
-# The console's core (Qt, no widgets). For now it holds the pieces the firmware shares with
-# the console, compiled from the sketch folder: the wire protocol and the voice matcher.
+# The console's core (Qt, no widgets): links, the protocol client, kinematics, the pose
+# library, voice matching and recording. The wire protocol and the voice matcher are compiled
+# from the sketch folder: one definition for the robot and the console.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Bluetooth)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+set(FW_SRC ${CMAKE_SOURCE_DIR}/firmware/spoonful/src)
 add_library(spoonful_core STATIC
-  ${CMAKE_SOURCE_DIR}/firmware/spoonful/src/protocol.cpp
-  ${CMAKE_SOURCE_DIR}/firmware/spoonful/src/voice.cpp
+  ${FW_SRC}/protocol.cpp
+  ${FW_SRC}/voice.cpp
+  link.h
+  linesplitter.h linesplitter.cpp
+  robotclient.h robotclient.cpp
+  recorder.h recorder.cpp
+  connection.h connection.cpp
+  seriallink.h seriallink.cpp
+  bluetoothlink.h bluetoothlink.cpp
+  bluetoothbackend.h bluetoothbackend.cpp
+  simlink.h simlink.cpp
+  reconnector.h reconnector.cpp
+  kinematics.h kinematics.cpp
+  profile.h profile.cpp
+  profilestore.h profilestore.cpp
 )
-target_include_directories(spoonful_core PUBLIC ${CMAKE_SOURCE_DIR}/firmware/spoonful/src)
-target_link_libraries(spoonful_core PUBLIC Qt6::Core)
+set_target_properties(spoonful_core PROPERTIES AUTOMOC ON)
+target_include_directories(spoonful_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${FW_SRC})
+target_link_libraries(spoonful_core PUBLIC Qt6::Core Qt6::SerialPort Qt6::Bluetooth Eigen3::Eigen
+  spoonful_host)

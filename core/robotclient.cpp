@@ -1,0 +1,442 @@
+// robotclient.cpp - see robotclient.h and docs/protocol.md.
+#include "robotclient.h"
+
+#include <QMetaEnum>
+
+namespace spoonful {
+
+namespace {
+const int kSaveTimeoutMs = 5000; // a full EEPROM write takes about a second on the Uno
+
+QByteArray deci(int16_t tenths)
+{
+    char text[8];
+    return QByteArray(text, proto::formatDeci(tenths, text));
+}
+
+QByteArray poseArgs(const int16_t pose[proto::kJoints])
+{
+    QByteArray a;
+    for (int j = 0; j < proto::kJoints; ++j)
+        a += ' ' + deci(pose[j]);
+    return a;
+}
+
+QByteArray slotName(uint8_t slot)
+{
+    char name[12];
+    return QByteArray(name, proto::slotName(slot, name));
+}
+
+QByteArray settingName(int id)
+{
+    char name[10];
+    return QByteArray(name, proto::settingName(proto::Setting(id), name));
+}
+} // namespace
+
+QString RobotResult::message() const
+{
+    if (ok)
+        return QStringLiteral("ok");
+    if (dropped)
+        return QStringLiteral("the robot went away before it answered");
+    if (timedOut)
+        return QStringLiteral("the robot did not answer in time");
+    return QStringLiteral("error %1: %2").arg(error).arg(QString::fromLatin1(proto::errorName(proto::Error(error))));
+}
+
+RobotClient::RobotClient(QObject *parent) : QObject(parent)
+{
+    qRegisterMetaType<proto::Telemetry>();
+    requestTimer_.setSingleShot(true);
+    connect(&requestTimer_, &QTimer::timeout, this, [this] {
+        RobotResult r;
+        r.timedOut = true;
+        finish(r);
+    });
+    silenceTimer_.setInterval(100);
+    connect(&silenceTimer_, &QTimer::timeout, this, &RobotClient::checkSilence);
+}
+
+void RobotClient::setLink(Link *link)
+{
+    for (const auto &c : linkConnections_)
+        disconnect(c);
+    linkConnections_.clear();
+    dropAll();
+    link_ = link;
+    setStatus(Status::Disconnected);
+    if (!link)
+        return;
+    linkConnections_ << connect(link, &Link::opened, this, &RobotClient::onOpened)
+                     << connect(link, &Link::received, this, &RobotClient::onBytes)
+                     << connect(link, &Link::closed, this, [this] { onDown(QString()); })
+                     << connect(link, &Link::failed, this,
+                                [this](Link::Failure, const QString &why) { onDown(why); });
+    if (link->state() == Link::State::Open)
+        onOpened();
+}
+
+void RobotClient::setStatus(Status s)
+{
+    if (s == status_)
+        return;
+    status_ = s;
+    emit statusChanged(s);
+}
+
+void RobotClient::onOpened()
+{
+    splitter_.clear();
+    haveTelemetry_ = false;
+    setStatus(Status::Handshaking);
+    // Drop whatever half line an earlier session left in the robot's input.
+    link_->write(QByteArray(1, char(proto::kRtReset)));
+    send("$V", [this](const RobotResult &r) {
+        if (!r.ok) {
+            onDown(QStringLiteral("no handshake: %1").arg(r.message()));
+            return;
+        }
+        // "$V spoonful proto=1 fw=0.1.0 bowls=4 slots=18"
+        QList<QByteArray> words = r.data.split(' ');
+        protocol_ = 0;
+        firmware_.clear();
+        for (const QByteArray &w : words) {
+            if (w.startsWith("proto="))
+                protocol_ = w.mid(6).toInt();
+            else if (w.startsWith("fw="))
+                firmware_ = QString::fromLatin1(w.mid(3));
+        }
+        if (words.value(1) != "spoonful" || protocol_ != proto::kVersion) {
+            QString msg = QStringLiteral("This robot runs firmware %1 speaking protocol %2; this console "
+                                         "speaks protocol %3. Update the robot's firmware (or the console) "
+                                         "so that both match.")
+                              .arg(firmware_.isEmpty() ? QStringLiteral("(unknown)") : firmware_)
+                              .arg(protocol_)
+                              .arg(proto::kVersion);
+            dropAll();
+            setStatus(Status::Incompatible);
+            emit incompatible(msg);
+            return;
+        }
+        setStatus(Status::Syncing);
+        send("$T " + QByteArray::number(proto::kTelemetryDefaultHz));
+        readAll([this](const RobotResult &all) {
+            if (!all.ok) {
+                onDown(QStringLiteral("could not read the robot's settings: %1").arg(all.message()));
+                return;
+            }
+            sinceTelemetry_.start();
+            silenceTimer_.start();
+            setStatus(Status::Ready);
+            emit synced();
+        });
+    });
+}
+
+void RobotClient::readAll(Callback done)
+{
+    // One request per value; the last one's reply tells the caller how it went.
+    auto failed = std::make_shared<RobotResult>();
+    failed->ok = true;
+    auto track = [failed](const RobotResult &r) {
+        if (!r.ok && failed->ok)
+            *failed = r;
+    };
+    for (int id = 0; id < proto::kSettings; ++id)
+        send("$" + settingName(id), track);
+    for (uint8_t slot = 0; slot < proto::kSlots; ++slot)
+        send("$P " + slotName(slot), track);
+    send("$V", [this, failed, done](const RobotResult &r) {
+        RobotResult result = failed->ok ? r : *failed;
+        if (result.ok)
+            emit stateChanged();
+        if (done)
+            done(result);
+    });
+}
+
+void RobotClient::resync(Callback done) { readAll(std::move(done)); }
+
+bool RobotClient::absorb(const QByteArray &data)
+{
+    if (data.startsWith("$P ")) {
+        QList<QByteArray> w = data.split(' ');
+        if (w.size() != 2 + proto::kJoints)
+            return false;
+        int8_t slot = proto::parseSlot(w[1].constData(), uint8_t(w[1].size()));
+        int16_t pose[proto::kJoints];
+        for (int j = 0; j < proto::kJoints; ++j)
+            if (!proto::parseDeci(w[2 + j].constData(), uint8_t(w[2 + j].size()), pose[j]))
+                return false;
+        if (slot < 0 || !validPose(pose))
+            return false;
+        std::copy(pose, pose + proto::kJoints, state_.poses[slot]);
+        return true;
+    }
+    int eq = data.indexOf('=');
+    if (eq < 2)
+        return false;
+    int id = proto::parseSettingName(data.constData() + 1, uint8_t(eq - 1));
+    if (id < 0)
+        return false;
+    QByteArray value = data.mid(eq + 1);
+    if (id >= proto::kNumericSettings) {
+        int bowl = id - proto::kNumericSettings;
+        if (!validFoodName(value.constData(), uint8_t(value.size())))
+            return false;
+        qstrncpy(state_.foods[bowl], value.constData(), sizeof(state_.foods[bowl]));
+        return true;
+    }
+    int32_t v;
+    if (!proto::parseInt(value.constData(), uint8_t(value.size()), v) || !validValue(proto::Setting(id), v))
+        return false;
+    state_.values[id] = int16_t(v);
+    return true;
+}
+
+void RobotClient::send(const QByteArray &line, Callback done)
+{
+    Request r{line, std::move(done), line == "$W" ? kSaveTimeoutMs : requestMs_};
+    // Nothing goes to a robot whose protocol we do not speak: it might move.
+    if (!link_ || link_->state() != Link::State::Open || status_ == Status::Incompatible) {
+        if (r.done) {
+            RobotResult res;
+            res.dropped = true;
+            r.done(res);
+        }
+        return;
+    }
+    queue_.enqueue(std::move(r));
+    pump();
+}
+
+void RobotClient::pump()
+{
+    if (inFlight_ || queue_.isEmpty() || !link_)
+        return;
+    current_ = queue_.dequeue();
+    currentData_.clear();
+    inFlight_ = true;
+    link_->write(current_.line + '\n');
+    emit lineSent(current_.line);
+    requestTimer_.start(current_.timeoutMs);
+}
+
+void RobotClient::finish(RobotResult r)
+{
+    if (!inFlight_)
+        return;
+    requestTimer_.stop();
+    inFlight_ = false;
+    r.data = currentData_;
+    if (r.ok && !currentData_.isEmpty())
+        absorb(currentData_);
+    Callback done = std::move(current_.done);
+    current_ = Request();
+    if (done)
+        done(r);
+    pump();
+}
+
+void RobotClient::onBytes(const QByteArray &bytes)
+{
+    for (const WireLine &l : splitter_.feed(bytes)) {
+        emit lineReceived(l.kind == WireLine::Kind::Event ? '[' + l.text + ']' : l.text);
+        switch (l.kind) {
+        case WireLine::Kind::Telemetry:
+            telemetry_ = l.telemetry;
+            haveTelemetry_ = true;
+            sinceTelemetry_.start();
+            emit telemetryReceived(telemetry_);
+            break;
+        case WireLine::Kind::Event:
+            emit eventReceived(QString::fromLatin1(l.text));
+            break;
+        case WireLine::Kind::Data:
+            if (inFlight_)
+                currentData_ = l.text;
+            break;
+        case WireLine::Kind::Ok: {
+            RobotResult r;
+            r.ok = true;
+            finish(r);
+            break;
+        }
+        case WireLine::Kind::Error: {
+            RobotResult r;
+            r.error = l.error;
+            finish(r);
+            break;
+        }
+        case WireLine::Kind::Other:
+            break; // noise: a boot message, a half line from before the handshake
+        }
+    }
+}
+
+void RobotClient::dropAll()
+{
+    requestTimer_.stop();
+    silenceTimer_.stop();
+    QList<Callback> callbacks;
+    if (inFlight_ && current_.done)
+        callbacks << std::move(current_.done);
+    inFlight_ = false;
+    current_ = Request();
+    while (!queue_.isEmpty()) {
+        Request r = queue_.dequeue();
+        if (r.done)
+            callbacks << std::move(r.done);
+    }
+    RobotResult dropped;
+    dropped.dropped = true;
+    for (auto &cb : callbacks)
+        cb(dropped);
+}
+
+void RobotClient::onDown(const QString &why)
+{
+    bool wasUp = status_ != Status::Disconnected;
+    dropAll();
+    haveTelemetry_ = false;
+    setStatus(Status::Disconnected);
+    if (wasUp && !why.isEmpty())
+        emit lost(why);
+}
+
+void RobotClient::checkSilence()
+{
+    if (status_ == Status::Ready && sinceTelemetry_.isValid() && sinceTelemetry_.elapsed() > silenceMs_)
+        onDown(QStringLiteral("the robot stopped sending status for %1 ms").arg(sinceTelemetry_.elapsed()));
+}
+
+void RobotClient::stop()
+{
+    if (link_ && link_->state() == Link::State::Open) {
+        link_->write(QByteArray(1, char(proto::kRtStop)));
+        emit lineSent(QByteArrayLiteral("<STOP>"));
+    }
+}
+
+void RobotClient::resumeNow()
+{
+    if (link_ && link_->state() == Link::State::Open) {
+        link_->write(QByteArray(1, char(proto::kRtResume)));
+        emit lineSent(QByteArrayLiteral("<RESUME>"));
+    }
+}
+
+void RobotClient::jog(int joint, double deltaDegrees, Callback done)
+{
+    send("$J " + QByteArray::number(joint) + ' ' + deci(int16_t(qRound(deltaDegrees * 10))), std::move(done));
+}
+
+void RobotClient::jogTo(const int16_t pose[proto::kJoints], Callback done)
+{
+    send("$JP" + poseArgs(pose), std::move(done));
+}
+
+void RobotClient::setPose(uint8_t slot, const int16_t pose[proto::kJoints], Callback done)
+{
+    std::array<int16_t, proto::kJoints> copy;
+    std::copy(pose, pose + proto::kJoints, copy.begin());
+    send("$P " + slotName(slot) + poseArgs(pose), [this, slot, copy, done](const RobotResult &r) {
+        if (r.ok) {
+            std::copy(copy.begin(), copy.end(), state_.poses[slot]);
+            emit stateChanged();
+        }
+        if (done)
+            done(r);
+    });
+}
+
+void RobotClient::teach(uint8_t slot, Callback done)
+{
+    send("$P " + slotName(slot) + " here", [this, slot, done](const RobotResult &r) {
+        if (!r.ok) {
+            if (done)
+                done(r);
+            return;
+        }
+        // The robot decided the pose (and, for the mouth, mouthz): read both back.
+        send("$P " + slotName(slot));
+        send("$mouthz", [this, done](const RobotResult &back) {
+            emit stateChanged();
+            if (done)
+                done(back);
+        });
+    });
+}
+
+void RobotClient::setSetting(proto::Setting s, int value, Callback done)
+{
+    int id = int(s);
+    send("$" + settingName(id) + '=' + QByteArray::number(value), [this, id, value, done](const RobotResult &r) {
+        if (r.ok) {
+            state_.values[id] = int16_t(value);
+            emit stateChanged();
+        }
+        if (done)
+            done(r);
+    });
+}
+
+void RobotClient::setFood(uint8_t bowl0, const QString &name, Callback done)
+{
+    QByteArray n = name.toLatin1();
+    int id = proto::kNumericSettings + bowl0;
+    send("$" + settingName(id) + '=' + n, [this, bowl0, n, done](const RobotResult &r) {
+        if (r.ok) {
+            qstrncpy(state_.foods[bowl0], n.toLower().constData(), sizeof(state_.foods[bowl0]));
+            emit stateChanged();
+        }
+        if (done)
+            done(r);
+    });
+}
+
+void RobotClient::save(Callback done) { send("$W", std::move(done)); }
+
+void RobotClient::revert(Callback done)
+{
+    send("$L", [this, done](const RobotResult &r) {
+        if (!r.ok) {
+            if (done)
+                done(r);
+            return;
+        }
+        readAll(done);
+    });
+}
+
+void RobotClient::defaults(Callback done)
+{
+    send("$D", [this, done](const RobotResult &r) {
+        if (!r.ok) {
+            if (done)
+                done(r);
+            return;
+        }
+        readAll(done);
+    });
+}
+
+void RobotClient::feed(uint8_t bowl0, Callback done) { send("$F " + QByteArray::number(bowl0 + 1), std::move(done)); }
+void RobotClient::goTo(uint8_t slot, Callback done) { send("$G " + slotName(slot), std::move(done)); }
+void RobotClient::home(Callback done) { send("$H", std::move(done)); }
+
+void RobotClient::voice(const QString &text, Callback done)
+{
+    // Voice text travels as the phone would send it; a leading '$' would make it a command.
+    // It goes as "*text#": inside, '#' and '.' would end the line early (and earn a second
+    // reply that would be taken for the next request's), and control bytes are refused.
+    QByteArray t = text.toUtf8();
+    for (char &c : t)
+        if (c == '#' || c == '.' || c == '*' || (uchar(c) < 0x20) || c == 0x7F)
+            c = ' ';
+    send("*" + t.simplified() + "#", std::move(done));
+}
+
+} // namespace spoonful

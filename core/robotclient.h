@@ -1,0 +1,133 @@
+// robotclient.h - the console's side of wire protocol v1, on any Link.
+//
+// On connect it resets the robot's line input, checks the protocol version ($V), turns on
+// telemetry and reads the robot's whole state (every setting, food name and pose slot): the
+// robot is the source of truth, and state() mirrors it. Requests go out one line at a time,
+// each answered by exactly one ok/error before the next is sent (so the Uno's 64-byte receive
+// buffer never overflows), each with a timeout. Stop and resume are real-time bytes and jump
+// the queue. A robot that stops sending telemetry for a second is treated as lost.
+#ifndef SPOONFUL_CORE_ROBOTCLIENT_H
+#define SPOONFUL_CORE_ROBOTCLIENT_H
+
+#include <QByteArray>
+#include <QElapsedTimer>
+#include <QObject>
+#include <QPointer>
+#include <QQueue>
+#include <QTimer>
+#include <functional>
+
+#include "link.h"
+#include "linesplitter.h"
+#include "protocol.h"
+#include "settings.h"
+
+namespace spoonful {
+
+struct RobotResult {
+    bool ok = false;
+    int error = 0;        // proto::Error value when !ok and !timedOut
+    bool timedOut = false;
+    bool dropped = false; // the link went away before the reply
+    QByteArray data;      // the '$' data line, if any
+    QString message() const;
+};
+
+class RobotClient : public QObject {
+    Q_OBJECT
+public:
+    enum class Status { Disconnected, Handshaking, Syncing, Ready, Incompatible };
+    Q_ENUM(Status)
+    using Callback = std::function<void(const RobotResult &)>;
+
+    explicit RobotClient(QObject *parent = nullptr);
+
+    void setLink(Link *link); // not owned; may be null
+    Link *link() const { return link_; }
+    Status status() const { return status_; }
+    int protocolVersion() const { return protocol_; }
+    QString firmwareVersion() const { return firmware_; }
+    const Settings &state() const { return state_; }
+    bool hasTelemetry() const { return haveTelemetry_; }
+    const proto::Telemetry &telemetry() const { return telemetry_; }
+    int pendingRequests() const { return queue_.size() + (inFlight_ ? 1 : 0); }
+
+    void setSilenceTimeout(int ms) { silenceMs_ = ms; }
+    void setRequestTimeout(int ms) { requestMs_ = ms; }
+
+    // Any command line (without newline). Voice text too.
+    void send(const QByteArray &line, Callback done = {});
+    // Real-time bytes: sent at once, ahead of anything queued.
+    void stop();
+    void resumeNow();
+
+    // Conveniences that keep state() in step with the robot after each "ok".
+    void jog(int joint, double deltaDegrees, Callback done = {});
+    void jogTo(const int16_t pose[proto::kJoints], Callback done = {});
+    void setPose(uint8_t slot, const int16_t pose[proto::kJoints], Callback done = {});
+    void teach(uint8_t slot, Callback done = {}); // "$P slot here", then reads it back
+    void setSetting(proto::Setting s, int value, Callback done = {});
+    void setFood(uint8_t bowl0, const QString &name, Callback done = {});
+    void save(Callback done = {});
+    void revert(Callback done = {});   // $L, then re-read everything
+    void defaults(Callback done = {}); // $D, then re-read everything
+    void feed(uint8_t bowl0, Callback done = {});
+    void goTo(uint8_t slot, Callback done = {});
+    void home(Callback done = {});
+    void voice(const QString &text, Callback done = {});
+    void resync(Callback done = {});   // read the whole state again
+
+signals:
+    void statusChanged(spoonful::RobotClient::Status status);
+    void incompatible(const QString &message);
+    void synced();
+    void stateChanged();
+    void telemetryReceived(const spoonful::proto::Telemetry &t);
+    void eventReceived(const QString &event);
+    void lost(const QString &why);      // telemetry stopped, or the link failed
+    void lineSent(const QByteArray &line);
+    void lineReceived(const QByteArray &line);
+
+private:
+    struct Request {
+        QByteArray line;
+        Callback done;
+        int timeoutMs;
+    };
+    void setStatus(Status s);
+    void onOpened();
+    void onBytes(const QByteArray &bytes);
+    void onDown(const QString &why);
+    void pump();
+    void finish(RobotResult r);
+    void dropAll();
+    void checkSilence();
+    void readAll(Callback done);
+    bool absorb(const QByteArray &data); // updates state_ from a data line
+
+    QPointer<Link> link_;
+    QList<QMetaObject::Connection> linkConnections_;
+    LineSplitter splitter_;
+    Status status_ = Status::Disconnected;
+    int protocol_ = 0;
+    QString firmware_;
+    Settings state_{};
+    proto::Telemetry telemetry_{};
+    bool haveTelemetry_ = false;
+
+    QQueue<Request> queue_;
+    bool inFlight_ = false;
+    Request current_;
+    QByteArray currentData_;
+    QTimer requestTimer_;
+    QTimer silenceTimer_;
+    QElapsedTimer sinceTelemetry_;
+    int silenceMs_ = 1000;
+    int requestMs_ = 2000;
+};
+
+} // namespace spoonful
+
+Q_DECLARE_METATYPE(spoonful::proto::Telemetry)
+
+#endif

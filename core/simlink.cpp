@@ -1,0 +1,187 @@
+// simlink.cpp - the in-process simulated robot: pacing its clock, carrying bytes both ways.
+#include "simlink.h"
+
+#include <QFile>
+#include <QMetaObject>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "sim_person.h"
+#include "sim_robot.h"
+
+namespace spoonful {
+
+namespace {
+
+constexpr double kMaxSpeed = 1000.0;
+// Further behind than this (wall ms) and the clock gives up catching up: after the process
+// was stopped in a debugger or the machine slept, the robot must not sprint through minutes.
+constexpr double kMaxLagWallMs = 200.0;
+
+bool validSpeed(double speed)
+{
+    return std::isfinite(speed) && speed > 0.0 && speed <= kMaxSpeed;
+}
+
+SimLink::Options sane(SimLink::Options o)
+{
+    if (!validSpeed(o.speed))
+        o.speed = 1.0;
+    if (o.tickMs < 1 || o.tickMs > 1000)
+        o.tickMs = 10;
+    if (o.baud < 1200 || o.baud > 1000000)
+        o.baud = 9600;
+    return o;
+}
+
+sim::Options robotOptions(const SimLink::Options &o)
+{
+    sim::Options r;
+    r.baud = uint32_t(o.baud);
+    r.eepromPath = o.eepromPath.isEmpty() ? std::string()
+                                          : QFile::encodeName(o.eepromPath).toStdString();
+    r.zxConnected = o.zxConnected;
+    return r;
+}
+
+} // namespace
+
+SimLink::SimLink(QObject *parent) : SimLink(Options(), parent) {}
+
+SimLink::SimLink(const Options &options, QObject *parent)
+    : Link(parent), options_(sane(options)), robot_(new sim::SimRobot(robotOptions(options_)))
+{
+    if (options_.person) {
+        const std::string script = options_.personScript.isEmpty()
+                                       ? std::string(sim::SimPerson::kDefaultScript)
+                                       : options_.personScript.toStdString();
+        // A script that does not parse leaves nobody; person()->error() says why.
+        person_.reset(new sim::SimPerson(*robot_, script));
+    }
+    timer_.setTimerType(Qt::PreciseTimer);
+    timer_.setInterval(options_.tickMs);
+    connect(&timer_, &QTimer::timeout, this, &SimLink::tick);
+}
+
+SimLink::~SimLink()
+{
+    // The person refers to the robot: it goes first.
+    person_.reset();
+    robot_.reset();
+}
+
+QString SimLink::name() const
+{
+    return tr("simulated robot");
+}
+
+void SimLink::open()
+{
+    if (state_ != State::Closed)
+        return;
+    state_ = State::Opening;
+    const quint64 generation = ++generation_;
+    QMetaObject::invokeMethod(this, [this, generation] {
+        if (generation != generation_ || state_ != State::Opening)
+            return;
+        robot_->takeSent(); // what it said while nobody listened is gone, as on a real line
+        wall_.start();
+        simDone_ = 0;
+        timer_.start();
+        state_ = State::Open;
+        emit opened();
+    }, Qt::QueuedConnection);
+}
+
+void SimLink::close()
+{
+    ++generation_;
+    if (state_ == State::Closed)
+        return;
+    timer_.stop();
+    state_ = State::Closed;
+    emit closed();
+}
+
+qint64 SimLink::write(const QByteArray &bytes)
+{
+    if (state_ != State::Open)
+        return -1;
+    robot_->receive(reinterpret_cast<const uint8_t *>(bytes.constData()), size_t(bytes.size()));
+    return bytes.size();
+}
+
+bool SimLink::setSpeed(double speed)
+{
+    if (!validSpeed(speed))
+        return false;
+    options_.speed = speed;
+    // Pace from now on at the new rate, without paying back or skipping time.
+    wall_.restart();
+    simDone_ = 0;
+    return true;
+}
+
+bool SimLink::setPersonScript(const QString &script, QString *error)
+{
+    if (script.trimmed().isEmpty()) {
+        person_.reset();
+        options_.person = false;
+        options_.personScript.clear();
+        return true;
+    }
+    std::vector<sim::SimPerson::Step> steps;
+    std::string why;
+    const std::string text = script.toStdString();
+    if (!sim::SimPerson::parse(text, steps, why)) {
+        if (error)
+            *error = QString::fromStdString(why);
+        return false;
+    }
+    if (person_)
+        person_->setScript(text, why);
+    else
+        person_.reset(new sim::SimPerson(*robot_, text));
+    options_.person = true;
+    options_.personScript = script;
+    return true;
+}
+
+void SimLink::advance(quint32 ms)
+{
+    step(ms);
+}
+
+void SimLink::tick()
+{
+    if (state_ != State::Open)
+        return;
+    const double wallMs = double(wall_.elapsed());
+    double behind = wallMs * options_.speed - simDone_;
+    if (behind > kMaxLagWallMs * options_.speed) {
+        simDone_ += behind - 1.0;
+        behind = 1.0;
+    }
+    if (behind < 1.0)
+        return;
+    const quint32 ms = quint32(behind);
+    simDone_ += ms;
+    step(ms);
+}
+
+void SimLink::step(quint32 ms)
+{
+    for (quint32 i = 0; i < ms; ++i) {
+        robot_->run(1);
+        if (person_)
+            person_->tick();
+    }
+    const std::string out = robot_->takeSent();
+    if (out.empty() || state_ != State::Open)
+        return; // nobody listening: bytes the robot sends now are lost, as on a real line
+    emit received(QByteArray(out.data(), qsizetype(out.size())));
+}
+
+} // namespace spoonful

@@ -1,0 +1,7 @@
+# The console's protocol client against spoonful-sim over a real QSerialPort on its pty, and
+# against the in-process simulated robot; the recorder; spoonful-cli.
+spoonful_add_test(NAME tst_client
+  SOURCES tst_client.cpp ${CMAKE_SOURCE_DIR}/tests/sim/sim_process.cpp
+  LIBS spoonful_core TIMEOUT 180)
+target_include_directories(tst_client PRIVATE ${CMAKE_SOURCE_DIR}/tests/sim)
+add_dependencies(tst_client spoonful-sim)

@@ -1,0 +1,9 @@
+# The console's links: serial port (on real pseudo-terminals), Bluetooth (the real backend on
+# this machine, a fake one for the rest), the in-process simulated robot, the reconnector.
+spoonful_add_test(NAME tst_seriallink SOURCES tst_seriallink.cpp ptypair.h ptypair.cpp
+  LIBS spoonful_core TIMEOUT 60)
+spoonful_add_test(NAME tst_bluetoothlink SOURCES tst_bluetoothlink.cpp fakebluetooth.h
+  LIBS spoonful_core TIMEOUT 60)
+spoonful_add_test(NAME tst_simlink SOURCES tst_simlink.cpp LIBS spoonful_core TIMEOUT 60)
+spoonful_add_test(NAME tst_reconnector SOURCES tst_reconnector.cpp ptypair.h ptypair.cpp
+  LIBS spoonful_core TIMEOUT 60)
