@@ -11,32 +11,26 @@
 // - transactions() counts every attempt, NACKed ones too (they occupy the bus as well).
 #include "sim_zx.h"
 
+#include "../spoonful/src/zx_registers.h"
+
 namespace spoonful {
 namespace sim {
 
 namespace {
 
-constexpr uint8_t kRegStatus = 0x00;
-constexpr uint8_t kRegDre = 0x01;
-constexpr uint8_t kRegDrcfg = 0x02;
-constexpr uint8_t kRegGesture = 0x04;
-constexpr uint8_t kRegXpos = 0x08;
-constexpr uint8_t kRegZpos = 0x0A;
-constexpr uint8_t kRegRegver = 0xFE;
-constexpr uint8_t kRegModel = 0xFF;
-
-constexpr uint8_t kDav = 1 << 0;
-constexpr uint8_t kOvf = 1 << 1;
-constexpr uint8_t kSwp = 1 << 2;
-constexpr uint8_t kHover = 1 << 3;
-constexpr uint8_t kHvg = 1 << 4;
+using namespace zxreg; // the register map, shared with the firmware's driver
+constexpr uint8_t kRegStatus = kStatus;
+constexpr uint8_t kRegDre = kDre;
+constexpr uint8_t kRegDrcfg = kDrcfg;
+constexpr uint8_t kRegGesture = kGesture;
+constexpr uint8_t kRegXpos = kXpos;
+constexpr uint8_t kRegZpos = kZpos;
+constexpr uint8_t kRegRegver = kRegver;
+constexpr uint8_t kRegModel = kModel;
 constexpr uint8_t kDataBits = kDav | kOvf | kSwp | kHover | kHvg;
 
-constexpr uint8_t kPowerOnDre = 0x3F;
-constexpr uint8_t kPowerOnDrcfg = 0x81;
 constexpr uint8_t kCentreX = 120;
 constexpr uint32_t kSampleMs = 20; // about 50 samples a second
-constexpr int kMaxCoordinate = 240;
 
 } // namespace
 

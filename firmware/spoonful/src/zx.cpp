@@ -17,32 +17,33 @@
 #include "zx.h"
 
 #include "protocol.h"
+#include "zx_registers.h"
 
 namespace spoonful {
 
 namespace {
 
-// Registers and bits (shared/hardware.md).
-constexpr uint8_t kRegStatus = 0x00;
-constexpr uint8_t kRegDre = 0x01;
-constexpr uint8_t kRegGesture = 0x04;
-constexpr uint8_t kRegZpos = 0x0A;
-constexpr uint8_t kRegRegver = 0xFE;
-constexpr uint8_t kRegModel = 0xFF;
-constexpr uint8_t kModel = 0x01;
-constexpr uint8_t kRegver = 0x01;
+// The register map is zx_registers.h; these are the names this driver reads with.
+constexpr uint8_t kRegStatus = zxreg::kStatus;
+constexpr uint8_t kRegDre = zxreg::kDre;
+constexpr uint8_t kRegGesture = zxreg::kGesture;
+constexpr uint8_t kRegZpos = zxreg::kZpos;
+constexpr uint8_t kRegRegver = zxreg::kRegver;
+constexpr uint8_t kRegModel = zxreg::kModel;
+constexpr uint8_t kModel = zxreg::kExpectedModel;
+constexpr uint8_t kRegver = zxreg::kExpectedRegver;
 
-constexpr uint8_t kStatusDav = 1 << 0;
-constexpr uint8_t kStatusSwp = 1 << 2;
-constexpr uint8_t kStatusHover = 1 << 3;
-constexpr uint8_t kStatusHvg = 1 << 4;
+constexpr uint8_t kStatusDav = zxreg::kDav;
+constexpr uint8_t kStatusSwp = zxreg::kSwp;
+constexpr uint8_t kStatusHover = zxreg::kHover;
+constexpr uint8_t kStatusHvg = zxreg::kHvg;
 
 // DRE: which events raise the DR line. We poll and do not wire DR, but a sensor that raises
 // it for exactly the events we read is the least surprising set-up: range and coordinates
 // (position), swipe, hover and hover-gesture; no edge events.
 constexpr uint8_t kDreEvents = 0x1F;
 
-constexpr uint8_t kMaxCoordinate = 240; // above it the vendor library reports an error
+constexpr uint8_t kMaxCoordinate = zxreg::kMaxCoordinate; // above it: an error (vendor library)
 
 // The vendor's swipe codes equal our enum values; a switch would cost a 3-byte table in SRAM.
 static_assert(static_cast<uint8_t>(ZxSensor::Gesture::Right) == 0x01 &&
