@@ -55,7 +55,7 @@ RobotClient::RobotClient(QObject *parent) : QObject(parent)
         r.timedOut = true;
         finish(r);
     });
-    silenceTimer_.setInterval(100);
+    silenceTimer_.setInterval(50);
     connect(&silenceTimer_, &QTimer::timeout, this, &RobotClient::checkSilence);
 }
 

@@ -122,7 +122,7 @@ private:
     QTimer requestTimer_;
     QTimer silenceTimer_;
     QElapsedTimer sinceTelemetry_;
-    int silenceMs_ = 1000;
+    int silenceMs_ = 800; // 16 telemetry lines missed; checked every 50 ms: noticed within 0.85 s
     int requestMs_ = 2000;
 };
 

@@ -191,7 +191,8 @@ private slots:
         QCOMPARE(sim_->control("watchdog"), QByteArray("ok")); // the robot hangs, then resets
         t.start();
         QVERIFY(lost.wait(3000));
-        qInfo("telemetry silence noticed after %lld ms (wall; the sim runs 20x)", t.elapsed());
+        qInfo("telemetry silence noticed after %lld ms", t.elapsed());
+        QVERIFY(t.elapsed() < 1000); // the issue: a lost link is noticed within 1 s
         QVERIFY(QTest::qWaitFor([&] { return c().status() == RobotClient::Status::Ready; }, 20000));
     }
     void killAndRestartTheRobot()
