@@ -365,6 +365,16 @@ bool Calibration::operator==(const Calibration &o) const
     return std::equal(offset, offset + 4, o.offset) && std::equal(dir, dir + 4, o.dir);
 }
 
+Calibration calibrationOf(const Settings &settings)
+{
+    Calibration c;
+    for (int i = 0; i < 4; ++i) {
+        c.offset[i] = settings.values[int(proto::Setting::Off1) + i];
+        c.dir[i] = settings.values[int(proto::Setting::Dir1) + i];
+    }
+    return c;
+}
+
 DhAngles servoToDh(const ServoPose &pose, const Calibration &cal)
 {
     return toDh(toPoint(pose), cal);

@@ -21,6 +21,7 @@
 
 #include "arm.h"
 #include "protocol.h"
+#include "settings.h"
 
 namespace spoonful {
 
@@ -67,6 +68,9 @@ struct Calibration {
     bool operator==(const Calibration &o) const;
     bool operator!=(const Calibration &o) const { return !(*this == o); }
 };
+
+// The calibration a robot holds in its settings (off1-off4, dir1-dir4).
+Calibration calibrationOf(const Settings &settings);
 
 DhAngles servoToDh(const ServoPose &pose, const Calibration &cal = Calibration::defaults());
 // Servo tenths for the angles, rounded to the nearest tenth, the gripper as given. Empty when an

@@ -18,13 +18,9 @@ QString Recorder::header()
     return QStringLiteral("t_s,state,j1,j2,j3,j4,j5,j6,x_in,y_in,z_in,pitch_deg,zx,present");
 }
 
-QString Recorder::row(double t, const proto::Telemetry &s, const int16_t cal[8])
+QString Recorder::row(double t, const proto::Telemetry &s, const Settings &robot)
 {
-    Calibration c;
-    for (int i = 0; i < 4; ++i) {
-        c.offset[i] = cal[i];
-        c.dir[i] = cal[4 + i];
-    }
+    Calibration c = calibrationOf(robot);
     ServoPose pose;
     std::copy(s.joints, s.joints + proto::kJoints, pose.begin());
     ArmFrames f = forwardKinematics(pose, c);
@@ -66,11 +62,7 @@ void Recorder::onTelemetry(const proto::Telemetry &t)
 {
     if (!file_.isOpen())
         return;
-    int16_t cal[8];
-    const Settings &s = client_->state();
-    for (int i = 0; i < 8; ++i)
-        cal[i] = s.values[int(proto::Setting::Off1) + i];
-    stream_ << row(clock_.elapsed() / 1000.0, t, cal) << '\n';
+    stream_ << row(clock_.elapsed() / 1000.0, t, client_->state()) << '\n';
     ++rows_;
     if (stream_.status() != QTextStream::Ok) {
         error_ = QStringLiteral("%1: write failed").arg(file_.fileName());

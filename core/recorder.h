@@ -13,6 +13,7 @@
 #include <QTextStream>
 
 #include "protocol.h"
+#include "settings.h"
 
 namespace spoonful {
 
@@ -32,8 +33,8 @@ public:
     QString error() const { return error_; }
 
     static QString header();
-    // One CSV row for a telemetry sample at time t (seconds), with the client's calibration.
-    static QString row(double t, const proto::Telemetry &sample, const int16_t calibration[8]);
+    // One CSV row for a telemetry sample at time t (seconds), with the robot's settings.
+    static QString row(double t, const proto::Telemetry &sample, const Settings &robot);
 
 private:
     void onTelemetry(const proto::Telemetry &t);
