@@ -91,10 +91,26 @@ void RobotClient::onOpened()
     splitter_.clear();
     haveTelemetry_ = false;
     setStatus(Status::Handshaking);
-    // Drop whatever half line an earlier session left in the robot's input.
-    link_->write(QByteArray(1, char(proto::kRtReset)));
+    // No RESET byte here: it would abandon a cycle the robot is running on its own (a console
+    // may connect to watch). A half line an earlier session left behind ends by itself after
+    // the robot's 200 ms pause, and a stray reply to it is taken care of by handshake().
+    handshakeTries_ = 0;
+    handshake();
+}
+
+void RobotClient::handshake()
+{
+    // An Uno on USB resets when its port opens and spends a second in its bootloader, and a
+    // stray "error:N" may answer a leftover line: ask again a few times before giving up.
+    ++handshakeTries_;
     send("$V", [this](const RobotResult &r) {
-        if (!r.ok) {
+        if (status_ != Status::Handshaking)
+            return;
+        if (!r.ok || !r.data.startsWith("$V ")) {
+            if (!r.dropped && handshakeTries_ < kHandshakeTries) {
+                handshake();
+                return;
+            }
             onDown(QStringLiteral("no handshake: %1").arg(r.message()));
             return;
         }

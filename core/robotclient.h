@@ -1,6 +1,6 @@
 // robotclient.h - the console's side of wire protocol v1, on any Link.
 //
-// On connect it resets the robot's line input, checks the protocol version ($V), turns on
+// On connect it checks the protocol version ($V, asked again while an Uno boots), turns on
 // telemetry and reads the robot's whole state (every setting, food name and pose slot): the
 // robot is the source of truth, and state() mirrors it. Requests go out one line at a time,
 // each answered by exactly one ok/error before the next is sent (so the Uno's 64-byte receive
@@ -96,6 +96,7 @@ private:
     };
     void setStatus(Status s);
     void onOpened();
+    void handshake();
     void onBytes(const QByteArray &bytes);
     void onDown(const QString &why);
     void pump();
@@ -122,6 +123,8 @@ private:
     QTimer requestTimer_;
     QTimer silenceTimer_;
     QElapsedTimer sinceTelemetry_;
+    static constexpr int kHandshakeTries = 4;
+    int handshakeTries_ = 0;
     int silenceMs_ = 800; // 16 telemetry lines missed; checked every 50 ms: noticed within 0.85 s
     int requestMs_ = 2000;
 };

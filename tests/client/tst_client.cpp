@@ -174,6 +174,24 @@ private slots:
         QVERIFY(QTest::qWaitFor([&] { return seen("cycle 1 done"); }, 30000)); // the sim's person eats
         QVERIFY(seen("cycle 1 start") && seen("cycle 1 mouth") && seen("cycle 1 eating") && seen("stop"));
     }
+    void connectingDoesNotDisturbACycle()
+    {
+        // The robot feeds on its own (a phone ordered); a console that connects only watches.
+        QTRY_COMPARE_WITH_TIMEOUT(c().telemetry().state, proto::State::Idle, 10000);
+        QVERIFY(wait(c(), [&](auto cb) { c().feed(0, cb); }).ok);
+        QVERIFY(QTest::qWaitFor([&] { return c().telemetry().state == proto::State::Scooping; }, 5000));
+        conn_.reset(); // the console goes away mid-cycle
+        QTest::qWait(100);
+        QVERIFY(connectClient());
+        QSignalSpy events(&c(), &RobotClient::eventReceived);
+        QVERIFY(c().telemetry().state != proto::State::Idle && c().telemetry().state != proto::State::Held);
+        QVERIFY(QTest::qWaitFor([&] {
+            for (const auto &e : events)
+                if (e.at(0).toString() == "cycle 1 done")
+                    return true;
+            return false;
+        }, 30000));
+    }
     void flowControlNeverOverflows()
     {
         // 60 requests at once: the client sends one line at a time, so each is answered.
