@@ -21,6 +21,7 @@ add_library(spoonful_core STATIC
   kinematics.h kinematics.cpp
   profile.h profile.cpp
   profilestore.h profilestore.cpp
+  consolemodel.h consolemodel.cpp
 )
 set_target_properties(spoonful_core PROPERTIES AUTOMOC ON)
 target_include_directories(spoonful_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${FW_SRC})

@@ -13,7 +13,7 @@ function(spoonful_add_test)
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SPOONFUL_SIM=$<TARGET_FILE:spoonful-sim>")
 endfunction()
 
-foreach(dir voice zx store firmware sim kinematics profiles links client cli)
+foreach(dir voice zx store firmware sim kinematics profiles links client cli app simavr)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -5,3 +5,5 @@ spoonful_add_test(NAME tst_client
   LIBS spoonful_core TIMEOUT 180)
 target_include_directories(tst_client PRIVATE ${CMAKE_SOURCE_DIR}/tests/sim)
 add_dependencies(tst_client spoonful-sim)
+# The console's model of the teach, settings and voice views, against the in-process robot.
+spoonful_add_test(NAME tst_consolemodel SOURCES tst_consolemodel.cpp LIBS spoonful_core)

@@ -1,0 +1,374 @@
+// session.cpp - see session.h.
+#include "session.h"
+
+#include <QBluetoothAddress>
+#include <QCoreApplication>
+#include <QEventLoop>
+#include <QFileInfo>
+#include <QTimer>
+
+#include <csignal>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include "bluetoothlink.h"
+#include "seriallink.h"
+#include "sim_person.h"
+#include "sim_robot.h"
+#include "simlink.h"
+
+namespace spoonful {
+namespace cli {
+
+namespace {
+
+const QString kPort = QStringLiteral("port");
+const QString kBaud = QStringLiteral("baud");
+const QString kBt = QStringLiteral("bt");
+const QString kSim = QStringLiteral("sim");
+const QString kSpeed = QStringLiteral("speed");
+const QString kSimEeprom = QStringLiteral("sim-eeprom");
+const QString kSimPerson = QStringLiteral("sim-person");
+const QString kTimeout = QStringLiteral("timeout");
+
+// Ctrl-C and SIGTERM reach the event loop through a pipe (a signal handler may only write()).
+int g_pipe[2] = {-1, -1};
+volatile std::sig_atomic_t g_signals = 0;
+
+void onSignal(int)
+{
+    if (++g_signals >= 3)
+        _exit(Interrupted); // the third one: the user means it
+    const char b = 1;
+    (void)!::write(g_pipe[1], &b, 1);
+}
+
+bool installSignals()
+{
+    if (g_pipe[0] < 0) {
+        if (::pipe(g_pipe) != 0)
+            return false;
+        ::fcntl(g_pipe[0], F_SETFL, O_NONBLOCK);
+        ::fcntl(g_pipe[1], F_SETFL, O_NONBLOCK);
+    }
+    struct sigaction sa {};
+    sa.sa_handler = onSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    return true;
+}
+
+} // namespace
+
+void addLinkOptions(QCommandLineParser &p)
+{
+    p.addOption({kPort, QStringLiteral("Serial port of the robot: /dev/ttyACM0, /dev/rfcomm0, a pty of spoonful-sim."),
+                 QStringLiteral("path")});
+    p.addOption({kBaud, QStringLiteral("Baud rate with --port (default 9600, the HC-06's)."), QStringLiteral("n")});
+    p.addOption({kBt, QStringLiteral("Bluetooth address of the robot's HC-06 (paired first)."),
+                 QStringLiteral("address")});
+    p.addOption({kSim, QStringLiteral("The built-in simulated robot (the default). A new one each run: "
+                                      "powered up, soft start, EEPROM from --sim-eeprom.")});
+    p.addOption({kSpeed, QStringLiteral("--sim: time factor, 1 = real time (default), up to 1000."),
+                 QStringLiteral("x")});
+    p.addOption({kSimEeprom, QStringLiteral("--sim: keep the simulated EEPROM in this file between runs."),
+                 QStringLiteral("file")});
+    p.addOption({kSimPerson, QStringLiteral("--sim: script of the person at the sensor (spoonful-sim --help); "
+                                            "\"\" for nobody."),
+                 QStringLiteral("script")});
+    p.addOption({kTimeout, QStringLiteral("Seconds to wait for the robot to connect and finish its soft "
+                                          "start, and for any one wait (default 15)."),
+                 QStringLiteral("s")});
+}
+
+int readLinkOptions(Context &c, const QCommandLineParser &p, LinkOptions &o)
+{
+    const int chosen = int(p.isSet(kPort)) + int(p.isSet(kBt)) + int(p.isSet(kSim));
+    if (chosen > 1)
+        return fail(c, Usage, QStringLiteral("give one of --port, --bt and --sim"));
+    o.kind = p.isSet(kPort) ? LinkOptions::Kind::Serial
+             : p.isSet(kBt) ? LinkOptions::Kind::Bluetooth
+                            : LinkOptions::Kind::Sim;
+    const bool sim = o.kind == LinkOptions::Kind::Sim;
+    for (const QString &simOnly : {kSpeed, kSimEeprom, kSimPerson})
+        if (p.isSet(simOnly) && !sim)
+            return fail(c, Usage, QStringLiteral("--%1 is for the simulated robot (--sim)").arg(simOnly));
+    if (p.isSet(kBaud) && o.kind != LinkOptions::Kind::Serial)
+        return fail(c, Usage, QStringLiteral("--baud goes with --port"));
+
+    if (o.kind == LinkOptions::Kind::Serial) {
+        o.port = optionValue(p, kPort);
+        if (o.port.isEmpty())
+            return fail(c, Usage, QStringLiteral("--port wants a path"));
+    }
+    if (p.isSet(kBaud)) {
+        bool ok = false;
+        o.baud = optionValue(p, kBaud).toInt(&ok);
+        if (!ok || o.baud < 300 || o.baud > 4000000)
+            return fail(c, Usage, QStringLiteral("--baud wants a rate such as 9600 or 115200, not \"%1\"")
+                                      .arg(optionValue(p, kBaud)));
+    }
+    if (o.kind == LinkOptions::Kind::Bluetooth) {
+        o.bluetooth = optionValue(p, kBt).trimmed();
+        if (QBluetoothAddress(o.bluetooth).isNull())
+            return fail(c, Usage, QStringLiteral("--bt wants an address like 98:D3:31:FB:12:34, not \"%1\"")
+                                      .arg(o.bluetooth));
+    }
+    if (p.isSet(kSpeed)) {
+        if (!toNumber(optionValue(p, kSpeed), o.speed) || o.speed <= 0 || o.speed > 1000)
+            return fail(c, Usage, QStringLiteral("--speed wants a factor above 0 and at most 1000, not \"%1\"")
+                                      .arg(optionValue(p, kSpeed)));
+    }
+    if (p.isSet(kSimEeprom)) {
+        o.eeprom = optionValue(p, kSimEeprom);
+        const QFileInfo dir(QFileInfo(o.eeprom).absolutePath());
+        if (o.eeprom.isEmpty() || !dir.isDir())
+            return fail(c, Usage, QStringLiteral("--sim-eeprom: no directory %1 for the file").arg(dir.filePath()));
+    }
+    if (p.isSet(kSimPerson)) {
+        o.personGiven = true;
+        o.person = optionValue(p, kSimPerson);
+        std::vector<sim::SimPerson::Step> steps;
+        std::string why;
+        if (!o.person.trimmed().isEmpty() && !sim::SimPerson::parse(o.person.toStdString(), steps, why))
+            return fail(c, Usage, QStringLiteral("--sim-person: %1").arg(QString::fromStdString(why)));
+    }
+    if (p.isSet(kTimeout)) {
+        double s = 0;
+        if (!toNumber(optionValue(p, kTimeout), s) || s <= 0 || s > 86400)
+            return fail(c, Usage, QStringLiteral("--timeout wants seconds above 0, not \"%1\"")
+                                      .arg(optionValue(p, kTimeout)));
+        o.timeoutMs = int(s * 1000.0);
+    }
+    return -1;
+}
+
+Session::Session(Context &c, const LinkOptions &o) : c_(c), options_(o)
+{
+    if (installSignals()) {
+        signals_.reset(new QSocketNotifier(g_pipe[0], QSocketNotifier::Read));
+        connect(signals_.get(), &QSocketNotifier::activated, this, &Session::onInterrupt);
+    }
+}
+
+Session::~Session()
+{
+    close();
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+}
+
+SimLink *Session::sim() const { return sim_; }
+
+void Session::onInterrupt()
+{
+    char buf[16];
+    while (::read(g_pipe[0], buf, sizeof buf) > 0) {
+    }
+    interrupted_ = true;
+    if (stopOnInterrupt_)
+        client().stop(); // a real-time byte: it goes out now, ahead of anything queued
+}
+
+int Session::open()
+{
+    clock_.start();
+    std::unique_ptr<Link> link;
+    switch (options_.kind) {
+    case LinkOptions::Kind::Sim: {
+        SimLink::Options so;
+        so.speed = options_.speed;
+        so.eepromPath = options_.eeprom;
+        if (options_.personGiven) {
+            so.person = !options_.person.trimmed().isEmpty();
+            so.personScript = options_.person;
+        }
+        // Small steps of simulated time, so that replies and telemetry are not bunched up and
+        // the jog dead-man (500 ms of robot time) is fed in time at high speeds.
+        so.tickMs = qBound(1, int(10.0 / options_.speed), 10);
+        auto s = std::make_unique<SimLink>(so);
+        sim_ = s.get();
+        link = std::move(s);
+        break;
+    }
+    case LinkOptions::Kind::Serial:
+        link = std::make_unique<SerialLink>(options_.port, options_.baud);
+        break;
+    case LinkOptions::Kind::Bluetooth:
+        link = std::make_unique<BluetoothLink>(QBluetoothAddress(options_.bluetooth), QStringLiteral("HC-06"));
+        break;
+    }
+    Link *raw = link.get();
+    connect(raw, &Link::failed, this, [this](Link::Failure, const QString &message) {
+        if (!ready_)
+            linkFailure_ = message;
+        else if (down_.isEmpty())
+            down_ = message;
+    });
+    connect(raw, &Link::opened, this, [this, raw] {
+        if (stopOnOpen_)
+            raw->write(QByteArray(1, char(proto::kRtStop)));
+    });
+    connect(&client(), &RobotClient::lost, this, [this](const QString &why) {
+        if (ready_) {
+            if (down_.isEmpty())
+                down_ = why;
+        } else {
+            lastProblem_ = why;
+        }
+    });
+    connect(&client(), &RobotClient::incompatible, this, [this](const QString &why) { incompatible_ = why; });
+    const QString name = raw->name();
+    connection_.connectTo(std::move(link));
+
+    const Wait w = waitFor([this] {
+        return !linkFailure_.isEmpty() || !incompatible_.isEmpty()
+               || (client().status() == RobotClient::Status::Ready && client().hasTelemetry());
+    }, options_.timeoutMs);
+    if (!linkFailure_.isEmpty())
+        return fail(c_, LinkFailed, linkFailure_);
+    if (!incompatible_.isEmpty())
+        return fail(c_, Incompatible, incompatible_);
+    if (w == Wait::Interrupted)
+        return fail(c_, Interrupted, QStringLiteral("interrupted while connecting"));
+    if (w != Wait::Done) {
+        QString msg = QStringLiteral("%1 did not answer within %2 s").arg(name).arg(options_.timeoutMs / 1000.0);
+        if (!lastProblem_.isEmpty())
+            msg += QStringLiteral(" (%1)").arg(lastProblem_);
+        return fail(c_, Timeout, msg);
+    }
+    ready_ = true;
+    return Ok;
+}
+
+int Session::waitArm()
+{
+    const Wait w = waitFor([this] { return client().telemetry().state != proto::State::Starting; },
+                           options_.timeoutMs);
+    return w == Wait::Done ? Ok
+                           : waitCode(w, QStringLiteral("the robot was still in its power-up soft start after %1 s")
+                                             .arg(options_.timeoutMs / 1000.0));
+}
+
+void Session::close()
+{
+    if (ready_ && !sim_ && client().status() == RobotClient::Status::Ready) {
+        // Not through call(): this must happen after Ctrl-C too.
+        bool done = false;
+        client().send("$T 0", [&done](const RobotResult &) { done = true; });
+        QEventLoop loop;
+        QTimer tick;
+        connect(&tick, &QTimer::timeout, &loop, [&] {
+            if (done)
+                loop.quit();
+        });
+        tick.start(2);
+        if (!done)
+            loop.exec();
+    }
+    ready_ = false;
+    sim_ = nullptr;
+    connection_.disconnectFromRobot(); // a simulated robot writes its EEPROM file here
+}
+
+Session::Wait Session::waitFor(const std::function<bool()> &done, int timeoutMs)
+{
+    QElapsedTimer t;
+    t.start();
+    auto state = [&]() -> std::optional<Wait> {
+        if (done())
+            return Wait::Done;
+        if (interrupted_)
+            return Wait::Interrupted;
+        if (!down_.isEmpty())
+            return Wait::Down;
+        if (timeoutMs > 0 && t.elapsed() >= timeoutMs)
+            return Wait::TimedOut;
+        return std::nullopt;
+    };
+    if (auto s = state())
+        return *s;
+    QEventLoop loop;
+    auto poll = [&] {
+        if (state())
+            loop.quit();
+    };
+    QTimer tick;
+    connect(&tick, &QTimer::timeout, &loop, poll);
+    tick.start(10);
+    const QMetaObject::Connection lines = connect(&client(), &RobotClient::lineReceived, &loop, poll);
+    const QMetaObject::Connection status = connect(&client(), &RobotClient::statusChanged, &loop, poll);
+    loop.exec();
+    disconnect(lines);
+    disconnect(status);
+    return *state();
+}
+
+int Session::waitCode(Wait w, const QString &what)
+{
+    switch (w) {
+    case Wait::Done:
+        return Ok;
+    case Wait::Interrupted:
+        return fail(c_, Interrupted, stopOnInterrupt_ ? QStringLiteral("interrupted: the arm was sent STOP")
+                                                      : QStringLiteral("interrupted"));
+    case Wait::Down:
+        return fail(c_, LinkFailed, down_);
+    case Wait::TimedOut:
+        break;
+    }
+    return fail(c_, Timeout, what);
+}
+
+void Session::pause(int wallMs)
+{
+    waitFor([] { return false; }, wallMs);
+}
+
+RobotResult Session::call(const std::function<void(RobotClient::Callback)> &request)
+{
+    auto reply = std::make_shared<std::optional<RobotResult>>();
+    request([reply](const RobotResult &r) { *reply = r; });
+    // The client times every request out by itself; nothing more to time here.
+    waitFor([reply] { return reply->has_value(); }, 0);
+    if (reply->has_value())
+        return **reply;
+    RobotResult r;
+    r.dropped = true;
+    return r;
+}
+
+RobotResult Session::send(const QByteArray &line)
+{
+    return call([this, &line](RobotClient::Callback cb) { client().send(line, cb); });
+}
+
+int Session::check(const RobotResult &r, const QString &what)
+{
+    if (r.ok)
+        return Ok;
+    if (interrupted_)
+        return waitCode(Wait::Interrupted, QString());
+    if (r.dropped)
+        return fail(c_, LinkFailed, QStringLiteral("%1: %2").arg(what, down_.isEmpty() ? r.message() : down_));
+    if (r.timedOut)
+        return fail(c_, Timeout, QStringLiteral("%1: %2").arg(what, r.message()));
+    return fail(c_, Refused, QStringLiteral("%1: the robot answered %2").arg(what, r.message()));
+}
+
+double Session::robotSeconds() const
+{
+    if (sim_)
+        return sim_->robot().now() / 1000.0;
+    return clock_.elapsed() / 1000.0;
+}
+
+int Session::wallMs(double robotMs) const
+{
+    const double speed = sim_ ? options_.speed : 1.0;
+    return qMax(1, int(robotMs / speed));
+}
+
+} // namespace cli
+} // namespace spoonful

@@ -1,0 +1,734 @@
+// consolemodel.cpp - see consolemodel.h.
+#include "consolemodel.h"
+
+#include <QSettings>
+
+#include <cmath>
+
+#include "connection.h"
+#include "robotclient.h"
+
+namespace spoonful {
+
+namespace {
+
+using proto::Setting;
+
+constexpr char kLastProfileKey[] = "settings/lastProfile";
+
+Setting settingAt(int i) { return static_cast<Setting>(i); }
+bool movesTheTable(Setting s) { return s >= Setting::Table && s <= Setting::Dir4; }
+
+int bowlsInUse(const Settings &s)
+{
+    return qBound(1, int(s.value(Setting::Bowls)), int(proto::kMaxBowls));
+}
+
+QString slotLabel(uint8_t slot) { return slotName(slot); }
+
+} // namespace
+
+// --- Rules taken from the settings ---------------------------------------------------------
+
+double tableInchesOf(const Settings &s) { return s.value(Setting::Table) / 10.0; }
+
+PathRules pathRulesOf(const Settings &s)
+{
+    PathRules r;
+    r.tableInches = tableInchesOf(s);
+    return r;
+}
+
+ServoPose poseOf(const Settings &s, uint8_t slot)
+{
+    ServoPose p{};
+    if (slot < proto::kSlots)
+        std::copy(s.poses[slot], s.poses[slot] + proto::kJoints, p.begin());
+    return p;
+}
+
+ServoPose poseOf(const proto::Telemetry &t)
+{
+    ServoPose p{};
+    std::copy(t.joints, t.joints + proto::kJoints, p.begin());
+    return p;
+}
+
+QVector<PathPoint> taughtCycle(const Settings &s, uint8_t bowl0, int replaceSlot,
+                               const ServoPose &replacement)
+{
+    QVector<PathPoint> points;
+    if (bowl0 >= proto::kMaxBowls)
+        return points;
+    auto add = [&](uint8_t slot, bool carrying) {
+        PathPoint p;
+        const bool replaced = slot == replaceSlot;
+        p.pose = replaced ? replacement : poseOf(s, slot);
+        p.name = replaced ? slotLabel(slot) + QStringLiteral(" (new)") : slotLabel(slot);
+        p.carrying = carrying;
+        points << p;
+    };
+    add(proto::kSlotRest, false);
+    for (uint8_t phase = 0; phase < proto::kPhases; ++phase)
+        add(proto::bowlSlot(bowl0, phase), phase == proto::Lift); // lift -> mouth carries food
+    add(proto::kSlotMouth, false);
+    add(proto::kSlotRest, false);
+    return points;
+}
+
+QVector<uint8_t> bowlsUsing(const Settings &s, uint8_t slot)
+{
+    QVector<uint8_t> bowls;
+    if (slot == proto::kSlotRest || slot == proto::kSlotMouth) {
+        for (int b = 0; b < bowlsInUse(s); ++b)
+            bowls << uint8_t(b);
+    } else if (slot < proto::kSlots) {
+        bowls << uint8_t((slot - 2) / proto::kPhases);
+    }
+    return bowls;
+}
+
+PathCheck checkTaughtPose(const Settings &s, uint8_t slot, const ServoPose &pose)
+{
+    PathCheck none;
+    if (slot >= proto::kSlots) {
+        none.ok = false;
+        none.reason = QStringLiteral("there is no such pose slot");
+        return none;
+    }
+    for (uint8_t bowl0 : bowlsUsing(s, slot)) {
+        PathCheck c = checkPath(taughtCycle(s, bowl0, slot, pose), pathRulesOf(s), calibrationOf(s));
+        if (!c.ok) {
+            c.reason = QStringLiteral("bowl %1: %2").arg(bowl0 + 1).arg(c.reason);
+            return c;
+        }
+    }
+    return none;
+}
+
+JogResult jogSideways(const ServoPose &current, const ServoPose &mouth, double inches,
+                      JogPitch pitch, const Calibration &cal, double tableInches)
+{
+    JogResult res;
+    res.pose = current;
+    if (!std::isfinite(inches) || !cal.valid()) {
+        res.reason = QStringLiteral("the jog step or the calibration is not valid");
+        return res;
+    }
+    const ArmFrames now = forwardKinematics(current, cal);
+    Eigen::Vector3d ahead = forwardKinematics(mouth, cal).tip - now.tip;
+    ahead.z() = 0.0;
+    if (!ahead.allFinite() || ahead.norm() < 0.01) {
+        // Right above the mouth: "sideways" is across the arm's facing direction (x of frame 1).
+        ahead = now.toBase[0].block<3, 1>(0, 0);
+        ahead.z() = 0.0;
+    }
+    if (!ahead.allFinite() || ahead.norm() < 1e-6) {
+        res.reason = QStringLiteral("there is no horizontal direction to move sideways to");
+        return res;
+    }
+    ahead.normalize();
+    // Looking along "ahead" with z up, the left is z x ahead.
+    const Eigen::Vector3d left(-ahead.y(), ahead.x(), 0.0);
+    return jogCartesian(current, left * inches, pitch, cal, tableInches);
+}
+
+// --- Food names ----------------------------------------------------------------------------
+
+FoodNameCheck checkFoodName(const QString &text)
+{
+    FoodNameCheck c;
+    c.name = text.toLower();
+    const QByteArray bytes = c.name.toLatin1();
+    for (int i = 0; i < c.name.size(); ++i) {
+        const QChar ch = c.name.at(i);
+        const char one = bytes.at(i);
+        // The firmware's own rule decides which characters a name may hold.
+        if (ch.unicode() > 0x7F || (ch != QLatin1Char(' ') && !validFoodName(&one, 1))) {
+            c.reason = QStringLiteral("\"%1\" cannot be in a food name (a-z, space and - only)").arg(ch);
+            return c;
+        }
+    }
+    if (c.name.size() > proto::kFoodNameMax) {
+        c.reason = QStringLiteral("a food name has at most %1 characters").arg(proto::kFoodNameMax);
+        return c;
+    }
+    if (c.name.startsWith(QLatin1Char(' '))) {
+        c.reason = QStringLiteral("a food name cannot start with a space");
+        return c;
+    }
+    if (validFoodName(bytes.constData(), uint8_t(bytes.size()))) {
+        c.verdict = FoodNameCheck::Verdict::Acceptable;
+        return c;
+    }
+    // Only a trailing space is left: more letters may follow.
+    c.verdict = FoodNameCheck::Verdict::Intermediate;
+    c.reason = QStringLiteral("a food name cannot end with a space");
+    return c;
+}
+
+// --- Voice ---------------------------------------------------------------------------------
+
+QByteArray voicePhrase(const QString &text)
+{
+    // As RobotClient::voice: the framing characters and control bytes become spaces.
+    QByteArray t = text.toUtf8();
+    for (char &c : t)
+        if (c == '#' || c == '.' || c == '*' || uchar(c) < 0x20 || c == 0x7F)
+            c = ' ';
+    return t.simplified();
+}
+
+VoicePreview previewVoice(const QString &text, const Settings &robot)
+{
+    VoicePreview v;
+    const QByteArray phrase = voicePhrase(text);
+    if (phrase.size() > proto::kLineMax) {
+        v.tooLong = true;
+        v.match.kind = voice::Kind::None;
+        return v;
+    }
+    const char *foods[proto::kMaxBowls];
+    const int bowls = bowlsInUse(robot);
+    char names[proto::kMaxBowls][proto::kFoodNameMax + 1];
+    for (int b = 0; b < proto::kMaxBowls; ++b) {
+        // The mirror may hold a name without its NUL only if it is 11 long: copy it bounded.
+        qstrncpy(names[b], robot.foods[b], sizeof names[b]);
+        foods[b] = b < bowls ? names[b] : "";
+    }
+    v.match = voice::match(phrase.constData(), uint8_t(phrase.size()), foods, proto::kMaxBowls);
+    if (v.match.kind == voice::Kind::Food || v.match.kind == voice::Kind::Ambiguous) {
+        v.bowl = v.match.food + 1;
+        v.food = QString::fromLatin1(names[v.match.food]);
+    }
+    if (v.match.kind == voice::Kind::Ambiguous) {
+        v.otherBowl = v.match.other + 1;
+        v.otherFood = QString::fromLatin1(names[v.match.other]);
+    }
+    return v;
+}
+
+// --- Events --------------------------------------------------------------------------------
+
+RobotEvent describeEvent(const QString &text)
+{
+    RobotEvent e;
+    const QStringList w = text.split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    const QString first = w.value(0);
+    if (first == QLatin1String("voice")) {
+        e.kind = RobotEvent::Kind::Voice;
+        e.what = w.value(1);
+    } else if (first == QLatin1String("cycle")) {
+        bool ok = false;
+        const int bowl = w.value(1).toInt(&ok);
+        if (ok && bowl >= 1 && bowl <= proto::kMaxBowls && w.size() >= 3) {
+            e.kind = RobotEvent::Kind::Cycle;
+            e.bowl = bowl;
+            e.what = w.value(2);
+        }
+    } else if (first == QLatin1String("move")) {
+        e.kind = RobotEvent::Kind::Move;
+        e.what = w.value(1);
+    } else if (first == QLatin1String("stop")) {
+        e.kind = RobotEvent::Kind::Stop;
+    } else if (first == QLatin1String("resume")) {
+        e.kind = RobotEvent::Kind::Resume;
+    } else if (first == QLatin1String("reset")) {
+        e.kind = RobotEvent::Kind::Reset;
+    } else if (first == QLatin1String("jog")) {
+        e.kind = RobotEvent::Kind::Jog;
+        e.what = w.value(1);
+    } else if (first == QLatin1String("fault")) {
+        e.kind = RobotEvent::Kind::Fault;
+        e.what = w.value(1);
+    }
+    return e;
+}
+
+bool endsCycle(const RobotEvent &e)
+{
+    return e.kind == RobotEvent::Kind::Cycle &&
+           (e.what == QLatin1String("done") || e.what == QLatin1String("abort"));
+}
+
+// --- The model -----------------------------------------------------------------------------
+
+ConsoleModel *ConsoleModel::of(Connection *connection)
+{
+    if (!connection)
+        return nullptr;
+    auto *model = connection->findChild<ConsoleModel *>(QString(), Qt::FindDirectChildrenOnly);
+    return model ? model : new ConsoleModel(connection, connection);
+}
+
+ConsoleModel::ConsoleModel(Connection *connection, QObject *parent)
+    : QObject(parent), connection_(connection)
+{
+    if (RobotClient *c = client()) {
+        connect(c, &RobotClient::stateChanged, this, &ConsoleModel::differencesChanged);
+        connect(c, &RobotClient::statusChanged, this, &ConsoleModel::differencesChanged);
+    }
+}
+
+Connection *ConsoleModel::connection() const { return connection_; }
+
+RobotClient *ConsoleModel::client() const
+{
+    return connection_ ? connection_->client() : nullptr;
+}
+
+bool ConsoleModel::robotReady() const
+{
+    return client() && client()->status() == RobotClient::Status::Ready;
+}
+
+void ConsoleModel::setStoreDirectory(const QString &directory)
+{
+    store_ = ProfileStore(directory);
+    open_ = false;
+    profile_ = Profile();
+    emit listingChanged();
+    emit profileChanged();
+    emit differencesChanged();
+}
+
+void ConsoleModel::setOpen(const Profile &p)
+{
+    profile_ = p;
+    open_ = true;
+    rememberLast();
+    emit profileChanged();
+    emit differencesChanged();
+}
+
+void ConsoleModel::rememberLast()
+{
+    QSettings().setValue(QLatin1String(kLastProfileKey), profile_.id);
+}
+
+QString ConsoleModel::openProfile(const QString &id)
+{
+    const ProfileStore::Loaded loaded = store_.load(id);
+    if (!loaded.profile)
+        return loaded.error;
+    setOpen(*loaded.profile);
+    return QString();
+}
+
+QString ConsoleModel::ensureProfile(const QString &preferredId)
+{
+    if (open_)
+        return QString();
+    QStringList tries;
+    tries << preferredId << QSettings().value(QLatin1String(kLastProfileKey)).toString();
+    const ProfileStore::Listing l = store_.list();
+    if (!l.profiles.isEmpty())
+        tries << l.profiles.first().id;
+    for (const QString &id : tries)
+        if (!id.isEmpty() && openProfile(id).isEmpty())
+            return QString();
+    // A first start: the robot's values if it is here (so nothing differs), else the factory's.
+    return createProfile(QStringLiteral("My robot"), QString(), QString(),
+                         robotReady() ? Source::Robot : Source::Defaults)
+        .error;
+}
+
+ProfileStore::Result ConsoleModel::createProfile(const QString &name, const QString &person,
+                                                 const QString &setting, Source from)
+{
+    ProfileStore::Result r;
+    Profile p;
+    switch (from) {
+    case Source::Robot:
+        if (!robotReady()) {
+            r.error = QStringLiteral("not created: no robot is connected to take the values from");
+            return r;
+        }
+        p = Profile::fromSettings(client()->state());
+        break;
+    case Source::Current:
+        if (!open_) {
+            r.error = QStringLiteral("not created: no profile is open to copy");
+            return r;
+        }
+        p = profile_;
+        break;
+    case Source::Defaults:
+        p = Profile::defaults();
+        break;
+    }
+    p.id.clear();
+    p.name = name.trimmed();
+    p.person = person.trimmed();
+    p.setting = setting.trimmed();
+    p.notes.clear();
+    if (p.name.isEmpty()) {
+        r.error = QStringLiteral("not created: a profile needs a name");
+        return r;
+    }
+    r = store_.save(p);
+    if (!r.ok())
+        return r;
+    emit listingChanged();
+    const QString error = openProfile(r.id);
+    if (!error.isEmpty())
+        r.error = error;
+    return r;
+}
+
+QString ConsoleModel::saveProfile(const Profile &p)
+{
+    const ProfileStore::Result r = store_.save(p);
+    if (!r.ok())
+        return r.error;
+    profile_ = p;
+    emit profileChanged();
+    emit differencesChanged();
+    return QString();
+}
+
+QString ConsoleModel::describeProfile(const QString &name, const QString &person,
+                                      const QString &setting, const QString &notes)
+{
+    if (!open_)
+        return QStringLiteral("no profile is open");
+    if (name.trimmed().isEmpty())
+        return QStringLiteral("a profile needs a name");
+    Profile p = profile_;
+    p.name = name.trimmed();
+    p.person = person.trimmed();
+    p.setting = setting.trimmed();
+    p.notes = notes;
+    if (p == profile_)
+        return QString();
+    const QString error = saveProfile(p);
+    if (error.isEmpty())
+        emit listingChanged();
+    return error;
+}
+
+QString ConsoleModel::setValue(proto::Setting s, int value)
+{
+    if (!open_)
+        return QStringLiteral("no profile is open");
+    if (int(s) >= proto::kNumericSettings)
+        return QStringLiteral("not a numeric setting");
+    if (profile_.value(s) == value)
+        return QString();
+    Profile p = profile_;
+    p.setValue(s, value);
+    const QStringList problems = p.problems();
+    if (!problems.isEmpty())
+        return problems.join(QLatin1Char('\n'));
+    return saveProfile(p);
+}
+
+QString ConsoleModel::setFood(uint8_t bowl0, const QString &name)
+{
+    if (!open_)
+        return QStringLiteral("no profile is open");
+    if (bowl0 >= proto::kMaxBowls)
+        return QStringLiteral("there is no such bowl");
+    const FoodNameCheck c = checkFoodName(name);
+    if (c.verdict != FoodNameCheck::Verdict::Acceptable)
+        return QStringLiteral("food %1: %2").arg(bowl0 + 1).arg(c.reason);
+    if (profile_.foods[bowl0] == c.name)
+        return QString();
+    Profile p = profile_;
+    p.foods[bowl0] = c.name;
+    return saveProfile(p);
+}
+
+QString ConsoleModel::setPose(uint8_t slot, const Profile::Pose &pose)
+{
+    if (!open_)
+        return QStringLiteral("no profile is open");
+    if (slot >= proto::kSlots)
+        return QStringLiteral("there is no such pose slot");
+    if (profile_.poses[slot] == pose)
+        return QString();
+    Profile p = profile_;
+    p.poses[slot] = pose;
+    const QStringList problems = p.problems();
+    if (!problems.isEmpty())
+        return problems.join(QLatin1Char('\n'));
+    return saveProfile(p);
+}
+
+ProfileStore::Result ConsoleModel::importFile(const QString &path)
+{
+    ProfileStore::Result r = store_.importFile(path);
+    if (!r.ok())
+        return r;
+    emit listingChanged();
+    const QString error = openProfile(r.id);
+    if (!error.isEmpty())
+        r.error = error;
+    return r;
+}
+
+QString ConsoleModel::exportTo(const QString &path) const
+{
+    if (!open_)
+        return QStringLiteral("no profile is open");
+    return store_.exportTo(profile_.id, path);
+}
+
+QList<Difference> ConsoleModel::differences() const
+{
+    if (!open_ || !robotReady())
+        return {};
+    return diff(profile_, Profile::fromSettings(client()->state()));
+}
+
+QString ConsoleModel::takeRobotValues()
+{
+    if (!robotReady())
+        return QStringLiteral("no robot is connected");
+    if (!open_)
+        return QStringLiteral("no profile is open");
+    Profile p = Profile::fromSettings(client()->state());
+    p.id = profile_.id;
+    p.name = profile_.name;
+    p.person = profile_.person;
+    p.setting = profile_.setting;
+    p.notes = profile_.notes;
+    if (p == profile_)
+        return QString();
+    return saveProfile(p);
+}
+
+// --- Upload --------------------------------------------------------------------------------
+
+namespace {
+
+struct UploadStep {
+    enum class Kind { Value, Food, Pose } kind;
+    int index; // setting, bowl or slot
+    QString what() const
+    {
+        switch (kind) {
+        case Kind::Value: return QStringLiteral("setting ") + settingName(settingAt(index));
+        case Kind::Food: return QStringLiteral("food %1").arg(index + 1);
+        case Kind::Pose: return QStringLiteral("pose ") + slotName(uint8_t(index));
+        }
+        return QString();
+    }
+};
+
+// Everything target holds that robot does not. The table plane and the calibration go last,
+// after the poses: the robot refuses a plane that would leave a pose below it, and a pose
+// below its present plane, so whichever order fails first is tried again after the other.
+QVector<UploadStep> changes(const Profile &target, const Profile &robot)
+{
+    QVector<UploadStep> steps;
+    for (int i = 0; i < proto::kNumericSettings; ++i)
+        if (!movesTheTable(settingAt(i)) && target.values[i] != robot.values[i])
+            steps.push_back({UploadStep::Kind::Value, i});
+    for (int b = 0; b < proto::kMaxBowls; ++b)
+        if (target.foods[b] != robot.foods[b])
+            steps.push_back({UploadStep::Kind::Food, b});
+    for (int slot = 0; slot < proto::kSlots; ++slot)
+        if (target.poses[slot] != robot.poses[slot])
+            steps.push_back({UploadStep::Kind::Pose, slot});
+    for (int i = 0; i < proto::kNumericSettings; ++i)
+        if (movesTheTable(settingAt(i)) && target.values[i] != robot.values[i])
+            steps.push_back({UploadStep::Kind::Value, i});
+    return steps;
+}
+
+} // namespace
+
+struct ConsoleModel::UploadRun {
+    Settings target{};
+    QVector<UploadStep> pending, deferred;
+    QString deferredWhy;
+    bool progressed = false;
+    int sent = 0, total = 0;
+    Done done;
+};
+
+void ConsoleModel::upload(Done done)
+{
+    auto fail = [&done](const QString &why) {
+        if (done)
+            done(false, why);
+    };
+    if (!robotReady())
+        return fail(QStringLiteral("no robot is connected"));
+    if (!open_)
+        return fail(QStringLiteral("no profile is open"));
+    if (uploading_)
+        return fail(QStringLiteral("an upload is already under way"));
+    const std::optional<Settings> target = profile_.toSettings();
+    if (!target)
+        return fail(QStringLiteral("the profile is not valid: ") + profile_.problems().join(QStringLiteral("; ")));
+
+    auto run = std::make_shared<UploadRun>();
+    run->target = *target;
+    run->pending = changes(profile_, Profile::fromSettings(client()->state()));
+    run->total = run->pending.size();
+    run->done = std::move(done);
+    uploading_ = true;
+    emit uploadProgress(0, run->total);
+    uploadNext(run);
+}
+
+void ConsoleModel::uploadFinish(const std::shared_ptr<UploadRun> &run, bool ok, const QString &message)
+{
+    uploading_ = false;
+    emit differencesChanged();
+    if (run->done)
+        run->done(ok, message);
+}
+
+// One step at a time, each after the previous reply: a failure must stop what follows.
+void ConsoleModel::uploadNext(const std::shared_ptr<UploadRun> &run)
+{
+    RobotClient *c = client();
+    if (!c)
+        return uploadFinish(run, false, QStringLiteral("the connection is gone"));
+    if (run->pending.isEmpty() && !run->deferred.isEmpty()) {
+        if (!run->progressed)
+            return uploadFinish(run, false, QStringLiteral("not uploaded: %1").arg(run->deferredWhy));
+        run->pending = run->deferred;
+        run->deferred.clear();
+        run->progressed = false;
+    }
+    QPointer<ConsoleModel> self(this);
+    if (run->pending.isEmpty()) {
+        c->save([self, run](const RobotResult &r) {
+            if (!self)
+                return;
+            if (r.ok)
+                self->uploadFinish(run, true, QStringLiteral("%1 change(s) sent and saved on the robot").arg(run->sent));
+            else
+                self->uploadFinish(run, false, QStringLiteral("the robot did not save: %1").arg(r.message()));
+        });
+        return;
+    }
+    const UploadStep step = run->pending.takeFirst();
+    auto reply = [self, run, step](const RobotResult &r) {
+        if (!self)
+            return;
+        if (r.ok) {
+            ++run->sent;
+            run->progressed = true;
+            emit self->uploadProgress(run->sent, run->total);
+        } else if (!r.timedOut && !r.dropped && r.error == int(proto::Error::BelowTable)) {
+            run->deferred << step;
+            run->deferredWhy = QStringLiteral("%1: %2 (the robot keeps the arm and every pose above its "
+                                              "table plane)")
+                                   .arg(step.what(), r.message());
+        } else {
+            return self->uploadFinish(run, false,
+                                      QStringLiteral("upload stopped at %1: %2; what was sent before it is in "
+                                                     "the robot's working memory, not saved")
+                                          .arg(step.what(), r.message()));
+        }
+        self->uploadNext(run);
+    };
+    switch (step.kind) {
+    case UploadStep::Kind::Value:
+        c->setSetting(settingAt(step.index), run->target.values[step.index], reply);
+        break;
+    case UploadStep::Kind::Food: {
+        const char *name = run->target.foods[step.index];
+        c->setFood(uint8_t(step.index), QString::fromLatin1(name, int(qstrnlen(name, proto::kFoodNameMax + 1))), reply);
+        break;
+    }
+    case UploadStep::Kind::Pose:
+        c->setPose(uint8_t(step.index), run->target.poses[step.index], reply);
+        break;
+    }
+}
+
+// --- Teaching ------------------------------------------------------------------------------
+
+void ConsoleModel::teach(uint8_t slot, Done done)
+{
+    auto fail = [&done](const QString &why) {
+        if (done)
+            done(false, why);
+    };
+    RobotClient *c = client();
+    if (!robotReady() || !c->hasTelemetry())
+        return fail(QStringLiteral("no robot is connected"));
+    if (slot >= proto::kSlots)
+        return fail(QStringLiteral("there is no such pose slot"));
+    const proto::State state = c->telemetry().state;
+    if (state != proto::State::Idle && state != proto::State::Held)
+        return fail(QStringLiteral("the arm is still moving: wait until it holds still"));
+    const ServoPose pose = poseOf(c->telemetry());
+    const PathCheck check = checkTaughtPose(c->state(), slot, pose);
+    if (!check.ok)
+        return fail(check.reason);
+
+    const ServoPose before = poseOf(c->state(), slot);
+    QPointer<ConsoleModel> self(this);
+    c->teach(slot, [self, slot, pose, before, done](const RobotResult &r) {
+        auto report = [&done](bool ok, const QString &message) {
+            if (done)
+                done(ok, message);
+        };
+        if (!self || !self->client())
+            return report(false, QStringLiteral("the connection is gone"));
+        RobotClient *robot = self->client();
+        if (!r.ok)
+            return report(false, QStringLiteral("the robot refused: %1").arg(r.message()));
+        const ServoPose taken = poseOf(robot->state(), slot);
+        if (taken != pose) {
+            // The arm moved between the check and "here": check what the robot took instead.
+            const PathCheck again = checkTaughtPose(robot->state(), slot, taken);
+            if (!again.ok) {
+                robot->setPose(slot, before.data());
+                return report(false, again.reason + QStringLiteral(" (the pose was put back)"));
+            }
+        }
+        QString warning;
+        self->ensureProfile();
+        if (self->open_) {
+            Profile p = self->profile_;
+            std::copy(taken.begin(), taken.end(), p.poses[slot].begin());
+            if (slot == proto::kSlotMouth)
+                p.setValue(Setting::MouthZ, robot->state().value(Setting::MouthZ));
+            warning = self->saveProfile(p);
+        }
+        report(true, warning.isEmpty() ? QString()
+                                       : QStringLiteral("taught, but the profile was not saved: ") + warning);
+    });
+}
+
+void ConsoleModel::sendFood(uint8_t bowl0, const QString &name, Done done)
+{
+    auto fail = [&done](const QString &why) {
+        if (done)
+            done(false, why);
+    };
+    if (!robotReady())
+        return fail(QStringLiteral("no robot is connected"));
+    if (bowl0 >= proto::kMaxBowls)
+        return fail(QStringLiteral("there is no such bowl"));
+    const FoodNameCheck check = checkFoodName(name);
+    if (check.verdict != FoodNameCheck::Verdict::Acceptable)
+        return fail(QStringLiteral("food %1: %2").arg(bowl0 + 1).arg(check.reason));
+    QPointer<ConsoleModel> self(this);
+    const QString lower = check.name;
+    client()->setFood(bowl0, lower, [self, bowl0, lower, done](const RobotResult &r) {
+        if (!r.ok) {
+            if (done)
+                done(false, QStringLiteral("food %1: the robot refused: %2").arg(bowl0 + 1).arg(r.message()));
+            return;
+        }
+        QString warning;
+        if (self) {
+            self->ensureProfile();
+            if (self->open_)
+                warning = self->setFood(bowl0, lower);
+        }
+        if (done)
+            done(true, warning);
+    });
+}
+
+} // namespace spoonful

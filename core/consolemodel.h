@@ -1,0 +1,188 @@
+// consolemodel.h - what the console's teach, settings and voice views show and do, without widgets.
+//
+// The robot is the source of truth (design.md); the console keeps a profile of its own (the one
+// open in the pose library) and shows where the two differ. ConsoleModel holds that profile and
+// the ProfileStore, compares the profile with the robot's state, uploads it on request (never on
+// its own), and teaches poses only after the taught feeding cycle passes checkPath. The free
+// functions are the rules the views need (the cycle a pose belongs to, the calibration held in
+// the settings, food-name checks, the voice preview, what an event means), so that app/ holds
+// views only. Messages are plain English for people, as the rest of core gives them.
+#ifndef SPOONFUL_CORE_CONSOLEMODEL_H
+#define SPOONFUL_CORE_CONSOLEMODEL_H
+
+#include <QObject>
+#include <QPointer>
+#include <QString>
+#include <QVector>
+
+#include <functional>
+#include <memory>
+
+#include "kinematics.h"
+#include "profile.h"
+#include "profilestore.h"
+#include "settings.h"
+#include "voice.h"
+
+namespace spoonful {
+
+class Connection;
+class RobotClient;
+
+// --- Rules taken from the settings ---------------------------------------------------------
+
+// (The calibration the settings hold is kinematics.h's calibrationOf.)
+// The table plane in inches (the setting is in tenths of an inch).
+double tableInchesOf(const Settings &s);
+// The rules the firmware keeps: its table plane; level within checkPath's default tolerance.
+PathRules pathRulesOf(const Settings &s);
+ServoPose poseOf(const Settings &s, uint8_t slot);
+ServoPose poseOf(const proto::Telemetry &t);
+
+// One bowl's feeding cycle as the firmware drives it: rest, approach, dip, scoop, lift, mouth,
+// rest; the lift -> mouth move carries food. replaceSlot (if < kSlots) takes replacement.
+QVector<PathPoint> taughtCycle(const Settings &s, uint8_t bowl0, int replaceSlot = -1,
+                               const ServoPose &replacement = {});
+// The bowls whose cycle uses the slot: rest and mouth every bowl in use, a bowl slot its bowl.
+QVector<uint8_t> bowlsUsing(const Settings &s, uint8_t slot);
+// checkPath on every cycle that uses slot, with pose in it. The reason names the bowl first:
+// "bowl 1: segment 2 (b1.approach (new) -> b1.dip) at 10%: the spoon tip is 0.02 in below the table".
+PathCheck checkTaughtPose(const Settings &s, uint8_t slot, const ServoPose &pose);
+
+// Sideways jog, spoon height and pitch kept: to the robot's left (positive inches) or right,
+// at right angles to the horizontal line from the tip towards the mouth pose's tip (or, with
+// the tip right above the mouth, to the arm's facing direction).
+JogResult jogSideways(const ServoPose &current, const ServoPose &mouth, double inches,
+                      JogPitch pitch = JogPitch::Keep,
+                      const Calibration &cal = Calibration::defaults(),
+                      double tableInches = kNoTable);
+
+// --- Food names ----------------------------------------------------------------------------
+
+struct FoodNameCheck {
+    enum class Verdict { Acceptable, Intermediate, Invalid };
+    Verdict verdict = Verdict::Invalid;
+    QString name;   // lower-cased, as the robot stores it
+    QString reason; // why it is not (yet) acceptable, for people
+};
+// The firmware's rule (validFoodName: 0-11 of a-z, space, '-', no space at either end), upper
+// case folded to lower as the robot does. A trailing space while typing is Intermediate.
+FoodNameCheck checkFoodName(const QString &text);
+
+// --- Voice ---------------------------------------------------------------------------------
+
+// The phrase bytes the robot receives for text (RobotClient::voice sends them as "*...#").
+QByteArray voicePhrase(const QString &text);
+struct VoicePreview {
+    voice::Match match{voice::Kind::Empty, 0, 0, 0};
+    bool tooLong = false; // the robot would refuse the line (error:4) before matching it
+    int bowl = 0;         // 1-based, for Food and Ambiguous
+    int otherBowl = 0;    // 1-based, for Ambiguous
+    QString food, otherFood;
+};
+// What the robot will make of text: the firmware's matcher on the robot's foods in use.
+VoicePreview previewVoice(const QString &text, const Settings &robot);
+
+// --- Events --------------------------------------------------------------------------------
+
+struct RobotEvent {
+    enum class Kind { Voice, Cycle, Move, Stop, Resume, Reset, Jog, Fault, Other };
+    Kind kind = Kind::Other;
+    int bowl = 0;  // 1-based, for Cycle events
+    QString what;  // the word after the bowl or the kind: "start", "done", "food", "timeout" ...
+};
+// What an event line ("cycle 2 start", without the brackets) is about.
+RobotEvent describeEvent(const QString &text);
+// A cycle that is over: done, abort or timeout (the arm goes back or holds).
+bool endsCycle(const RobotEvent &e);
+
+// --- The model -----------------------------------------------------------------------------
+
+class ConsoleModel : public QObject {
+    Q_OBJECT
+public:
+    using Done = std::function<void(bool ok, const QString &message)>;
+    enum class Source { Robot, Current, Defaults };
+
+    // The one model of a Connection, made on first use as its child: every view that is given
+    // the Connection shares it (and so the same profile).
+    static ConsoleModel *of(Connection *connection);
+
+    explicit ConsoleModel(Connection *connection, QObject *parent = nullptr);
+
+    Connection *connection() const;
+    RobotClient *client() const;
+    // True when the client is Ready: its state() mirrors the robot.
+    bool robotReady() const;
+
+    // --- The pose library
+    const ProfileStore &store() const { return store_; }
+    // Another directory (tests, a second library); the open profile is closed.
+    void setStoreDirectory(const QString &directory);
+    ProfileStore::Listing listing() const { return store_.list(); }
+
+    bool hasProfile() const { return open_; }
+    const Profile &profile() const { return profile_; }
+    QString profileId() const { return open_ ? profile_.id : QString(); }
+
+    // Opens a stored profile; the error (file and problem) when it cannot, nothing changed.
+    QString openProfile(const QString &id);
+    // Opens some profile if none is open: preferredId, else the last one used (QSettings key
+    // "settings/lastProfile"), else the first listed, else a new one from the factory defaults.
+    QString ensureProfile(const QString &preferredId = QString());
+    // A new stored profile, opened. Its robot part from the robot's state (only when ready),
+    // the open profile or the factory defaults.
+    ProfileStore::Result createProfile(const QString &name, const QString &person,
+                                       const QString &setting, Source from);
+    // The console-only fields of the open profile.
+    QString describeProfile(const QString &name, const QString &person, const QString &setting,
+                            const QString &notes);
+    // Edits of the open profile, each checked with the firmware's rules and saved at once;
+    // an error and no change when refused.
+    QString setValue(proto::Setting s, int value);
+    QString setFood(uint8_t bowl0, const QString &name);
+    QString setPose(uint8_t slot, const Profile::Pose &pose);
+    ProfileStore::Result importFile(const QString &path); // imports and opens
+    QString exportTo(const QString &path) const;          // the open profile
+
+    // --- The robot
+    // Field by field where the open profile and the robot differ; empty unless the robot is
+    // ready and a profile is open.
+    QList<Difference> differences() const;
+    // The robot's values become the open profile's (names and notes kept) and are saved.
+    QString takeRobotValues();
+    bool uploading() const { return uploading_; }
+    // Sends every value, food and pose of the open profile that the robot does not hold, then
+    // saves the robot's EEPROM ($W). Never called by the model itself.
+    void upload(Done done);
+    // Teaches the arm's present pose to slot: the cycles that use the slot are checked first
+    // (checkTaughtPose) and a failure teaches nothing. On success the open profile takes the
+    // pose too (and mouthz when the slot is the mouth).
+    void teach(uint8_t slot, Done done);
+    // Sends a food name to the robot; on its ok the open profile takes it too.
+    void sendFood(uint8_t bowl0, const QString &name, Done done);
+
+signals:
+    void profileChanged();    // another profile, or a field of it
+    void listingChanged();    // a profile was created or imported
+    void differencesChanged();
+    void uploadProgress(int sent, int total);
+
+private:
+    struct UploadRun;
+    void uploadNext(const std::shared_ptr<UploadRun> &run);
+    void uploadFinish(const std::shared_ptr<UploadRun> &run, bool ok, const QString &message);
+    QString saveProfile(const Profile &p);
+    void setOpen(const Profile &p);
+    void rememberLast();
+
+    QPointer<Connection> connection_;
+    ProfileStore store_;
+    Profile profile_;
+    bool open_ = false;
+    bool uploading_ = false;
+};
+
+} // namespace spoonful
+
+#endif
