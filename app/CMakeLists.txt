@@ -1,1 +1,48 @@
-# The caregiver console (Qt Widgets) arrives with its own issue.
+# The caregiver console (Qt Widgets): views and user flow only; everything it shows comes from
+# spoonful_core. Translations live in translations/ and are embedded under :/i18n.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts LinguistTools)
+
+set(APP_SOURCES
+  main.cpp
+  mainwindow.h mainwindow.cpp
+  connectpanel.h connectpanel.cpp
+  stopbar.h stopbar.cpp
+  trafficview.h trafficview.cpp
+  stopkeys.h stopkeys.cpp
+  language.h language.cpp
+  bluetoothscan.h bluetoothscan.cpp
+  screenshots.h screenshots.cpp
+  livepanel.h livepanel.cpp
+  armview.h armview.cpp
+  traceplot.h traceplot.cpp
+  teachpanel.h teachpanel.cpp
+  settingspanel.h settingspanel.cpp
+  voicepanel.h voicepanel.cpp
+  jogrepeater.h jogrepeater.cpp
+  slowtry.h slowtry.cpp
+)
+# Everything but main.cpp goes into a library, so GUI tests drive the very widgets the app shows.
+list(FILTER APP_SOURCES EXCLUDE REGEX "main\\.cpp$")
+add_library(spoonful_app STATIC ${APP_SOURCES})
+set_target_properties(spoonful_app PROPERTIES AUTOMOC ON AUTORCC ON)
+target_include_directories(spoonful_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(spoonful_app PUBLIC spoonful_core Qt6::Widgets Qt6::Charts)
+
+# Spanish and French, embedded under :/i18n as spoonful_<lang>.qm. lupdate reads the app's
+# sources and core's link messages, which the Connect view shows as they are.
+# `cmake --build B --target update_translations` refreshes the .ts files.
+qt_add_translations(spoonful_app
+  TS_FILES
+    ${CMAKE_SOURCE_DIR}/translations/spoonful_es.ts
+    ${CMAKE_SOURCE_DIR}/translations/spoonful_fr.ts
+  SOURCES
+    ${APP_SOURCES}
+    ${CMAKE_SOURCE_DIR}/core/seriallink.cpp
+    ${CMAKE_SOURCE_DIR}/core/bluetoothlink.cpp
+    ${CMAKE_SOURCE_DIR}/core/bluetoothbackend.cpp
+    ${CMAKE_SOURCE_DIR}/core/simlink.cpp
+  LUPDATE_OPTIONS -no-obsolete)
+
+add_executable(spoonful-console main.cpp)
+target_link_libraries(spoonful-console PRIVATE spoonful_app)
+install(TARGETS spoonful-console RUNTIME DESTINATION bin)

@@ -1,0 +1,191 @@
+// bluetoothscan.cpp - see bluetoothscan.h.
+#include "bluetoothscan.h"
+
+#include <QBluetoothDeviceDiscoveryAgent>
+
+#include <algorithm>
+
+namespace spoonful::ui {
+
+BluetoothScan::BluetoothScan(QObject *parent) : QObject(parent)
+{
+    limit_.setSingleShot(true);
+    limit_.setInterval(kSearchLimitMs);
+    connect(&limit_, &QTimer::timeout, this, [this] {
+        stop();
+        emit message(tr("The search took too long and was stopped. Switch the robot on, make "
+                        "sure no phone is connected to it, and search again."), true);
+    });
+}
+
+BluetoothScan::~BluetoothScan() { stop(); }
+
+bool BluetoothScan::isLikelyRobot(const QString &name)
+{
+    const QString n = name.trimmed().toLower();
+    return n.startsWith(QLatin1String("hc-06")) || n.startsWith(QLatin1String("hc-05"))
+           || n.startsWith(QLatin1String("hc06")) || n.startsWith(QLatin1String("linvor"))
+           || n.contains(QLatin1String("spoonful"));
+}
+
+bool BluetoothScan::ensureAdapter()
+{
+    if (!local_) {
+        local_ = new QBluetoothLocalDevice(this);
+        connect(local_, &QBluetoothLocalDevice::pairingFinished, this,
+                [this](const QBluetoothAddress &address, QBluetoothLocalDevice::Pairing pairing) {
+                    for (Device &d : devices_)
+                        if (d.address == address)
+                            d.paired = pairing != QBluetoothLocalDevice::Unpaired;
+                    emit devicesChanged();
+                    if (pairing == QBluetoothLocalDevice::Unpaired)
+                        emit message(tr("%1 is not paired.").arg(address.toString()), true);
+                    else
+                        emit message(tr("Paired with %1. Now press Connect.").arg(address.toString()), false);
+                });
+        connect(local_, &QBluetoothLocalDevice::errorOccurred, this,
+                [this](QBluetoothLocalDevice::Error error) {
+                    if (error == QBluetoothLocalDevice::PairingError)
+                        emit message(tr("Pairing failed. Check that the robot is on and near, that "
+                                        "its PIN is 1234 (the HC-06's default), or pair it in the "
+                                        "system's Bluetooth settings instead."), true);
+                    else
+                        emit message(tr("Bluetooth reported an error. Check that Bluetooth is "
+                                        "switched on, then try again."), true);
+                });
+    }
+    if (!local_->isValid()) {
+        emit message(tr("This computer has no Bluetooth adapter, or it is switched off. Plug in "
+                        "an adapter or switch Bluetooth on; a USB cable to the robot (Serial "
+                        "port) or the simulated robot work without one."), true);
+        // A new local device next time: an adapter plugged in meanwhile must count.
+        local_->deleteLater();
+        local_ = nullptr;
+        return false;
+    }
+    if (local_->hostMode() == QBluetoothLocalDevice::HostPoweredOff) {
+        emit message(tr("Bluetooth is switched off on this computer. Switch it on (in the system "
+                        "settings, or: bluetoothctl power on), then search again."), true);
+        return false;
+    }
+    return true;
+}
+
+bool BluetoothScan::start()
+{
+    if (running())
+        return true;
+    if (!ensureAdapter())
+        return false;
+    devices_.clear();
+    emit devicesChanged();
+    agent_ = new QBluetoothDeviceDiscoveryAgent(local_->address(), this);
+    connect(agent_, &QBluetoothDeviceDiscoveryAgent::deviceDiscovered, this, &BluetoothScan::onDiscovered);
+    connect(agent_, &QBluetoothDeviceDiscoveryAgent::deviceUpdated, this,
+            [this](const QBluetoothDeviceInfo &info, QBluetoothDeviceInfo::Fields) { onDiscovered(info); });
+    connect(agent_, &QBluetoothDeviceDiscoveryAgent::finished, this, &BluetoothScan::onFinished);
+    connect(agent_, &QBluetoothDeviceDiscoveryAgent::canceled, this, &BluetoothScan::onFinished);
+    connect(agent_, &QBluetoothDeviceDiscoveryAgent::errorOccurred, this,
+            [this](QBluetoothDeviceDiscoveryAgent::Error error) {
+                const QString detail = agent_ ? agent_->errorString() : QString();
+                stop();
+                if (error == QBluetoothDeviceDiscoveryAgent::PoweredOffError)
+                    emit message(tr("Bluetooth is switched off on this computer. Switch it on, "
+                                    "then search again."), true);
+                else if (error == QBluetoothDeviceDiscoveryAgent::InvalidBluetoothAdapterError)
+                    emit message(tr("This computer has no Bluetooth adapter, or it is switched "
+                                    "off. Plug in an adapter or switch Bluetooth on."), true);
+                else
+                    emit message(tr("The Bluetooth search failed (%1). Try again; if it keeps "
+                                    "failing, pair the robot in the system's Bluetooth settings.")
+                                     .arg(detail), true);
+            });
+    agent_->start(QBluetoothDeviceDiscoveryAgent::ClassicMethod);
+    if (!agent_ || !agent_->isActive()) {
+        // The error handler above has already said why.
+        stop();
+        return false;
+    }
+    limit_.start();
+    emit runningChanged(true);
+    emit message(tr("Searching for Bluetooth devices (about 15 s). Switch the robot on; its "
+                    "module is usually called HC-06."), false);
+    return true;
+}
+
+void BluetoothScan::stop()
+{
+    limit_.stop();
+    if (!agent_)
+        return;
+    QBluetoothDeviceDiscoveryAgent *agent = agent_;
+    agent_ = nullptr;
+    agent->disconnect(this);
+    agent->stop();
+    agent->deleteLater();
+    emit runningChanged(false);
+}
+
+bool BluetoothScan::running() const { return agent_ && agent_->isActive(); }
+
+void BluetoothScan::onDiscovered(const QBluetoothDeviceInfo &info)
+{
+    // Only classic devices carry the serial port profile the HC-06 speaks.
+    if (!(info.coreConfigurations() & QBluetoothDeviceInfo::BaseRateCoreConfiguration))
+        return;
+    Device d;
+    d.address = info.address();
+    d.name = info.name();
+    d.likelyRobot = isLikelyRobot(d.name);
+    d.paired = local_ && local_->pairingStatus(d.address) != QBluetoothLocalDevice::Unpaired;
+    auto same = std::find_if(devices_.begin(), devices_.end(),
+                             [&](const Device &o) { return o.address == d.address; });
+    if (same != devices_.end())
+        *same = d;
+    else
+        devices_ << d;
+    emit devicesChanged();
+}
+
+void BluetoothScan::onFinished()
+{
+    const int found = int(devices_.size());
+    stop();
+    if (found == 0)
+        emit message(tr("No Bluetooth device answered. Switch the robot on, keep it within a few "
+                        "metres, make sure no phone is connected to it, and search again."), true);
+    else
+        emit message(tr("Search finished: %n device(s) found. Choose the robot, pair it if it is "
+                        "not paired yet, then connect.", nullptr, found), false);
+}
+
+QList<BluetoothScan::Device> BluetoothScan::devices() const
+{
+    QList<Device> sorted = devices_;
+    std::stable_sort(sorted.begin(), sorted.end(), [](const Device &a, const Device &b) {
+        if (a.likelyRobot != b.likelyRobot)
+            return a.likelyRobot;
+        return a.name.compare(b.name, Qt::CaseInsensitive) < 0;
+    });
+    return sorted;
+}
+
+void BluetoothScan::pair(const QBluetoothAddress &address)
+{
+    if (address.isNull()) {
+        emit message(tr("Choose a device to pair first."), true);
+        return;
+    }
+    if (!ensureAdapter())
+        return;
+    emit message(tr("Pairing with %1: if the system asks for a PIN, the HC-06's is 1234.")
+                     .arg(address.toString()), false);
+    local_->requestPairing(address, QBluetoothLocalDevice::Paired);
+}
+
+bool BluetoothScan::isPaired(const QBluetoothAddress &address)
+{
+    return local_ && local_->isValid() && local_->pairingStatus(address) != QBluetoothLocalDevice::Unpaired;
+}
+
+} // namespace spoonful::ui

@@ -1,0 +1,67 @@
+// bluetoothscan.h - looking for the robot's Bluetooth module and pairing with it.
+//
+// A thin flow over Qt Bluetooth for the Connect panel: is there an adapter, is it on, which
+// devices answer a search (HC-06 modules first: they are called "HC-06", "linvor" or, for the
+// HC-05, "HC-05"), is a device paired, pair it. On a computer without an adapter start() says
+// so at once instead of searching. Connecting is BluetoothLink's business (core).
+#ifndef SPOONFUL_APP_BLUETOOTHSCAN_H
+#define SPOONFUL_APP_BLUETOOTHSCAN_H
+
+#include <QBluetoothAddress>
+#include <QBluetoothDeviceInfo>
+#include <QBluetoothLocalDevice>
+#include <QList>
+#include <QObject>
+#include <QPointer>
+#include <QTimer>
+
+class QBluetoothDeviceDiscoveryAgent;
+
+namespace spoonful::ui {
+
+class BluetoothScan : public QObject {
+    Q_OBJECT
+public:
+    struct Device {
+        QBluetoothAddress address;
+        QString name;
+        bool paired = false;
+        bool likelyRobot = false;
+    };
+    static constexpr int kSearchLimitMs = 40000; // a classic inquiry takes 10-15 s
+
+    explicit BluetoothScan(QObject *parent = nullptr);
+    ~BluetoothScan() override;
+
+    // Starts a search. false (and message() says why) when there is no adapter or it is off.
+    bool start();
+    void stop();
+    bool running() const;
+    // What was found, likely robots first, then by name.
+    QList<Device> devices() const;
+    // Asks the system to pair with address; the outcome arrives as message().
+    void pair(const QBluetoothAddress &address);
+    bool isPaired(const QBluetoothAddress &address);
+
+    static bool isLikelyRobot(const QString &name);
+
+signals:
+    void devicesChanged();
+    void runningChanged(bool running);
+    // A sentence for the panel; problem = it went wrong, and the sentence says what to do.
+    void message(const QString &text, bool problem);
+
+private:
+    bool ensureAdapter();
+    void onDiscovered(const QBluetoothDeviceInfo &info);
+    void onFinished();
+
+    QPointer<QBluetoothLocalDevice> local_;              // created on first use: slow to make
+    QPointer<QBluetoothDeviceDiscoveryAgent> agent_;
+    QList<Device> devices_;
+    QTimer limit_;
+};
+
+} // namespace spoonful::ui
+
+#endif

@@ -1,0 +1,147 @@
+// connectpanel.h - choosing the robot and seeing how the connection is doing.
+//
+// Three ways to a robot: the simulated robot (the default, so the console is useful with no
+// hardware), a serial port (listed ports, or any path typed in: ptys and /dev/rfcomm0 are not
+// listed), and Bluetooth (search, HC-06 modules first, pair, connect). Above them the state
+// of the connection, always: Disconnected / Connecting / Handshaking / Syncing / Ready /
+// Incompatible, the countdown to the next automatic retry, and the last failure in core's
+// words, which say what to do about it.
+//
+// Preferences: "connect/startup" (simulated, last or none: what to connect to at start-up),
+// "connect/last*" (the last robot chosen), "connect/serialPath", "connect/baud".
+#ifndef SPOONFUL_APP_CONNECTPANEL_H
+#define SPOONFUL_APP_CONNECTPANEL_H
+
+#include <QBluetoothAddress>
+#include <QDeadlineTimer>
+#include <QPointer>
+#include <QTimer>
+#include <QWidget>
+
+#include "simlink.h"
+
+class QComboBox;
+class QGroupBox;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QPushButton;
+
+namespace spoonful {
+class Connection;
+class Link;
+class Reconnector;
+}
+
+namespace spoonful::ui {
+
+class BluetoothScan;
+
+class ConnectPanel : public QWidget {
+    Q_OBJECT
+public:
+    enum class State { Disconnected, Connecting, Handshaking, Syncing, Ready, Incompatible };
+    Q_ENUM(State)
+
+    explicit ConnectPanel(spoonful::Connection *connection, QWidget *parent = nullptr);
+    ~ConnectPanel() override;
+
+    State state() const;
+    static QString stateName(State state);  // translated
+    QString detail() const;                 // the line under the state, e.g. the retry countdown
+    QString summary() const;                // one line for the status bar
+    QString problem() const { return problem_; }   // the failure shown, empty if none
+    QString bluetoothMessage() const;
+    QString serialMessage() const;
+
+    // How the simulated robot is made (speed, EEPROM file); the default runs in real time
+    // with an EEPROM in memory.
+    void setSimulatorOptions(const spoonful::SimLink::Options &options) { simOptions_ = options; }
+    const spoonful::SimLink::Options &simulatorOptions() const { return simOptions_; }
+
+public slots:
+    void connectSimulated();
+    void connectSerial(const QString &path, qint32 baud = 9600);
+    void connectBluetooth(const QBluetoothAddress &address, const QString &name = QString());
+    void disconnectRobot();
+    // What the preferences say: the simulated robot unless "connect/startup" says otherwise.
+    void connectAtStartup();
+    void refreshPorts();
+    void scanBluetooth();
+
+signals:
+    void summaryChanged(const QString &summary);
+
+protected:
+    void changeEvent(QEvent *event) override;
+    void showEvent(QShowEvent *event) override;
+
+private:
+    QGroupBox *buildStatus();
+    QGroupBox *buildSimulated();
+    QGroupBox *buildSerial();
+    QGroupBox *buildBluetooth();
+    void retranslate();
+    void watchLink();     // follows the Connection onto a new link and reconnector
+    void refresh();       // state, detail, problem, buttons
+    void remember(const QString &kind, const QString &target, const QString &name, qint32 baud);
+    void beginConnecting();
+    void connectFromSerialFields();
+    void connectFromBluetoothFields();
+    void showBluetoothDevices();
+    void showScanButton();
+    void setBluetoothMessage(const QString &text, bool problem);
+
+    spoonful::Connection *connection_;
+    spoonful::SimLink::Options simOptions_;
+    QPointer<spoonful::Link> watchedLink_;
+    QPointer<spoonful::Reconnector> watchedReconnector_;
+    QList<QMetaObject::Connection> linkConnections_;
+    QDeadlineTimer retryAt_{QDeadlineTimer::Forever}; // when the next retry comes; forever: unknown
+    int retryAttempt_ = 0;
+    QString problem_;
+    QString lastSummary_;
+    QTimer ticker_;        // the countdown, and link states that change without a signal
+    bool portsListed_ = false;
+    BluetoothScan *scan_ = nullptr;
+    QString bluetoothMessage_;
+    bool bluetoothProblem_ = false;
+
+    // Status
+    QGroupBox *statusBox_;
+    QLabel *stateLabel_;
+    QLabel *detailLabel_;
+    QLabel *problemIcon_;
+    QLabel *problemLabel_;
+    QLabel *hintLabel_;
+    QPushButton *disconnect_;
+    QLabel *startupLabel_;
+    QComboBox *startup_;
+    // Simulated robot
+    QGroupBox *simBox_;
+    QLabel *simText_;
+    QPushButton *simConnect_;
+    // Serial port
+    QGroupBox *serialBox_;
+    QListWidget *ports_;
+    QPushButton *refreshPorts_;
+    QLabel *pathLabel_;
+    QLineEdit *path_;
+    QLabel *baudLabel_;
+    QComboBox *baud_;
+    QPushButton *serialConnect_;
+    QLabel *serialStatus_;
+    // Bluetooth
+    QGroupBox *btBox_;
+    QPushButton *btScan_;
+    QListWidget *btDevices_;
+    QLabel *btAddressLabel_;
+    QLineEdit *btAddress_;
+    QPushButton *btPair_;
+    QPushButton *btConnect_;
+    QLabel *btStatus_;
+};
+
+} // namespace spoonful::ui
+
+#endif

@@ -1,0 +1,114 @@
+// jogrepeater.cpp - see jogrepeater.h.
+#include "jogrepeater.h"
+
+#include "robotclient.h"
+
+namespace spoonful::ui {
+
+JogRepeater::JogRepeater(RobotClient *client, QObject *parent) : QObject(parent), client_(client)
+{
+    timer_.setTimerType(Qt::PreciseTimer);
+    connect(&timer_, &QTimer::timeout, this, &JogRepeater::tick);
+}
+
+bool JogRepeater::ready() const
+{
+    return client_ && client_->status() == RobotClient::Status::Ready;
+}
+
+void JogRepeater::holdStep(int joint, double degrees)
+{
+    release();
+    if (!ready() || joint < 1 || joint > proto::kJoints)
+        return;
+    joint_ = joint;
+    degrees_ = degrees;
+    sendStep();
+    timer_.start(kFirstRepeatMs);
+}
+
+void JogRepeater::holdTarget(int joint)
+{
+    release();
+    if (!ready() || joint < 1 || joint > proto::kJoints)
+        return;
+    joint_ = joint;
+    target_ = true;
+    timer_.start(kRepeatMs);
+}
+
+void JogRepeater::setTarget(const Pose &target)
+{
+    pose_ = target;
+    if (inFlight_)
+        pending_ = true;
+    else
+        sendTarget();
+}
+
+void JogRepeater::release()
+{
+    const bool stepRepeated = joint_ && !target_ && repeated_;
+    joint_ = 0;
+    target_ = repeated_ = false;
+    timer_.stop();
+    if (stepRepeated && ready() && client_->telemetry().state == proto::State::Jogging)
+        client_->stop();
+}
+
+void JogRepeater::tick()
+{
+    timer_.setInterval(kRepeatMs);
+    if (!joint_ || !ready()) {
+        release();
+        return;
+    }
+    if (inFlight_)
+        return; // the next tick sends
+    repeated_ = true;
+    if (target_)
+        sendTarget();
+    else
+        sendStep();
+}
+
+void JogRepeater::sendStep()
+{
+    if (!ready())
+        return;
+    const int joint = joint_;
+    inFlight_ = true;
+    QPointer<JogRepeater> self(this);
+    client_->jog(joint, degrees_, [self, joint](const RobotResult &r) {
+        if (!self)
+            return;
+        self->inFlight_ = false;
+        if (!r.ok) {
+            self->release();
+            emit self->refused(joint, r.error, r.message());
+        }
+        if (self->pending_)
+            self->sendTarget();
+    });
+}
+
+void JogRepeater::sendTarget()
+{
+    pending_ = false;
+    if (!ready())
+        return;
+    inFlight_ = true;
+    const int joint = joint_;
+    QPointer<JogRepeater> self(this);
+    client_->jogTo(pose_.data(), [self, joint](const RobotResult &r) {
+        if (!self)
+            return;
+        self->inFlight_ = false;
+        if (!r.ok)
+            emit self->refused(joint, r.error, r.message());
+        if (self->pending_)
+            self->sendTarget();
+    });
+}
+
+} // namespace spoonful::ui

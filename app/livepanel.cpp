@@ -1,0 +1,520 @@
+// livepanel.cpp - see livepanel.h.
+#include "livepanel.h"
+
+#include <QEvent>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QSettings>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+#include "arm.h"
+#include "armview.h"
+#include "connection.h"
+#include "kinematics.h"
+#include "traceplot.h"
+
+namespace spoonful {
+namespace ui {
+
+namespace {
+
+constexpr int kDefaultWindow = 30; // seconds of plot history
+constexpr int kMinWindow = 5;
+constexpr int kMaxWindow = 600;
+constexpr double kZxFarthest = 240.0; // the sensor's range; 4095 (or anything beyond) is no reading
+
+QSettings preferences() { return QSettings(QStringLiteral("Spoonful"), QStringLiteral("Spoonful Console")); }
+
+// QLabel repaints on every setText; at 20 Hz most texts do not change.
+void setText(QLabel *label, const QString &text)
+{
+    if (label->text() != text)
+        label->setText(text);
+}
+
+// The robot's own calibration; the defaults while the mirror holds none that is usable.
+Calibration robotCalibration(const Settings &s)
+{
+    Calibration c = calibrationOf(s);
+    return c.valid() ? c : Calibration::defaults();
+}
+
+bool inCycle(proto::State s)
+{
+    switch (s) {
+    case proto::State::Scooping:
+    case proto::State::Carrying:
+    case proto::State::Approaching:
+    case proto::State::AtMouth:
+    case proto::State::Eating:
+    case proto::State::Returning:
+        return true;
+    default:
+        return false;
+    }
+}
+
+QLabel *display(QWidget *parent, const char *name)
+{
+    auto *l = new QLabel(parent);
+    l->setObjectName(QLatin1String(name));
+    l->setWordWrap(true);
+    l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    return l;
+}
+
+} // namespace
+
+LivePanel::LivePanel(Connection *connection, QWidget *parent) : QWidget(parent), connection_(connection)
+{
+    setObjectName(QStringLiteral("livePanel"));
+
+    auto *outer = new QVBoxLayout(this);
+    banner_ = display(this, "liveBanner");
+    QFont big = banner_->font();
+    big.setBold(true);
+    big.setPointSizeF(big.pointSizeF() * 1.3);
+    banner_->setFont(big);
+    bannerDetail_ = display(this, "liveBannerDetail");
+    outer->addWidget(banner_);
+    outer->addWidget(bannerDetail_);
+
+    content_ = new QWidget(this);
+    content_->setObjectName(QStringLiteral("liveContent"));
+    outer->addWidget(content_, 1);
+    auto *contentLayout = new QVBoxLayout(content_);
+    contentLayout->setContentsMargins(0, 0, 0, 0);
+
+    // The cycle and the robot's health, always at the top.
+    auto *status = new QGridLayout;
+    stateCaption_ = display(content_, "liveStateCaption");
+    state_ = display(content_, "liveState");
+    QFont stateFont = state_->font();
+    stateFont.setBold(true);
+    stateFont.setPointSizeF(stateFont.pointSizeF() * 1.6);
+    state_->setFont(stateFont);
+    bowl_ = display(content_, "liveBowl");
+    presence_ = display(content_, "livePresence");
+    zxHealth_ = display(content_, "liveZxHealth");
+    unsaved_ = display(content_, "liveUnsaved");
+    storeFault_ = display(content_, "liveStoreFault");
+    status->addWidget(stateCaption_, 0, 0);
+    status->addWidget(state_, 1, 0);
+    status->addWidget(bowl_, 2, 0);
+    status->addWidget(presence_, 0, 1);
+    status->addWidget(zxHealth_, 1, 1);
+    status->addWidget(unsaved_, 0, 2);
+    status->addWidget(storeFault_, 1, 2);
+    status->setColumnStretch(0, 2);
+    status->setColumnStretch(1, 2);
+    status->setColumnStretch(2, 2);
+    contentLayout->addLayout(status);
+
+    rows_ = new QSplitter(Qt::Vertical, content_);
+    rows_->setObjectName(QStringLiteral("liveRows"));
+    rows_->setChildrenCollapsible(false);
+    contentLayout->addWidget(rows_, 1);
+
+    // The arm and its joints.
+    armSplit_ = new QSplitter(Qt::Horizontal, rows_);
+    armSplit_->setObjectName(QStringLiteral("liveArmSplit"));
+    armSplit_->setChildrenCollapsible(false);
+    armView_ = new ArmView(armSplit_);
+    armView_->setObjectName(QStringLiteral("liveArmView"));
+    auto *joints = new QWidget(armSplit_);
+    joints->setObjectName(QStringLiteral("liveJoints"));
+    auto *jointGrid = new QGridLayout(joints);
+    jointGrid->setContentsMargins(fontMetrics().averageCharWidth(), 0, 0, 0);
+    jointGrid->setVerticalSpacing(fontMetrics().height() / 4);
+    jointsTitle_ = display(joints, "liveJointsTitle");
+    QFont bold = jointsTitle_->font();
+    bold.setBold(true);
+    jointsTitle_->setFont(bold);
+    jointGrid->addWidget(jointsTitle_, 0, 0, 1, 3);
+    const int valueWidth = fontMetrics().horizontalAdvance(QStringLiteral("-180.0°")) +
+                           fontMetrics().averageCharWidth();
+    for (int j = 0; j < proto::kJoints; ++j) {
+        jointNames_[j] = display(joints, "");
+        jointNames_[j]->setObjectName(QStringLiteral("liveJointName%1").arg(j));
+        jointValues_[j] = display(joints, "");
+        jointValues_[j]->setObjectName(QStringLiteral("liveJointValue%1").arg(j));
+        jointValues_[j]->setWordWrap(false);
+        jointValues_[j]->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        jointValues_[j]->setMinimumWidth(valueWidth);
+        jointGauges_[j] = new QProgressBar(joints);
+        jointGauges_[j]->setObjectName(QStringLiteral("liveJointGauge%1").arg(j));
+        jointGauges_[j]->setRange(arm::jointMin(uint8_t(j)), arm::jointMax(uint8_t(j)));
+        jointGauges_[j]->setValue(jointGauges_[j]->minimum());
+        jointGauges_[j]->setTextVisible(false);
+        jointNames_[j]->setBuddy(jointGauges_[j]);
+        jointGrid->addWidget(jointNames_[j], j + 1, 0);
+        jointGrid->addWidget(jointValues_[j], j + 1, 1);
+        jointGrid->addWidget(jointGauges_[j], j + 1, 2);
+    }
+    jointGrid->setColumnStretch(2, 1);
+    jointGrid->setRowStretch(proto::kJoints + 1, 1);
+    armSplit_->addWidget(armView_);
+    armSplit_->addWidget(joints);
+    armSplit_->setStretchFactor(0, 3);
+    armSplit_->setStretchFactor(1, 1);
+
+    // The two plots: ZX distance, and the spoon's x, y, z.
+    plotSplit_ = new QSplitter(Qt::Horizontal, rows_);
+    plotSplit_->setObjectName(QStringLiteral("livePlotSplit"));
+    plotSplit_->setChildrenCollapsible(false);
+    auto *distanceBox = new QWidget(plotSplit_);
+    auto *distanceLayout = new QVBoxLayout(distanceBox);
+    distanceLayout->setContentsMargins(0, 0, 0, 0);
+    distancePlot_ = new TracePlot(distanceBox);
+    distancePlot_->setObjectName(QStringLiteral("liveDistancePlot"));
+    distancePlot_->addSeries(QString());
+    distancePlot_->setYRange(0.0, kZxFarthest);
+    distancePlot_->addReference(QString()); // 0: presence threshold
+    distancePlot_->addReference(QString()); // 1: the mouth pose's distance (closer stops the arm)
+    distance_ = display(distanceBox, "liveDistance");
+    distanceLayout->addWidget(distancePlot_, 1);
+    distanceLayout->addWidget(distance_);
+    auto *spoonBox = new QWidget(plotSplit_);
+    auto *spoonLayout = new QVBoxLayout(spoonBox);
+    spoonLayout->setContentsMargins(0, 0, 0, 0);
+    spoonPlot_ = new TracePlot(spoonBox);
+    spoonPlot_->setObjectName(QStringLiteral("liveSpoonPlot"));
+    for (int i = 0; i < 3; ++i)
+        spoonPlot_->addSeries(QString());
+    spoonPlot_->setAutoRange(4.0);
+    spoonPosition_ = display(spoonBox, "liveSpoonPosition");
+    spoonLayout->addWidget(spoonPlot_, 1);
+    spoonLayout->addWidget(spoonPosition_);
+    plotSplit_->addWidget(distanceBox);
+    plotSplit_->addWidget(spoonBox);
+    rows_->addWidget(armSplit_);
+    rows_->addWidget(plotSplit_);
+    rows_->setStretchFactor(0, 3);
+    rows_->setStretchFactor(1, 2);
+
+    // The history length is a preference: settable with or without a robot.
+    auto *footer = new QHBoxLayout;
+    windowLabel_ = display(this, "liveWindowLabel");
+    windowLabel_->setWordWrap(false);
+    window_ = new QSpinBox(this);
+    window_->setObjectName(QStringLiteral("liveWindow"));
+    window_->setRange(kMinWindow, kMaxWindow);
+    windowLabel_->setBuddy(window_);
+    footer->addStretch(1);
+    footer->addWidget(windowLabel_);
+    footer->addWidget(window_);
+    outer->addLayout(footer);
+
+    QSettings prefs = preferences();
+    const int seconds = std::clamp(prefs.value(QStringLiteral("live/window"), kDefaultWindow).toInt(),
+                                   kMinWindow, kMaxWindow);
+    window_->setValue(seconds);
+    distancePlot_->setWindow(seconds);
+    spoonPlot_->setWindow(seconds);
+    rows_->restoreState(prefs.value(QStringLiteral("live/rows")).toByteArray());
+    armSplit_->restoreState(prefs.value(QStringLiteral("live/armSplit")).toByteArray());
+    plotSplit_->restoreState(prefs.value(QStringLiteral("live/plotSplit")).toByteArray());
+    connect(window_, &QSpinBox::valueChanged, this, &LivePanel::setWindowSeconds);
+
+    retranslate();
+
+    if (connection_) {
+        RobotClient *client = connection_->client();
+        connect(client, &RobotClient::statusChanged, this, &LivePanel::onStatus);
+        connect(client, &RobotClient::stateChanged, this, &LivePanel::onRobotState);
+        connect(client, &RobotClient::synced, this, &LivePanel::onRobotState);
+        connect(client, &RobotClient::telemetryReceived, this, [this](const proto::Telemetry &t) {
+            if (!ready_)
+                return; // before the sync the calibration is not known yet
+            robotSeconds_ += 1.0 / proto::kTelemetryDefaultHz;
+            addSample(t, robotSeconds_);
+        });
+        connect(connection_, &Connection::problem, this, &LivePanel::refreshBanner);
+    }
+    onStatus();
+}
+
+LivePanel::~LivePanel()
+{
+    QSettings prefs = preferences();
+    prefs.setValue(QStringLiteral("live/rows"), rows_->saveState());
+    prefs.setValue(QStringLiteral("live/armSplit"), armSplit_->saveState());
+    prefs.setValue(QStringLiteral("live/plotSplit"), plotSplit_->saveState());
+}
+
+int LivePanel::windowSeconds() const { return window_->value(); }
+
+void LivePanel::setWindowSeconds(int seconds)
+{
+    seconds = std::clamp(seconds, kMinWindow, kMaxWindow);
+    if (window_->value() != seconds)
+        window_->setValue(seconds); // comes back here through valueChanged
+    distancePlot_->setWindow(seconds);
+    spoonPlot_->setWindow(seconds);
+    preferences().setValue(QStringLiteral("live/window"), seconds);
+}
+
+QString LivePanel::stateText(proto::State state)
+{
+    switch (state) {
+    case proto::State::Starting: return tr("Starting");
+    case proto::State::Idle: return tr("Idle");
+    case proto::State::Jogging: return tr("Jogging");
+    case proto::State::Moving: return tr("Moving");
+    case proto::State::Scooping: return tr("Scooping");
+    case proto::State::Carrying: return tr("Carrying");
+    case proto::State::Approaching: return tr("Approaching");
+    case proto::State::AtMouth: return tr("At the mouth (waiting)");
+    case proto::State::Eating: return tr("Eating");
+    case proto::State::Returning: return tr("Returning");
+    case proto::State::Held: return tr("Held");
+    }
+    return tr("Unknown state");
+}
+
+void LivePanel::onStatus()
+{
+    const bool ready = connection_ && connection_->client()->status() == RobotClient::Status::Ready;
+    if (ready_ && !ready) {
+        // The link went away: the lines break here instead of bridging the silence.
+        distancePlot_->breakAll(robotSeconds_);
+        spoonPlot_->breakAll(robotSeconds_);
+        offline_.start();
+    }
+    if (ready && !ready_) {
+        cycleSeen_ = false; // a new session: the bowl bits say nothing about this one yet
+        // The time without a robot shows as a gap of its length (at most a window's).
+        if (offline_.isValid())
+            robotSeconds_ += std::min(offline_.elapsed() / 1000.0, double(window_->value()));
+        offline_.invalidate();
+    }
+    ready_ = ready;
+    content_->setEnabled(ready);
+    if (ready)
+        onRobotState();
+    refreshBanner();
+    refreshReadings();
+}
+
+void LivePanel::onRobotState()
+{
+    if (!ready_)
+        return; // before the first sync the mirror holds nothing of this robot
+    const Settings &s = connection_->client()->state();
+    armView_->setCalibration(robotCalibration(s));
+    armView_->setTable(s.value(proto::Setting::Table) / 10.0);
+    QVector<ArmView::Marker> markers;
+    auto add = [&](uint8_t slot) {
+        ArmView::Marker m;
+        m.slot = slot;
+        std::copy(s.pose(slot), s.pose(slot) + proto::kJoints, m.pose.begin());
+        markers.push_back(m);
+    };
+    add(proto::kSlotRest);
+    add(proto::kSlotMouth);
+    const int bowls = std::clamp(int(s.value(proto::Setting::Bowls)), 1, int(proto::kMaxBowls));
+    for (int b = 0; b < bowls; ++b)
+        for (uint8_t phase = 0; phase < proto::kPhases; ++phase)
+            add(proto::bowlSlot(uint8_t(b), phase));
+    armView_->setMarkers(markers);
+    distancePlot_->setReference(0, s.value(proto::Setting::Presence));
+    distancePlot_->setReference(1, s.value(proto::Setting::MouthZ));
+    refreshReadings();
+}
+
+void LivePanel::addSample(const proto::Telemetry &t, double seconds)
+{
+    last_ = t;
+    haveSample_ = true;
+    if (inCycle(t.state))
+        cycleSeen_ = true;
+
+    ServoPose pose;
+    std::copy(t.joints, t.joints + proto::kJoints, pose.begin());
+    armView_->setPose(pose); // the one forward-kinematics solution per sample
+    const Eigen::Vector3d tip = armView_->tipPosition();
+
+    const double z = t.z <= kZxFarthest ? double(t.z) : qQNaN(); // nothing in range: a gap
+    distancePlot_->append(0, seconds, z);
+    spoonPlot_->append(0, seconds, tip.x());
+    spoonPlot_->append(1, seconds, tip.y());
+    spoonPlot_->append(2, seconds, tip.z());
+
+    for (int j = 0; j < proto::kJoints; ++j)
+        jointGauges_[j]->setValue(std::clamp(int(t.joints[j]), jointGauges_[j]->minimum(),
+                                             jointGauges_[j]->maximum()));
+    refreshReadings();
+}
+
+// Every text that follows the latest sample and the robot's state.
+void LivePanel::refreshReadings()
+{
+    const QLocale loc = locale();
+    if (!haveSample_) {
+        const QString none = tr("–");
+        setText(state_, none);
+        setText(bowl_, tr("No spoonful yet"));
+        setText(presence_, tr("Presence: unknown"));
+        setText(zxHealth_, tr("Distance sensor: unknown"));
+        setText(unsaved_, tr("Settings: unknown"));
+        setText(storeFault_, tr("Robot memory: unknown"));
+        for (int j = 0; j < proto::kJoints; ++j)
+            setText(jointValues_[j], none);
+        setText(distance_, tr("Distance: –"));
+        setText(spoonPosition_, tr("Spoon: –"));
+        return;
+    }
+    const proto::Telemetry &t = last_;
+    setText(state_, proto::isState(uint8_t(t.state)) ? stateText(t.state) : tr("Unknown state"));
+
+    const int bowl = (t.flags >> proto::kFlagBowlShift) & 0x3;
+    QString food;
+    if (connection_ && ready_)
+        food = QString::fromLatin1(connection_->client()->state().foods[bowl]);
+    QString bowlText;
+    if (inCycle(t.state))
+        bowlText = food.isEmpty() ? tr("Bowl %1").arg(bowl + 1) : tr("Bowl %1: %2").arg(bowl + 1).arg(food);
+    else if (cycleSeen_)
+        bowlText = food.isEmpty() ? tr("Last spoonful: bowl %1").arg(bowl + 1)
+                                  : tr("Last spoonful: bowl %1 (%2)").arg(bowl + 1).arg(food);
+    else
+        bowlText = tr("No spoonful yet");
+    setText(bowl_, bowlText);
+
+    const bool zxOk = t.flags & proto::kFlagZxOk;
+    if (!zxOk)
+        setText(presence_, tr("Presence: unknown (no sensor reading)"));
+    else
+        setText(presence_, (t.flags & proto::kFlagPresent) ? tr("Someone is at the spoon")
+                                                           : tr("Nobody at the spoon"));
+    setText(zxHealth_, zxOk ? tr("Distance sensor working")
+                            : tr("⚠ Distance sensor not answering: the arm will not go to the mouth"));
+    setText(unsaved_, (t.flags & proto::kFlagUnsaved) ? tr("⚠ Unsaved changes: not yet stored on the robot")
+                                                      : tr("Settings stored on the robot"));
+    setText(storeFault_, (t.flags & proto::kFlagStoreFault)
+                             ? tr("⚠ The robot's memory was bad at start-up: it is using defaults")
+                             : tr("Robot memory good"));
+    QFont f = zxHealth_->font();
+    f.setBold(!zxOk);
+    zxHealth_->setFont(f);
+    f.setBold(t.flags & proto::kFlagStoreFault);
+    storeFault_->setFont(f);
+
+    for (int j = 0; j < proto::kJoints; ++j)
+        setText(jointValues_[j], tr("%1°").arg(loc.toString(t.joints[j] / 10.0, 'f', 1)));
+    setText(distance_, t.z <= kZxFarthest ? tr("Distance: %1").arg(loc.toString(int(t.z)))
+                                          : tr("Distance: nothing in range"));
+    const Eigen::Vector3d tip = armView_->tipPosition();
+    setText(spoonPosition_, tr("Spoon: x %1 in, y %2 in, z %3 in")
+                                .arg(loc.toString(tip.x(), 'f', 1), loc.toString(tip.y(), 'f', 1),
+                                     loc.toString(tip.z(), 'f', 1)));
+}
+
+void LivePanel::refreshBanner()
+{
+    const RobotClient::Status status =
+        connection_ ? connection_->client()->status() : RobotClient::Status::Disconnected;
+    const QString problem = connection_ ? connection_->lastProblem() : QString();
+    QString title, detail;
+    switch (status) {
+    case RobotClient::Status::Ready:
+        break;
+    case RobotClient::Status::Handshaking:
+    case RobotClient::Status::Syncing:
+        title = tr("Connecting to the robot…");
+        detail = tr("Reading the robot's settings.");
+        break;
+    case RobotClient::Status::Incompatible:
+        title = tr("This robot's firmware does not match the console");
+        detail = problem;
+        break;
+    case RobotClient::Status::Disconnected:
+        title = tr("No robot connected");
+        if (connection_ && connection_->link())
+            detail = problem.isEmpty() ? tr("Trying to reach the robot…")
+                                       : tr("Trying again: %1").arg(problem);
+        else
+            detail = tr("Connect to a robot (or the simulated robot) to watch it work.");
+        break;
+    }
+    setText(banner_, title);
+    setText(bannerDetail_, detail);
+    banner_->setVisible(!title.isEmpty());
+    bannerDetail_->setVisible(!detail.isEmpty());
+}
+
+void LivePanel::retranslate()
+{
+    banner_->setAccessibleName(tr("Connection"));
+    bannerDetail_->setAccessibleName(tr("Connection details"));
+    setText(stateCaption_, tr("Feeding cycle"));
+    stateCaption_->setAccessibleName(tr("Feeding cycle"));
+    state_->setAccessibleName(tr("Cycle state"));
+    bowl_->setAccessibleName(tr("Bowl and food"));
+    presence_->setAccessibleName(tr("Presence"));
+    zxHealth_->setAccessibleName(tr("Distance sensor"));
+    unsaved_->setAccessibleName(tr("Unsaved changes"));
+    storeFault_->setAccessibleName(tr("Robot memory"));
+
+    setText(jointsTitle_, tr("Joints"));
+    jointsTitle_->setAccessibleName(tr("Joints"));
+    const QString names[proto::kJoints] = {tr("Base"),        tr("Shoulder"),   tr("Elbow"),
+                                           tr("Wrist pitch"), tr("Wrist roll"), tr("Gripper")};
+    for (int j = 0; j < proto::kJoints; ++j) {
+        setText(jointNames_[j], names[j]);
+        jointNames_[j]->setAccessibleName(tr("%1 joint").arg(names[j]));
+        jointValues_[j]->setAccessibleName(tr("%1 angle").arg(names[j]));
+        jointGauges_[j]->setAccessibleName(tr("%1 angle gauge").arg(names[j]));
+        const QLocale loc = locale();
+        jointGauges_[j]->setToolTip(tr("%1: %2° to %3°")
+                                        .arg(names[j], loc.toString(jointGauges_[j]->minimum() / 10.0, 'f', 1),
+                                             loc.toString(jointGauges_[j]->maximum() / 10.0, 'f', 1)));
+    }
+
+    distancePlot_->setTitle(tr("ZX distance"));
+    distancePlot_->setUnit(tr("sensor units, larger is farther"));
+    distancePlot_->setSeriesName(0, tr("distance"));
+    distancePlot_->setReferenceLabel(0, tr("presence"));
+    distancePlot_->setReferenceLabel(1, tr("mouth stop"));
+    distancePlot_->setAccessibleName(tr("ZX distance plot"));
+    distancePlot_->setAccessibleDescription(
+        tr("The ZX sensor's distance over time; the dashed lines are the presence threshold and "
+           "the taught mouth distance; gaps mean nothing was in range"));
+    distance_->setAccessibleName(tr("ZX distance"));
+
+    spoonPlot_->setTitle(tr("Spoon position"));
+    spoonPlot_->setUnit(tr("inches"));
+    spoonPlot_->setSeriesName(0, tr("x"));
+    spoonPlot_->setSeriesName(1, tr("y"));
+    spoonPlot_->setSeriesName(2, tr("z"));
+    spoonPlot_->setAccessibleName(tr("Spoon position plot"));
+    spoonPlot_->setAccessibleDescription(tr("The spoon tip's x, y and z over time, in the arm's base frame"));
+    spoonPosition_->setAccessibleName(tr("Spoon position"));
+
+    setText(windowLabel_, tr("Plot &history:"));
+    windowLabel_->setAccessibleName(tr("Plot history"));
+    window_->setSuffix(tr(" s"));
+    window_->setAccessibleName(tr("Plot history in seconds"));
+    window_->setToolTip(tr("How many seconds the plots show"));
+    rows_->setAccessibleName(tr("Live view"));
+
+    refreshBanner();
+    refreshReadings();
+}
+
+void LivePanel::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange || event->type() == QEvent::LocaleChange)
+        retranslate();
+    QWidget::changeEvent(event);
+}
+
+} // namespace ui
+} // namespace spoonful

@@ -1,0 +1,106 @@
+// livepanel.h - what the caregiver watches while the robot works.
+//
+// Fed by the RobotClient's 20 Hz telemetry and its mirror of the robot's settings: the feeding
+// cycle's state in words, the bowl and food of the current spoonful, presence, sensor health,
+// unsaved settings and a store fault; the ZX distance as a scrolling plot with the presence
+// threshold; the joint angles as numbers and gauges; the arm drawn from forward kinematics with
+// the taught poses; and the spoon's x, y, z over time (the paper's Figure 6). Each sample only
+// appends points and updates labels, so keeping up with telemetry stays cheap. Without a robot
+// everything is greyed out under a "No robot connected" banner.
+#ifndef SPOONFUL_APP_LIVEPANEL_H
+#define SPOONFUL_APP_LIVEPANEL_H
+
+#include <QElapsedTimer>
+#include <QWidget>
+
+#include "protocol.h"
+
+class QLabel;
+class QProgressBar;
+class QSpinBox;
+class QSplitter;
+
+namespace spoonful {
+
+class Connection;
+
+namespace ui {
+
+class ArmView;
+class TracePlot;
+
+class LivePanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit LivePanel(spoonful::Connection *connection, QWidget *parent = nullptr);
+    ~LivePanel() override;
+
+    // One telemetry sample taken at `seconds` on the plots' clock (non-decreasing). The plots run
+    // on the robot's time, counted in samples at the rate the client asks for (20 Hz): a
+    // simulated robot run faster than real time still plots in its own seconds, and samples
+    // that arrive in a burst after a hiccup of the link are not squeezed together. Tests and
+    // benchmarks call this directly with their own times.
+    void addSample(const spoonful::proto::Telemetry &sample, double seconds);
+
+    // The plots' history, in seconds; a preference ("live/window").
+    int windowSeconds() const;
+    void setWindowSeconds(int seconds);
+
+    ArmView *armView() const { return armView_; }
+    TracePlot *distancePlot() const { return distancePlot_; }
+    TracePlot *spoonPlot() const { return spoonPlot_; }
+
+    // The cycle state in the caregiver's words.
+    static QString stateText(spoonful::proto::State state);
+
+protected:
+    void changeEvent(QEvent *event) override;
+
+private:
+    void onStatus();
+    void onRobotState();
+    void retranslate();
+    void refreshBanner();
+    void refreshReadings();
+
+    Connection *connection_;
+    double robotSeconds_ = 0.0; // the plots' clock
+    QElapsedTimer offline_;     // since the robot went away
+    bool ready_ = false;
+    proto::Telemetry last_{};
+    bool haveSample_ = false;
+    bool cycleSeen_ = false; // a spoonful was seen since the robot connected
+
+    QLabel *banner_ = nullptr;
+    QLabel *bannerDetail_ = nullptr;
+    QWidget *content_ = nullptr;
+    QSplitter *rows_ = nullptr;
+    QSplitter *armSplit_ = nullptr;
+    QSplitter *plotSplit_ = nullptr;
+
+    QLabel *stateCaption_ = nullptr;
+    QLabel *state_ = nullptr;
+    QLabel *bowl_ = nullptr;
+    QLabel *presence_ = nullptr;
+    QLabel *zxHealth_ = nullptr;
+    QLabel *unsaved_ = nullptr;
+    QLabel *storeFault_ = nullptr;
+
+    QLabel *jointsTitle_ = nullptr;
+    QLabel *jointNames_[proto::kJoints] = {};
+    QLabel *jointValues_[proto::kJoints] = {};
+    QProgressBar *jointGauges_[proto::kJoints] = {};
+
+    ArmView *armView_ = nullptr;
+    TracePlot *distancePlot_ = nullptr;
+    QLabel *distance_ = nullptr;
+    TracePlot *spoonPlot_ = nullptr;
+    QLabel *spoonPosition_ = nullptr;
+    QLabel *windowLabel_ = nullptr;
+    QSpinBox *window_ = nullptr;
+};
+
+} // namespace ui
+} // namespace spoonful
+
+#endif

@@ -1,0 +1,108 @@
+// mainwindow.h - the caregiver console's window: Stop bar, views as tabs, connection state.
+//
+// The Stop bar sits above the tabs and never scrolls away; Esc and Space stop from anywhere
+// (see stopkeys.h), Ctrl+R resumes. The views: Connect, Live, Teach, Settings, Voice, Traffic
+// (Ctrl+1 ... Ctrl+6), each in a scroll area so that nothing is cut off at 200% scaling. The
+// status bar always shows the connection state. The window owns the one Connection and gives
+// it to every panel.
+//
+// Preferences: "window/geometry", "window/state", "window/view" (the tab shown), and the
+// language ("console/language", see language.h).
+#ifndef SPOONFUL_APP_MAINWINDOW_H
+#define SPOONFUL_APP_MAINWINDOW_H
+
+#include <QMainWindow>
+
+#include <memory>
+
+class QAction;
+class QActionGroup;
+class QLabel;
+class QMenu;
+class QTabWidget;
+
+namespace spoonful {
+class Connection;
+}
+
+namespace spoonful::ui {
+
+class ConnectPanel;
+class LivePanel;
+class SettingsPanel;
+class StopBar;
+class StopKeys;
+class TeachPanel;
+class TrafficView;
+class VoicePanel;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    enum class View { Connect, Live, Teach, Settings, Voice, Traffic };
+    Q_ENUM(View)
+    static constexpr int kViews = 6;
+
+    explicit MainWindow(QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    spoonful::Connection *connection() const { return connection_.get(); }
+    StopBar *stopBar() const { return stopBar_; }
+    ConnectPanel *connectPanel() const { return connectPanel_; }
+    TrafficView *trafficView() const { return trafficView_; }
+    QTabWidget *tabs() const { return tabs_; }
+    QWidget *panel(View view) const;
+
+    void showView(View view);
+    View currentView() const;
+    // "connect", "live", "teach", "settings", "voice", "traffic": preferences, screenshots.
+    static QString viewKey(View view);
+    QString statusText() const;
+
+public slots:
+    // "" follows the system; "en", "es", "fr". Kept in the preferences.
+    void setLanguage(const QString &code);
+
+protected:
+    void changeEvent(QEvent *event) override;
+    void closeEvent(QCloseEvent *event) override;
+
+private:
+    void buildMenus();
+    void retranslate();
+    void restoreSettings();
+    void saveSettings() const;
+    void markLanguage();
+
+    std::unique_ptr<spoonful::Connection> connection_;
+    StopBar *stopBar_;
+    QTabWidget *tabs_;
+    ConnectPanel *connectPanel_;
+    LivePanel *livePanel_;
+    TeachPanel *teachPanel_;
+    SettingsPanel *settingsPanel_;
+    VoicePanel *voicePanel_;
+    TrafficView *trafficView_;
+    StopKeys *stopKeys_;
+    QLabel *status_;
+
+    QMenu *robotMenu_;
+    QMenu *viewMenu_;
+    QMenu *languageMenu_;
+    QMenu *helpMenu_;
+    QAction *stopAction_;
+    QAction *resumeAction_;
+    QAction *simulatedAction_;
+    QAction *disconnectAction_;
+    QAction *quitAction_;
+    QAction *viewActions_[kViews];
+    QActionGroup *languageGroup_;
+    QAction *systemLanguage_;
+    QList<QAction *> languageActions_; // in Language::available() order
+    QAction *keysAction_;
+    QAction *aboutAction_;
+};
+
+} // namespace spoonful::ui
+
+#endif

@@ -1,0 +1,14 @@
+# The console's widgets, driven through QTest (clicks and keys) against the simulated robot,
+# offscreen. One program per panel; tst_mainwindow runs the issue's end-to-end flows.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets) # imported targets are per directory
+spoonful_add_test(NAME tst_mainwindow SOURCES tst_mainwindow.cpp
+  LIBS spoonful_app Qt6::Widgets TIMEOUT 240)
+spoonful_add_test(NAME tst_connectpanel
+  SOURCES tst_connectpanel.cpp ${CMAKE_SOURCE_DIR}/tests/sim/sim_process.cpp
+  LIBS spoonful_app Qt6::Widgets TIMEOUT 120)
+target_include_directories(tst_connectpanel PRIVATE ${CMAKE_SOURCE_DIR}/tests/sim)
+add_dependencies(tst_connectpanel spoonful-sim)
+spoonful_add_test(NAME tst_livepanel SOURCES tst_livepanel.cpp LIBS spoonful_app Qt6::Widgets)
+spoonful_add_test(NAME tst_teachpanel SOURCES tst_teachpanel.cpp LIBS spoonful_app Qt6::Widgets)
+spoonful_add_test(NAME tst_settingspanel SOURCES tst_settingspanel.cpp LIBS spoonful_app Qt6::Widgets)
+spoonful_add_test(NAME tst_voicepanel SOURCES tst_voicepanel.cpp LIBS spoonful_app Qt6::Widgets)

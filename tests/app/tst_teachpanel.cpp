@@ -1,0 +1,400 @@
+// tst_teachpanel.cpp - the Teach panel's real widgets (QTest clicks and keys) against the
+// in-process simulated robot (SimLink, 20x), offscreen.
+//
+// Jogging a joint by button and by key moves it by exactly the step, a held button or key
+// repeats, and letting go stops it (nothing moves for a second after). The spoon goes up with
+// its pitch kept (forward kinematics of the telemetry), a try goes slowly to a pose and puts the
+// speed back, a save teaches the robot, a save whose cycle would go below the table is refused
+// with the reason and sends nothing, food names are checked as typed and sent, and a whole cycle
+// is tried slowly. Then: no robot, accessible names, a runtime language change, a render.
+#include <QtTest>
+
+#include <QApplication>
+#include <QComboBox>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSettings>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTranslator>
+
+#include "connection.h"
+#include "consolemodel.h"
+#include "robotclient.h"
+#include "simlink.h"
+#include "teachpanel.h"
+
+using namespace spoonful;
+using spoonful::ui::TeachPanel;
+
+namespace {
+
+// Above the table, but the bowl-1 cycle with it as the approach would take the spoon below it
+// (see tst_consolemodel: the console's fine path check catches what the firmware's cannot).
+const ServoPose kNearTableApproach{1500, 180, 70, 1550, 900, 730};
+
+RobotResult wait(const std::function<void(RobotClient::Callback)> &call, int ms = 10000)
+{
+    RobotResult result;
+    bool done = false;
+    call([&](const RobotResult &r) {
+        result = r;
+        done = true;
+    });
+    QElapsedTimer t;
+    t.start();
+    while (!done && t.elapsed() < ms)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+    if (!done)
+        result.timedOut = true;
+    return result;
+}
+
+// Marks every string of the Teach panel, to see a language change reach every label.
+class MarkingTranslator : public QTranslator {
+public:
+    QString translate(const char *context, const char *source, const char *, int) const override
+    {
+        if (QByteArray(context) == "spoonful::ui::TeachPanel")
+            return QStringLiteral("«") + QString::fromUtf8(source) + QStringLiteral("»");
+        return QString();
+    }
+    bool isEmpty() const override { return false; }
+};
+
+} // namespace
+
+class TestTeachPanel : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir store_;
+    std::unique_ptr<Connection> conn_;
+    std::unique_ptr<TeachPanel> panel_;
+
+    RobotClient &c() { return *conn_->client(); }
+    template <typename T> T *find(const QString &name)
+    {
+        T *w = panel_->findChild<T *>(name);
+        if (!w)
+            qWarning() << "no widget" << name;
+        return w;
+    }
+    int16_t joint(int j) { return c().telemetry().joints[j - 1]; }
+    bool idle() { return c().telemetry().state == proto::State::Idle; }
+    bool jointBecomes(int j, int value, int ms = 5000)
+    {
+        return QTest::qWaitFor([&] { return idle() && joint(j) == value; }, ms);
+    }
+    // Nothing moves for a whole second (20 s of robot time).
+    bool holdsStill(int ms = 1000)
+    {
+        const ServoPose at = poseOf(c().telemetry());
+        QElapsedTimer t;
+        t.start();
+        while (t.elapsed() < ms) {
+            QTest::qWait(20);
+            if (poseOf(c().telemetry()) != at)
+                return false;
+        }
+        return true;
+    }
+    bool armAt(const ServoPose &p)
+    {
+        return QTest::qWaitFor([&] { return idle() && poseOf(c().telemetry()) == p; }, 10000);
+    }
+    void chooseSlot(int slot)
+    {
+        auto *combo = find<QComboBox>("teach.slot");
+        combo->setFocus();
+        combo->setCurrentIndex(0);
+        for (int i = 0; i < slot; ++i)
+            QTest::keyClick(combo, Qt::Key_Down);
+        QCOMPARE(combo->currentData().toInt(), slot);
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("SpoonfulTest"));
+        QCoreApplication::setApplicationName(QStringLiteral("tst_teachpanel"));
+        QVERIFY(store_.isValid());
+    }
+    void init()
+    {
+        QSettings().clear();
+        conn_.reset(new Connection);
+        ConsoleModel::of(conn_.get())->setStoreDirectory(store_.path());
+        SimLink::Options o;
+        o.speed = 20;
+        conn_->connectTo(std::make_unique<SimLink>(o));
+        panel_.reset(new TeachPanel(conn_.get()));
+        panel_->resize(900, 1000);
+        panel_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(panel_.get()));
+        // Ready after the soft start: the controls come alive by themselves.
+        QTRY_VERIFY_WITH_TIMEOUT(c().status() == RobotClient::Status::Ready && c().hasTelemetry() && idle(), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(find<QGroupBox>("teach.joints")->isEnabled(), 2000);
+    }
+    void cleanup()
+    {
+        panel_.reset();
+        conn_.reset();
+    }
+
+    void jogByButton()
+    {
+        const int start = joint(1);
+        QTest::mouseClick(find<QPushButton>("teach.jogPlus.1"), Qt::LeftButton);
+        QVERIFY(jointBecomes(1, start + 10)); // one fine step: 1 degree
+        QVERIFY(holdsStill());
+
+        QTest::mouseClick(find<QRadioButton>("teach.stepCoarse"), Qt::LeftButton);
+        QVERIFY(panel_->coarse());
+        QCOMPARE(QSettings().value("teach/step").toString(), QStringLiteral("coarse"));
+        QTest::mouseClick(find<QPushButton>("teach.jogMinus.1"), Qt::LeftButton);
+        QVERIFY(jointBecomes(1, start + 10 - 50));
+        QVERIFY(holdsStill());
+
+        // Held: the jog repeats every 150 ms; let go and it stops.
+        QTest::mouseClick(find<QRadioButton>("teach.stepFine"), Qt::LeftButton);
+        const int before = joint(1);
+        QTest::mousePress(find<QPushButton>("teach.jogPlus.1"), Qt::LeftButton);
+        QTest::qWait(900);
+        QTest::mouseRelease(find<QPushButton>("teach.jogPlus.1"), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(idle(), 2000);
+        const int after = joint(1);
+        QVERIFY2(after - before >= 30, qPrintable(QString::number(after - before))); // several steps
+        QVERIFY(holdsStill());
+        QCOMPARE(int(joint(1)), after);
+    }
+
+    void jogByKey()
+    {
+        panel_->activateWindow();
+        panel_->setFocus();
+        QVERIFY(QTest::qWaitForWindowActive(panel_.get()));
+        QTest::keyClick(panel_.get(), Qt::Key_3);
+        QCOMPARE(panel_->selectedJoint(), 3);
+        const int start = joint(3);
+        QTest::keyClick(panel_.get(), Qt::Key_Right);
+        QVERIFY(jointBecomes(3, start + 10));
+        QVERIFY(holdsStill());
+        QTest::keyClick(panel_.get(), Qt::Key_Right, Qt::ShiftModifier); // coarse
+        QVERIFY(jointBecomes(3, start + 60));
+        QTest::keyClick(panel_.get(), Qt::Key_Minus);
+        QVERIFY(jointBecomes(3, start + 50));
+
+        // Through a focused button too: the arrows jog rather than move the focus.
+        auto *plus = find<QPushButton>("teach.jogPlus.2");
+        plus->setFocus();
+        QTest::keyClick(plus, Qt::Key_Left);
+        QVERIFY(jointBecomes(3, start + 40));
+
+        // Held key: repeats; released: stops, and stays stopped.
+        const int before = joint(3);
+        QTest::keyPress(panel_.get(), Qt::Key_Right);
+        QTest::qWait(900);
+        QTest::keyRelease(panel_.get(), Qt::Key_Right);
+        QTRY_VERIFY_WITH_TIMEOUT(idle(), 2000);
+        const int after = joint(3);
+        QVERIFY2(after - before >= 30, qPrintable(QString::number(after - before)));
+        QVERIFY(holdsStill());
+        QCOMPARE(int(joint(3)), after);
+
+        // Keys typed into a text field are text, not jogs.
+        auto *food = find<QLineEdit>("teach.food.1");
+        food->setFocus();
+        QTest::keyClick(food, Qt::Key_End);
+        QTest::keyClick(food, Qt::Key_Minus);
+        QVERIFY(holdsStill(300));
+        QCOMPARE(food->text(), QStringLiteral("rice-"));
+    }
+
+    void sliderJogs()
+    {
+        auto *slider = find<QSlider>("teach.slider.4");
+        QCOMPARE(slider->minimum(), 0);
+        QCOMPARE(slider->maximum(), 1800);
+        QCOMPARE(find<QSlider>("teach.slider.2")->minimum(), 150); // arm.h's shoulder limit
+        const int start = joint(4);
+        slider->setFocus();
+        QCOMPARE(panel_->selectedJoint(), 4);
+        QTest::keyClick(slider, Qt::Key_PageUp); // the slider's own step: 5 degrees
+        QVERIFY(jointBecomes(4, start + 50));
+        QTRY_COMPARE(slider->value(), start + 50);
+    }
+
+    void tryAPoseThenSpoonUpKeepsPitchAndSave()
+    {
+        // Try the mouth pose: slowly, then the robot's speed is back.
+        chooseSlot(proto::kSlotMouth);
+        QSignalSpy sent(&c(), &RobotClient::lineSent);
+        QTest::mouseClick(find<QPushButton>("teach.tryPose"), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(c().state().value(proto::Setting::Speed), int16_t(20), 3000);
+        const ServoPose mouth = poseOf(c().state(), proto::kSlotMouth);
+        QVERIFY(armAt(mouth));
+        QTRY_COMPARE_WITH_TIMEOUT(c().state().value(proto::Setting::Speed), int16_t(60), 3000);
+        QStringList lines;
+        for (const auto &args : sent)
+            lines << args.at(0).toString();
+        QVERIFY2(lines.contains("$speed=20") && lines.contains("$G mouth") && lines.contains("$speed=60"),
+                 qPrintable(lines.join(", ")));
+
+        // Up 1 cm: the tip rises 0.39 in, the spoon's pitch and the horizontal place are kept.
+        const Calibration cal = calibrationOf(c().state());
+        const ArmFrames before = forwardKinematics(poseOf(c().telemetry()), cal);
+        auto *step = find<QComboBox>("teach.cartStep");
+        QCOMPARE(step->currentIndex(), 1);
+        QTest::mouseClick(find<QPushButton>("teach.up"), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(idle() && poseOf(c().telemetry()) != mouth, 3000);
+        QVERIFY(holdsStill(300));
+        const ArmFrames after = forwardKinematics(poseOf(c().telemetry()), cal);
+        QVERIFY2(std::abs(after.tip.z() - before.tip.z() - 1.0 / 2.54) < 0.06,
+                 qPrintable(QString::number(after.tip.z() - before.tip.z())));
+        QVERIFY(std::abs(after.pitch - before.pitch) < 0.3);
+        QVERIFY((after.tip - before.tip).head<2>().norm() < 0.06);
+
+        // Towards the mouth from the mouth itself: refused, with core's reason shown.
+        QTest::mouseClick(find<QPushButton>("teach.toward"), Qt::LeftButton);
+        QTRY_VERIFY(find<QLabel>("teach.message")->text().contains("Not moved"));
+        QVERIFY(find<QLabel>("teach.message")->text().contains("straight above"));
+
+        // Save it as the mouth: checked, taught, and the robot holds it.
+        const ServoPose here = poseOf(c().telemetry());
+        QTest::mouseClick(find<QPushButton>("teach.save"), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(find<QLabel>("teach.message")->text().startsWith("Saved"), 3000);
+        QCOMPARE(poseOf(c().state(), proto::kSlotMouth), here);
+        QVERIFY(wait([&](auto cb) { c().resync(cb); }).ok);
+        QCOMPARE(poseOf(c().state(), proto::kSlotMouth), here);
+        QVERIFY(find<QLabel>("teach.slotPose")->text().contains(formatTenths(here[1])));
+        // ... and so does the console's profile.
+        QCOMPARE(ConsoleModel::of(conn_.get())->profile().poses[proto::kSlotMouth][1], int(here[1]));
+
+        // Kept on the robot: $W.
+        QTest::mouseClick(find<QPushButton>("teach.store"), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(find<QLabel>("teach.message")->text().startsWith("Stored"), 5000);
+        QTRY_VERIFY(!(c().telemetry().flags & proto::kFlagUnsaved));
+    }
+
+    void saveBelowTheTableIsRefused()
+    {
+        const uint8_t spare = proto::bowlSlot(3, proto::Approach);
+        QVERIFY(wait([&](auto cb) { c().setPose(spare, kNearTableApproach.data(), cb); }).ok);
+        QVERIFY(wait([&](auto cb) { c().goTo(spare, cb); }).ok);
+        QVERIFY(armAt(kNearTableApproach));
+
+        const uint8_t b1 = proto::bowlSlot(0, proto::Approach);
+        const ServoPose before = poseOf(c().state(), b1);
+        chooseSlot(b1);
+        QSignalSpy sent(&c(), &RobotClient::lineSent);
+        QTest::mouseClick(find<QPushButton>("teach.save"), Qt::LeftButton);
+        const QString message = find<QLabel>("teach.message")->text();
+        QVERIFY2(message.startsWith("Not saved") && message.contains("below the table") && message.contains("bowl 1"),
+                 qPrintable(message));
+        QTest::qWait(200);
+        QCOMPARE(sent.count(), 0); // nothing went to the robot
+        QVERIFY(wait([&](auto cb) { c().resync(cb); }).ok);
+        QCOMPARE(poseOf(c().state(), b1), before);
+    }
+
+    void foodNames()
+    {
+        auto *food = find<QLineEdit>("teach.food.2");
+        QCOMPARE(food->text(), QStringLiteral("soup"));
+        food->setFocus();
+        food->selectAll();
+        QTest::keyClicks(food, "Pea Soup!2"); // upper case folded, '!' and '2' refused
+        QCOMPARE(food->text(), QStringLiteral("pea soup"));
+        QVERIFY(food->hasAcceptableInput());
+        auto *other = find<QLineEdit>("teach.food.4");
+        other->setFocus();
+        other->selectAll();
+        QTest::keyClicks(other, "toast");
+        QTest::mouseClick(find<QPushButton>("teach.sendFoods"), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(QByteArray(c().state().foods[1]), QByteArray("pea soup"), 3000);
+        QTRY_COMPARE_WITH_TIMEOUT(QByteArray(c().state().foods[3]), QByteArray("toast"), 3000);
+        QCOMPARE(ConsoleModel::of(conn_.get())->profile().foods[1], QStringLiteral("pea soup"));
+
+        // Enter sends one field; a trailing space is not a name yet.
+        auto *third = find<QLineEdit>("teach.food.3");
+        third->setFocus();
+        third->selectAll();
+        QTest::keyClicks(third, "jam ");
+        QVERIFY(!third->hasAcceptableInput());
+        QTest::keyClick(third, Qt::Key_Return);
+        QTest::qWait(200);
+        QCOMPARE(QByteArray(c().state().foods[2]), QByteArray("yogurt"));
+        QTest::keyClick(third, Qt::Key_Backspace);
+        QTest::keyClick(third, Qt::Key_Return);
+        QTRY_COMPARE_WITH_TIMEOUT(QByteArray(c().state().foods[2]), QByteArray("jam"), 3000);
+    }
+
+    void tryAWholeCycleSlowly()
+    {
+        find<QSpinBox>("teach.trySpeed")->setValue(30);
+        QCOMPARE(QSettings().value("teach/trySpeed").toInt(), 30);
+        auto *bowl = find<QComboBox>("teach.tryBowl");
+        QCOMPARE(bowl->itemText(1), QStringLiteral("Bowl 2: soup"));
+        QSignalSpy events(&c(), &RobotClient::eventReceived);
+        QTest::mouseClick(find<QPushButton>("teach.tryCycle"), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(c().state().value(proto::Setting::Speed), int16_t(30), 3000);
+        QTRY_VERIFY_WITH_TIMEOUT(c().telemetry().state == proto::State::Scooping, 3000);
+        auto seen = [&](const QString &e) {
+            for (const auto &args : events)
+                if (args.at(0).toString() == e)
+                    return true;
+            return false;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(seen("cycle 1 done"), 30000);
+        QTRY_COMPARE_WITH_TIMEOUT(c().state().value(proto::Setting::Speed), int16_t(60), 3000);
+        QVERIFY(find<QLabel>("teach.message")->text().contains("back to 60"));
+    }
+
+    void withoutARobot()
+    {
+        conn_->disconnectFromRobot();
+        QTRY_VERIFY(!find<QGroupBox>("teach.joints")->isEnabled());
+        QVERIFY(!find<QGroupBox>("teach.saveBox")->isEnabled());
+        QVERIFY(find<QLabel>("teach.status")->text().contains("No robot"));
+        panel_->setFocus();
+        QTest::keyClick(panel_.get(), Qt::Key_Right); // nothing to send it to, nothing breaks
+        panel_->startJog(1, 1, false);
+        QVERIFY(panel_->grab().width() > 0);
+    }
+
+    void accessibleAndTranslatable()
+    {
+        for (QWidget *w : panel_->findChildren<QWidget *>()) {
+            const bool control = qobject_cast<QAbstractButton *>(w) || qobject_cast<QSlider *>(w) ||
+                                 qobject_cast<QLineEdit *>(w) || qobject_cast<QComboBox *>(w) ||
+                                 qobject_cast<QAbstractSpinBox *>(w);
+            if (control && !qobject_cast<QLineEdit *>(w->parentWidget()) &&
+                !qobject_cast<QAbstractSpinBox *>(w->parentWidget()))
+                QVERIFY2(!w->accessibleName().isEmpty(), qPrintable(w->objectName()));
+        }
+        MarkingTranslator marks;
+        QVERIFY(qApp->installTranslator(&marks));
+        QTRY_VERIFY(find<QPushButton>("teach.save")->text().startsWith("«"));
+        QVERIFY(find<QPushButton>("teach.up")->accessibleName().startsWith("«"));
+        QVERIFY(find<QComboBox>("teach.slot")->itemText(0).startsWith("«"));
+        QVERIFY(find<QLabel>("teach.status")->text().startsWith("«"));
+        qApp->removeTranslator(&marks);
+        QTRY_COMPARE(find<QPushButton>("teach.save")->text(), QStringLiteral("&Save pose"));
+
+        // Usable when scaled: everything scrolls, so the panel asks for little room.
+        QVERIFY(panel_->minimumSizeHint().width() < 640);
+        QVERIFY(panel_->minimumSizeHint().height() < 400);
+        const QImage shot = panel_->grab().toImage();
+        QVERIFY(!shot.isNull());
+        shot.save(QDir::temp().filePath("tst_teachpanel.png"));
+    }
+};
+
+QTEST_MAIN(TestTeachPanel)
+#include "tst_teachpanel.moc"

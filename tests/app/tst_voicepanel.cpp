@@ -1,0 +1,226 @@
+// tst_voicepanel.cpp - the Voice panel's real widgets against the in-process simulated robot
+// (SimLink, 20x), offscreen.
+//
+// Typing shows the firmware matcher's reading before anything is sent ("bowl 2: soup"); Enter
+// sends, and the history records the reply and the events that followed ([cycle 2 start]);
+// "stop" stops the arm and "continue" resumes it; a phrase that names nothing is answered with
+// the robot's error; food names changed on the robot change the preview (ambiguous names too).
+// Then: no robot, accessible names, a language change, a render.
+#include <QtTest>
+
+#include <QApplication>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTranslator>
+#include <QTreeWidget>
+
+#include "connection.h"
+#include "consolemodel.h"
+#include "robotclient.h"
+#include "simlink.h"
+#include "voicepanel.h"
+
+using namespace spoonful;
+using spoonful::ui::VoicePanel;
+
+namespace {
+
+RobotResult wait(const std::function<void(RobotClient::Callback)> &call, int ms = 10000)
+{
+    RobotResult result;
+    bool done = false;
+    call([&](const RobotResult &r) {
+        result = r;
+        done = true;
+    });
+    QElapsedTimer t;
+    t.start();
+    while (!done && t.elapsed() < ms)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+    if (!done)
+        result.timedOut = true;
+    return result;
+}
+
+class MarkingTranslator : public QTranslator {
+public:
+    QString translate(const char *context, const char *source, const char *, int) const override
+    {
+        if (QByteArray(context) == "spoonful::ui::VoicePanel")
+            return QStringLiteral("«") + QString::fromUtf8(source) + QStringLiteral("»");
+        return QString();
+    }
+    bool isEmpty() const override { return false; }
+};
+
+} // namespace
+
+class TestVoicePanel : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir store_;
+    std::unique_ptr<Connection> conn_;
+    std::unique_ptr<VoicePanel> panel_;
+
+    RobotClient &c() { return *conn_->client(); }
+    template <typename T> T *find(const QString &name)
+    {
+        T *w = panel_->findChild<T *>(name);
+        if (!w)
+            qWarning() << "no widget" << name;
+        return w;
+    }
+    QLineEdit *input() { return find<QLineEdit>("voice.input"); }
+    QString preview() { return find<QLabel>("voice.preview")->text(); }
+    QTreeWidget *history() { return find<QTreeWidget>("voice.history"); }
+    QTreeWidgetItem *last() { return history()->topLevelItem(history()->topLevelItemCount() - 1); }
+    void type(const QString &text)
+    {
+        input()->setFocus();
+        input()->clear();
+        QTest::keyClicks(input(), text);
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("SpoonfulTest"));
+        QCoreApplication::setApplicationName(QStringLiteral("tst_voicepanel"));
+        QVERIFY(store_.isValid());
+    }
+    void init()
+    {
+        QSettings().clear();
+        conn_.reset(new Connection);
+        ConsoleModel::of(conn_.get())->setStoreDirectory(store_.path());
+        SimLink::Options o;
+        o.speed = 20;
+        conn_->connectTo(std::make_unique<SimLink>(o));
+        panel_.reset(new VoicePanel(conn_.get()));
+        panel_->resize(800, 600);
+        panel_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(panel_.get()));
+        QTRY_VERIFY_WITH_TIMEOUT(c().status() == RobotClient::Status::Ready && c().hasTelemetry() &&
+                                     c().telemetry().state == proto::State::Idle,
+                                 10000);
+    }
+    void cleanup()
+    {
+        panel_.reset();
+        conn_.reset();
+    }
+
+    void previewThenSendThenStop()
+    {
+        QSignalSpy sent(&c(), &RobotClient::lineSent);
+        type("I want soup");
+        QCOMPARE(preview(), QStringLiteral("bowl 2: soup")); // before Enter
+        QCOMPARE(sent.count(), 0);
+        QCOMPARE(history()->topLevelItemCount(), 0);
+
+        QTest::keyClick(input(), Qt::Key_Return);
+        QCOMPARE(sent.count(), 1);
+        QCOMPARE(sent.first().at(0).toByteArray(), QByteArray("*I want soup#"));
+        QVERIFY(input()->text().isEmpty());
+        QCOMPARE(history()->topLevelItemCount(), 1);
+        QCOMPARE(last()->text(VoicePanel::PhraseColumn), QStringLiteral("I want soup"));
+        QCOMPARE(last()->text(VoicePanel::UnderstoodColumn), QStringLiteral("bowl 2: soup"));
+        QTRY_COMPARE_WITH_TIMEOUT(last()->text(VoicePanel::ReplyColumn), QStringLiteral("ok"), 3000);
+        QTRY_VERIFY_WITH_TIMEOUT(last()->text(VoicePanel::FollowedColumn).contains("[cycle 2 start]"), 3000);
+        QVERIFY(last()->text(VoicePanel::FollowedColumn).contains("[voice food 2 soup]"));
+        QTRY_VERIFY_WITH_TIMEOUT(c().telemetry().state == proto::State::Scooping, 3000);
+
+        // "stop" stops: the arm holds, and the history says so.
+        type("please stop");
+        QCOMPARE(preview(), QStringLiteral("stop"));
+        QTest::keyClick(input(), Qt::Key_Return);
+        QTRY_COMPARE_WITH_TIMEOUT(c().telemetry().state, proto::State::Held, 2000);
+        const ServoPose held = poseOf(c().telemetry());
+        QTest::qWait(500); // 10 s of robot time
+        QCOMPARE(poseOf(c().telemetry()), held);
+        QTRY_COMPARE_WITH_TIMEOUT(last()->text(VoicePanel::ReplyColumn), QStringLiteral("ok"), 3000);
+        QTRY_VERIFY_WITH_TIMEOUT(last()->text(VoicePanel::FollowedColumn).contains("[voice stop]"), 3000);
+
+        // "continue" resumes the held cycle.
+        type("continue");
+        QCOMPARE(preview(), QStringLiteral("resume"));
+        QTest::mouseClick(find<QPushButton>("voice.send"), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(c().telemetry().state != proto::State::Held, 3000);
+        QTRY_VERIFY_WITH_TIMEOUT(last()->text(VoicePanel::FollowedColumn).contains("[resume]") ||
+                                     last()->text(VoicePanel::FollowedColumn).contains("[voice resume]"),
+                                 3000);
+        QCOMPARE(history()->topLevelItemCount(), 3);
+    }
+
+    void noMatchAndAmbiguous()
+    {
+        type("banana");
+        QCOMPARE(preview(), QStringLiteral("none: no food name is close"));
+        QTest::keyClick(input(), Qt::Key_Return);
+        QTRY_COMPARE_WITH_TIMEOUT(last()->text(VoicePanel::ReplyColumn), QStringLiteral("error 6: no match"), 3000);
+        QTRY_VERIFY(last()->text(VoicePanel::FollowedColumn).contains("[voice none]"));
+        QCOMPARE(c().telemetry().state, proto::State::Idle); // nothing moved
+
+        type("bread"); // bowl 4 is not in use
+        QCOMPARE(preview(), QStringLiteral("none: no food name is close"));
+        QVERIFY(wait([&](auto cb) { c().setSetting(proto::Setting::Bowls, 4, cb); }).ok);
+        QTRY_COMPARE(preview(), QStringLiteral("bowl 4: bread"));
+
+        QVERIFY(wait([&](auto cb) { c().setFood(0, "peas", cb); }).ok);
+        QVERIFY(wait([&](auto cb) { c().setFood(1, "teas", cb); }).ok);
+        type("leas");
+        QCOMPARE(preview(), QStringLiteral("ambiguous: peas or teas"));
+        QTest::keyClick(input(), Qt::Key_Return);
+        QTRY_COMPARE_WITH_TIMEOUT(last()->text(VoicePanel::ReplyColumn), QStringLiteral("error 7: ambiguous"), 3000);
+
+        // Too long for one protocol line: said, and not sent.
+        QSignalSpy sent(&c(), &RobotClient::lineSent);
+        type(QString(70, QLatin1Char('a')));
+        QVERIFY(preview().startsWith("too long"));
+        QTest::keyClick(input(), Qt::Key_Return);
+        QCOMPARE(sent.count(), 0);
+        input()->clear();
+        QCOMPARE(preview(), QStringLiteral("nothing to send"));
+
+        QTest::mouseClick(find<QPushButton>("voice.clear"), Qt::LeftButton);
+        QCOMPARE(history()->topLevelItemCount(), 0);
+    }
+
+    void withoutARobot()
+    {
+        conn_->disconnectFromRobot();
+        QTRY_VERIFY(!find<QPushButton>("voice.send")->isEnabled());
+        QVERIFY(find<QLabel>("voice.status")->text().contains("No robot"));
+        type("soup");
+        QVERIFY(preview().contains("no robot"));
+        QTest::keyClick(input(), Qt::Key_Return);
+        QCOMPARE(history()->topLevelItemCount(), 0);
+    }
+
+    void accessibleAndTranslatable()
+    {
+        for (QWidget *w : panel_->findChildren<QWidget *>())
+            if (qobject_cast<QAbstractButton *>(w) || qobject_cast<QLineEdit *>(w) || qobject_cast<QTreeWidget *>(w))
+                QVERIFY2(!w->accessibleName().isEmpty(), qPrintable(w->objectName()));
+        type("soup");
+        MarkingTranslator marks;
+        QVERIFY(qApp->installTranslator(&marks));
+        QTRY_VERIFY(find<QPushButton>("voice.send")->text().startsWith("«"));
+        QVERIFY(preview().startsWith("«"));
+        QVERIFY(history()->headerItem()->text(0).startsWith("«"));
+        qApp->removeTranslator(&marks);
+        QTRY_COMPARE(preview(), QStringLiteral("bowl 2: soup"));
+        QVERIFY(panel_->minimumSizeHint().width() < 640);
+        const QImage shot = panel_->grab().toImage();
+        QVERIFY(!shot.isNull());
+        shot.save(QDir::temp().filePath("tst_voicepanel.png"));
+    }
+};
+
+QTEST_MAIN(TestVoicePanel)
+#include "tst_voicepanel.moc"

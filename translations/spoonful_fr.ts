@@ -1,0 +1,2698 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="fr">
+<context>
+    <name>spoonful::BluetoothLink</name>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="93"/>
+        <source>No Bluetooth address given: choose the robot&apos;s module (an HC-06) from the paired devices.</source>
+        <translation>Aucune adresse Bluetooth indiquée : choisissez le module du robot (un HC-06) parmi les appareils appairés.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="98"/>
+        <source>This computer has no Bluetooth adapter (or it is switched off). Plug in a Bluetooth adapter or switch Bluetooth on, then try again; a USB cable to the robot works too.</source>
+        <translation>Cet ordinateur n&apos;a pas d&apos;adaptateur Bluetooth (ou il est éteint). Branchez un adaptateur Bluetooth ou activez le Bluetooth, puis réessayez ; un câble USB vers le robot convient aussi.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="103"/>
+        <source>Bluetooth is switched off on this computer. Switch it on (in the system settings, or: bluetoothctl power on), then try again.</source>
+        <translation>Le Bluetooth est désactivé sur cet ordinateur. Activez-le (dans les réglages du système, ou : bluetoothctl power on), puis réessayez.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="110"/>
+        <source>Pair the HC-06 first (PIN 1234 by default): in the system&apos;s Bluetooth settings, or with bluetoothctl: scan on, pair %1, trust %1. Then try again.</source>
+        <translation>Appairez d&apos;abord le HC-06 (code PIN 1234 par défaut) : dans les réglages Bluetooth du système, ou avec bluetoothctl : scan on, pair %1, trust %1. Puis réessayez.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="164"/>
+        <source>The Bluetooth link to %1 was lost: out of range, switched off, or the robot was reset.</source>
+        <translation>La liaison Bluetooth avec %1 a été perdue : hors de portée, éteint, ou le robot a redémarré.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="167"/>
+        <source>%1 closed the connection at once: is a phone connected to it? (The HC-06 takes one connection at a time.)</source>
+        <translation>%1 a fermé la connexion aussitôt : un téléphone y est-il connecté ? (Le HC-06 n&apos;accepte qu&apos;une connexion à la fois.)</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="189"/>
+        <source>The Bluetooth link to %1 was lost (%2): out of range, switched off, or the robot was reset.</source>
+        <translation>La liaison Bluetooth avec %1 a été perdue (%2) : hors de portée, éteint, ou le robot a redémarré.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="203"/>
+        <source>Bluetooth refused the connection to %1 (%2). If your user may not use Bluetooth, add yourself to the bluetooth group: sudo usermod -aG bluetooth $USER, then log in again. If the HC-06 refused the PIN, remove it from the paired devices and pair again (PIN 1234 by default).</source>
+        <translation>Le Bluetooth a refusé la connexion à %1 (%2). Si votre utilisateur n&apos;a pas le droit d&apos;utiliser le Bluetooth, ajoutez-vous au groupe bluetooth : sudo usermod -aG bluetooth $USER, puis reconnectez-vous. Si le HC-06 a refusé le code PIN, retirez-le des appareils appairés et appairez-le de nouveau (code PIN 1234 par défaut).</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="210"/>
+        <source>%1 refused the pairing (%2): remove it from the paired devices and pair again with its PIN (1234 by default).</source>
+        <translation>%1 a refusé l&apos;appairage (%2) : retirez-le des appareils appairés et appairez-le de nouveau avec son code PIN (1234 par défaut).</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="215"/>
+        <source>No answer from %1: is the robot switched on, within about 10 m, and not connected to a phone? (The HC-06 takes one connection at a time.)</source>
+        <translation>Pas de réponse de %1 : le robot est-il allumé, à moins de 10 m environ, et sans téléphone connecté ? (Le HC-06 n&apos;accepte qu&apos;une connexion à la fois.)</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="220"/>
+        <source>%1 offers no serial port service: is it the robot&apos;s Bluetooth module (an HC-06)? Switch the robot off and on and try again.</source>
+        <translation>%1 ne propose aucun service de port série : est-ce bien le module Bluetooth du robot (un HC-06) ? Éteignez et rallumez le robot, puis réessayez.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="225"/>
+        <source>BlueZ says %1 is not available (%2): switch the robot off and on, make sure no phone is connected to it, and try again.</source>
+        <translation>BlueZ indique que %1 n&apos;est pas disponible (%2) : éteignez et rallumez le robot, vérifiez qu&apos;aucun téléphone n&apos;y est connecté, puis réessayez.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="228"/>
+        <source>Could not connect to %1: %2.</source>
+        <translation>Impossible de se connecter à %1 : %2.</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../core/bluetoothlink.cpp" line="256"/>
+        <source>%1 offers no serial port service (service discovery found %n service(s), none a serial port): is it the robot&apos;s Bluetooth module (an HC-06)?</source>
+        <translation>
+            <numerusform>%1 ne propose aucun service de port série (la recherche de services a trouvé %n service, qui n&apos;est pas un port série) : est-ce bien le module Bluetooth du robot (un HC-06) ?</numerusform>
+            <numerusform>%1 ne propose aucun service de port série (la recherche de services a trouvé %n services, aucun n&apos;est un port série) : est-ce bien le module Bluetooth du robot (un HC-06) ?</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="269"/>
+        <source>Could not find the serial port service of %1 (%2): is the robot switched on and within range?</source>
+        <translation>Service de port série de %1 introuvable (%2) : le robot est-il allumé et à portée ?</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="279"/>
+        <source>No answer from %1 within %2 s: is the robot switched on, within about 10 m, and not connected to a phone?</source>
+        <translation>Pas de réponse de %1 en %2 s : le robot est-il allumé, à moins de 10 m environ, et sans téléphone connecté ?</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::QtBluetoothBackend</name>
+    <message>
+        <location filename="../core/bluetoothbackend.cpp" line="94"/>
+        <source>the Bluetooth adapter cannot look up that device&apos;s services</source>
+        <translation>l&apos;adaptateur Bluetooth ne peut pas interroger les services de cet appareil</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::SerialLink</name>
+    <message>
+        <location filename="../core/seriallink.cpp" line="43"/>
+        <source>No serial port given: type the port&apos;s name, e.g. /dev/ttyACM0, /dev/ttyUSB0 or /dev/rfcomm0.</source>
+        <translation>Aucun port série indiqué : saisissez le nom du port, par ex. /dev/ttyACM0, /dev/ttyUSB0 ou /dev/rfcomm0.</translation>
+    </message>
+    <message>
+        <location filename="../core/seriallink.cpp" line="122"/>
+        <source>The connection on %1 was lost (%2): was the cable unplugged, the robot switched off, or the Bluetooth link dropped?</source>
+        <translation>La connexion sur %1 a été perdue (%2) : le câble a-t-il été débranché, le robot éteint, ou la liaison Bluetooth coupée ?</translation>
+    </message>
+    <message>
+        <location filename="../core/seriallink.cpp" line="144"/>
+        <source>%1 is busy: another program has the port (a serial monitor? ModemManager?). Close it and try again.</source>
+        <translation>%1 est occupé : un autre programme utilise le port (un moniteur série ? ModemManager ?). Fermez-le et réessayez.</translation>
+    </message>
+    <message>
+        <location filename="../core/seriallink.cpp" line="149"/>
+        <source>There is no serial port %1: is the robot plugged in and switched on? (For Bluetooth through /dev/rfcomm0, bind it first: see docs/links.md.)</source>
+        <translation>Le port série %1 n&apos;existe pas : le robot est-il branché et allumé ? (Pour le Bluetooth via /dev/rfcomm0, liez-le d&apos;abord : voir docs/links.md.)</translation>
+    </message>
+    <message>
+        <location filename="../core/seriallink.cpp" line="157"/>
+        <source>You may not open %1: add yourself to the dialout group: sudo usermod -aG dialout $USER, then log in again.</source>
+        <translation>Vous n&apos;avez pas le droit d&apos;ouvrir %1 : ajoutez-vous au groupe dialout : sudo usermod -aG dialout $USER, puis reconnectez-vous.</translation>
+    </message>
+    <message>
+        <location filename="../core/seriallink.cpp" line="164"/>
+        <source>%1 is not a serial port (%2).</source>
+        <translation>%1 n&apos;est pas un port série (%2).</translation>
+    </message>
+    <message>
+        <location filename="../core/seriallink.cpp" line="165"/>
+        <source>%1 refused the line settings (baud rate, 8N1, no flow control): %2.</source>
+        <translation>%1 a refusé les réglages de la ligne (débit, 8N1, sans contrôle de flux) : %2.</translation>
+    </message>
+    <message>
+        <location filename="../core/seriallink.cpp" line="170"/>
+        <source>Could not open %1: %2.</source>
+        <translation>Impossible d&apos;ouvrir %1 : %2.</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::SimLink</name>
+    <message>
+        <location filename="../core/simlink.cpp" line="77"/>
+        <source>simulated robot</source>
+        <translation>robot simulé</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::ArmView</name>
+    <message>
+        <location filename="../app/armview.cpp" line="68"/>
+        <source>Arm drawing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="69"/>
+        <source>The arm seen from the side and from above, with the spoon and the taught poses</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="71"/>
+        <source>Side view: the arm&apos;s own plane (reach against height). Top view: seen from above. Faint dots are the taught poses.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="147"/>
+        <source>rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="149"/>
+        <source>mouth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="152"/>
+        <source>bowl %1 approach</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="153"/>
+        <source>bowl %1 dip</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="154"/>
+        <source>bowl %1 scoop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="155"/>
+        <source>bowl %1 lift</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="231"/>
+        <source>Side view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="275"/>
+        <source>table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="298"/>
+        <source>dip</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="299"/>
+        <source>lift</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="323"/>
+        <source>Waiting for the arm&apos;s position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="356"/>
+        <source>5 in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="373"/>
+        <source>Top view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/armview.cpp" line="414"/>
+        <source>bowl %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::BluetoothScan</name>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="16"/>
+        <source>The search took too long and was stopped. Switch the robot on, make sure no phone is connected to it, and search again.</source>
+        <translation>La recherche prenait trop de temps et a été arrêtée. Allumez le robot, vérifiez qu&apos;aucun téléphone n&apos;y est connecté et relancez la recherche.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="42"/>
+        <source>%1 is not paired.</source>
+        <translation>%1 n&apos;est pas appairé.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="44"/>
+        <source>Paired with %1. Now press Connect.</source>
+        <translation>Appairé avec %1. Appuyez maintenant sur Connecter.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="49"/>
+        <source>Pairing failed. Check that the robot is on and near, that its PIN is 1234 (the HC-06&apos;s default), or pair it in the system&apos;s Bluetooth settings instead.</source>
+        <translation>L&apos;appairage a échoué. Vérifiez que le robot est allumé et proche, que son code PIN est 1234 (celui du HC-06 par défaut), ou appairez-le depuis les réglages Bluetooth du système.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="53"/>
+        <source>Bluetooth reported an error. Check that Bluetooth is switched on, then try again.</source>
+        <translation>Le Bluetooth a signalé une erreur. Vérifiez qu&apos;il est activé, puis réessayez.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="58"/>
+        <source>This computer has no Bluetooth adapter, or it is switched off. Plug in an adapter or switch Bluetooth on; a USB cable to the robot (Serial port) or the simulated robot work without one.</source>
+        <translation>Cet ordinateur n&apos;a pas d&apos;adaptateur Bluetooth, ou il est éteint. Branchez un adaptateur ou activez le Bluetooth ; un câble USB vers le robot (Port série) ou le robot simulé fonctionnent sans.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="67"/>
+        <source>Bluetooth is switched off on this computer. Switch it on (in the system settings, or: bluetoothctl power on), then search again.</source>
+        <translation>Le Bluetooth est désactivé sur cet ordinateur. Activez-le (dans les réglages du système, ou : bluetoothctl power on), puis relancez la recherche.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="93"/>
+        <source>Bluetooth is switched off on this computer. Switch it on, then search again.</source>
+        <translation>Le Bluetooth est désactivé sur cet ordinateur. Activez-le, puis relancez la recherche.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="96"/>
+        <source>This computer has no Bluetooth adapter, or it is switched off. Plug in an adapter or switch Bluetooth on.</source>
+        <translation>Cet ordinateur n&apos;a pas d&apos;adaptateur Bluetooth, ou il est éteint. Branchez un adaptateur ou activez le Bluetooth.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="99"/>
+        <source>The Bluetooth search failed (%1). Try again; if it keeps failing, pair the robot in the system&apos;s Bluetooth settings.</source>
+        <translation>La recherche Bluetooth a échoué (%1). Réessayez ; si elle échoue encore, appairez le robot depuis les réglages Bluetooth du système.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="111"/>
+        <source>Searching for Bluetooth devices (about 15 s). Switch the robot on; its module is usually called HC-06.</source>
+        <translation>Recherche d&apos;appareils Bluetooth (environ 15 s). Allumez le robot ; son module s&apos;appelle en général HC-06.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="155"/>
+        <source>No Bluetooth device answered. Switch the robot on, keep it within a few metres, make sure no phone is connected to it, and search again.</source>
+        <translation>Aucun appareil Bluetooth n&apos;a répondu. Allumez le robot, gardez-le à quelques mètres, vérifiez qu&apos;aucun téléphone n&apos;y est connecté et relancez la recherche.</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/bluetoothscan.cpp" line="158"/>
+        <source>Search finished: %n device(s) found. Choose the robot, pair it if it is not paired yet, then connect.</source>
+        <translation>
+            <numerusform>Recherche terminée : %n appareil trouvé. Choisissez le robot, appairez-le s&apos;il ne l&apos;est pas encore, puis connectez-vous.</numerusform>
+            <numerusform>Recherche terminée : %n appareils trouvés. Choisissez le robot, appairez-le s&apos;il ne l&apos;est pas encore, puis connectez-vous.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="176"/>
+        <source>Choose a device to pair first.</source>
+        <translation>Choisissez d&apos;abord l&apos;appareil à appairer.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="181"/>
+        <source>Pairing with %1: if the system asks for a PIN, the HC-06&apos;s is 1234.</source>
+        <translation>Appairage avec %1 : si le système demande un code PIN, celui du HC-06 est 1234.</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::ConnectPanel</name>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="266"/>
+        <source>Type or choose the robot&apos;s Bluetooth address first (six pairs of hex digits, e.g. 98:D3:31:FB:2C:11).</source>
+        <translation>Saisissez ou choisissez d&apos;abord l&apos;adresse Bluetooth du robot (six paires de chiffres hexadécimaux, par ex. 98:D3:31:FB:2C:11).</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="276"/>
+        <source>Connection</source>
+        <translation>Connexion</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="277"/>
+        <source>&amp;Disconnect</source>
+        <translation>&amp;Déconnecter</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="278"/>
+        <source>Disconnect from the robot</source>
+        <translation>Se déconnecter du robot</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="279"/>
+        <source>Close the connection; the console stops trying to reconnect</source>
+        <translation>Ferme la connexion ; la console cesse d&apos;essayer de se reconnecter</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="282"/>
+        <source>Connection problem</source>
+        <translation>Problème de connexion</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="283"/>
+        <source>Connection state</source>
+        <translation>État de la connexion</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="284"/>
+        <source>Connection details</source>
+        <translation>Détails de la connexion</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="285"/>
+        <source>At start-up, connect &amp;to:</source>
+        <translation>Au démarrage, se connec&amp;ter à :</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="288"/>
+        <source>the simulated robot</source>
+        <translation>le robot simulé</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="289"/>
+        <source>the last robot used</source>
+        <translation>le dernier robot utilisé</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="290"/>
+        <source>nothing</source>
+        <translation>rien</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="292"/>
+        <source>What to connect to at start-up</source>
+        <translation>À quoi se connecter au démarrage</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="294"/>
+        <source>Simulated robot</source>
+        <translation>Robot simulé</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="295"/>
+        <source>The robot&apos;s own firmware running on this computer, with a simulated arm, sensor and person: try everything without hardware.</source>
+        <translation>Le firmware du robot lui-même, exécuté sur cet ordinateur, avec un bras, un capteur et une personne simulés : essayez tout sans matériel.</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="297"/>
+        <source>Connect to the &amp;simulated robot</source>
+        <translation>Se connecter au robot &amp;simulé</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="298"/>
+        <source>Connect to the simulated robot</source>
+        <translation>Se connecter au robot simulé</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="300"/>
+        <source>Serial port (USB cable, /dev/rfcomm0)</source>
+        <translation>Port série (câble USB, /dev/rfcomm0)</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="301"/>
+        <source>Serial ports found</source>
+        <translation>Ports série trouvés</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="303"/>
+        <source>Refresh the list of serial ports</source>
+        <translation>Rafraîchir la liste des ports série</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="304"/>
+        <source>&amp;Port:</source>
+        <translation>&amp;Port :</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="305"/>
+        <source>/dev/ttyACM0, /dev/rfcomm0, /dev/pts/3 ...</source>
+        <translation>/dev/ttyACM0, /dev/rfcomm0, /dev/pts/3 ...</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="306"/>
+        <source>Serial port path</source>
+        <translation>Chemin du port série</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="307"/>
+        <source>Any serial device, pseudo-terminals and /dev/rfcomm0 included; Enter connects</source>
+        <translation>Tout périphérique série, pseudo-terminaux et /dev/rfcomm0 compris ; Entrée connecte</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="308"/>
+        <source>&amp;Baud rate:</source>
+        <translation>Dé&amp;bit (bauds) :</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="309"/>
+        <source>Baud rate</source>
+        <translation>Débit en bauds</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="311"/>
+        <source>Connect to the serial port</source>
+        <translation>Se connecter au port série</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="312"/>
+        <source>Serial port status</source>
+        <translation>État du port série</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="316"/>
+        <source>Bluetooth (HC-06)</source>
+        <translation>Bluetooth (HC-06)</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="302"/>
+        <source>Re&amp;fresh list</source>
+        <translation>Ra&amp;fraîchir la liste</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="310"/>
+        <source>Connect to this p&amp;ort</source>
+        <translation>Se c&amp;onnecter à ce port</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="336"/>
+        <source>Stop sear&amp;ching</source>
+        <translation>Arrêter la re&amp;cherche</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="336"/>
+        <source>Search for devi&amp;ces</source>
+        <translation>Re&amp;chercher des appareils</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="337"/>
+        <source>Stop the Bluetooth search</source>
+        <translation>Arrêter la recherche Bluetooth</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="337"/>
+        <source>Search for Bluetooth devices</source>
+        <translation>Rechercher des appareils Bluetooth</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="318"/>
+        <source>Bluetooth devices found</source>
+        <translation>Appareils Bluetooth trouvés</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="319"/>
+        <source>Addr&amp;ess:</source>
+        <translation>Adresse :</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="320"/>
+        <source>98:D3:31:FB:2C:11</source>
+        <translation>98:D3:31:FB:2C:11</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="321"/>
+        <source>Bluetooth address</source>
+        <translation>Adresse Bluetooth</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="322"/>
+        <source>P&amp;air</source>
+        <translation>Appa&amp;irer</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="323"/>
+        <source>Pair with the Bluetooth device</source>
+        <translation>Appairer avec l&apos;appareil Bluetooth</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="324"/>
+        <source>Co&amp;nnect</source>
+        <translation>Co&amp;nnecter</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="325"/>
+        <source>Connect over Bluetooth</source>
+        <translation>Se connecter par Bluetooth</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="326"/>
+        <source>Bluetooth status</source>
+        <translation>État du Bluetooth</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="328"/>
+        <source>Pair the robot&apos;s module once (PIN 1234), then connect.</source>
+        <translation>Appairez le module du robot une fois (code PIN 1234), puis connectez-vous.</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="381"/>
+        <source>Type the serial port&apos;s name first, e.g. /dev/ttyACM0, /dev/ttyUSB0 or /dev/rfcomm0.</source>
+        <translation>Saisissez d&apos;abord le nom du port série, par ex. /dev/ttyACM0, /dev/ttyUSB0 ou /dev/rfcomm0.</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="404"/>
+        <source>That is not a Bluetooth address: it has six pairs of hex digits, e.g. 98:D3:31:FB:2C:11.</source>
+        <translation>Ce n&apos;est pas une adresse Bluetooth : elle compte six paires de chiffres hexadécimaux, par ex. 98:D3:31:FB:2C:11.</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="520"/>
+        <source>Disconnected</source>
+        <translation>Déconnecté</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="522"/>
+        <source>Connecting</source>
+        <translation>Connexion en cours</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="524"/>
+        <source>Handshaking</source>
+        <translation>Négociation</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="526"/>
+        <source>Syncing</source>
+        <translation>Synchronisation</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="528"/>
+        <source>Ready</source>
+        <translation>Prêt</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="530"/>
+        <source>Incompatible</source>
+        <translation>Incompatible</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="542"/>
+        <source>Not connected. Choose a robot below.</source>
+        <translation>Non connecté. Choisissez un robot ci-dessous.</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/connectpanel.cpp" line="546"/>
+        <source>Trying %1 again in %n s (attempt %2).</source>
+        <translation>
+            <numerusform>Nouvel essai de %1 dans %n s (tentative %2).</numerusform>
+            <numerusform>Nouvel essai de %1 dans %n s (tentative %2).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="549"/>
+        <source>%1 is closed.</source>
+        <translation>%1 est fermé.</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="552"/>
+        <source>Opening %1 ...</source>
+        <translation>Ouverture de %1 ...</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="554"/>
+        <source>Checking which firmware %1 runs ...</source>
+        <translation>Vérification du firmware de %1 ...</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="556"/>
+        <source>Reading the settings and poses of %1 ...</source>
+        <translation>Lecture des réglages et des poses de %1 ...</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="558"/>
+        <source>Connected to %1, firmware %2.</source>
+        <translation>Connecté à %1, firmware %2.</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="560"/>
+        <source>The console sends nothing to %1: its firmware speaks another protocol.</source>
+        <translation>La console n&apos;envoie rien à %1 : son firmware parle un autre protocole.</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="569"/>
+        <location filename="../app/connectpanel.cpp" line="570"/>
+        <source>%1: %2</source>
+        <translation>%1&#xa0;: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="590"/>
+        <source>Nothing will be sent to this robot until its firmware matches.</source>
+        <translation>Rien ne sera envoyé à ce robot tant que son firmware ne correspond pas.</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="592"/>
+        <source>The console keeps trying by itself. To use another robot, choose it below.</source>
+        <translation>La console continue d&apos;essayer d&apos;elle-même. Pour utiliser un autre robot, choisissez-le ci-dessous.</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="595"/>
+        <source>Choose a robot below to try again.</source>
+        <translation>Choisissez un robot ci-dessous pour réessayer.</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="632"/>
+        <source>No serial ports found. Plug in the robot&apos;s USB cable and refresh, or type a port below.</source>
+        <translation>Aucun port série trouvé. Branchez le câble USB du robot et rafraîchissez, ou saisissez un port ci-dessous.</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="644"/>
+        <source>Search stopped.</source>
+        <translation>Recherche arrêtée.</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="655"/>
+        <source>(no name)</source>
+        <translation>(sans nom)</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="658"/>
+        <source>(paired)</source>
+        <translation>(appairé)</translation>
+    </message>
+    <message>
+        <location filename="../app/connectpanel.cpp" line="660"/>
+        <source>- probably the robot</source>
+        <translation>- sans doute le robot</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::LivePanel</name>
+    <message>
+        <location filename="../app/livepanel.cpp" line="267"/>
+        <source>Starting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="268"/>
+        <source>Idle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="269"/>
+        <source>Jogging</source>
+        <translation type="unfinished">Déplacement manuel</translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="270"/>
+        <source>Moving</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="271"/>
+        <source>Scooping</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="272"/>
+        <source>Carrying</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="273"/>
+        <source>Approaching</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="274"/>
+        <source>At the mouth (waiting)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="275"/>
+        <source>Eating</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="276"/>
+        <source>Returning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="277"/>
+        <source>Held</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="279"/>
+        <location filename="../app/livepanel.cpp" line="375"/>
+        <source>Unknown state</source>
+        <translation type="unfinished">État inconnu</translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="361"/>
+        <source>–</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="363"/>
+        <location filename="../app/livepanel.cpp" line="388"/>
+        <source>No spoonful yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="364"/>
+        <source>Presence: unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="365"/>
+        <source>Distance sensor: unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="366"/>
+        <source>Settings: unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="367"/>
+        <source>Robot memory: unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="370"/>
+        <source>Distance: –</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="371"/>
+        <source>Spoon: –</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="383"/>
+        <source>Bowl %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="383"/>
+        <source>Bowl %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="385"/>
+        <source>Last spoonful: bowl %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="386"/>
+        <source>Last spoonful: bowl %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="393"/>
+        <source>Presence: unknown (no sensor reading)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="395"/>
+        <source>Someone is at the spoon</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="396"/>
+        <source>Nobody at the spoon</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="397"/>
+        <source>Distance sensor working</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="398"/>
+        <source>⚠ Distance sensor not answering: the arm will not go to the mouth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="399"/>
+        <source>⚠ Unsaved changes: not yet stored on the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="400"/>
+        <source>Settings stored on the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="402"/>
+        <source>⚠ The robot&apos;s memory was bad at start-up: it is using defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="403"/>
+        <source>Robot memory good</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="411"/>
+        <source>%1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="412"/>
+        <source>Distance: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="413"/>
+        <source>Distance: nothing in range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="415"/>
+        <source>Spoon: x %1 in, y %2 in, z %3 in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="431"/>
+        <source>Connecting to the robot…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="432"/>
+        <source>Reading the robot&apos;s settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="435"/>
+        <source>This robot&apos;s firmware does not match the console</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="439"/>
+        <source>No robot connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="441"/>
+        <source>Trying to reach the robot…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="442"/>
+        <source>Trying again: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="444"/>
+        <source>Connect to a robot (or the simulated robot) to watch it work.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="455"/>
+        <source>Connection</source>
+        <translation type="unfinished">Connexion</translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="456"/>
+        <source>Connection details</source>
+        <translation type="unfinished">Détails de la connexion</translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="457"/>
+        <location filename="../app/livepanel.cpp" line="458"/>
+        <source>Feeding cycle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="459"/>
+        <source>Cycle state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="460"/>
+        <source>Bowl and food</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="461"/>
+        <source>Presence</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="462"/>
+        <source>Distance sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="463"/>
+        <source>Unsaved changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="464"/>
+        <source>Robot memory</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="466"/>
+        <location filename="../app/livepanel.cpp" line="467"/>
+        <source>Joints</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="468"/>
+        <source>Base</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="468"/>
+        <source>Shoulder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="468"/>
+        <source>Elbow</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="469"/>
+        <source>Wrist pitch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="469"/>
+        <source>Wrist roll</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="469"/>
+        <source>Gripper</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="472"/>
+        <source>%1 joint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="473"/>
+        <source>%1 angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="474"/>
+        <source>%1 angle gauge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="476"/>
+        <source>%1: %2° to %3°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="481"/>
+        <location filename="../app/livepanel.cpp" line="490"/>
+        <source>ZX distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="482"/>
+        <source>sensor units, larger is farther</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="483"/>
+        <source>distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="484"/>
+        <source>presence</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="485"/>
+        <source>mouth stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="486"/>
+        <source>ZX distance plot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="488"/>
+        <source>The ZX sensor&apos;s distance over time; the dashed lines are the presence threshold and the taught mouth distance; gaps mean nothing was in range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="492"/>
+        <location filename="../app/livepanel.cpp" line="499"/>
+        <source>Spoon position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="493"/>
+        <source>inches</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="494"/>
+        <source>x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="495"/>
+        <source>y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="496"/>
+        <source>z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="497"/>
+        <source>Spoon position plot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="498"/>
+        <source>The spoon tip&apos;s x, y and z over time, in the arm&apos;s base frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="501"/>
+        <source>Plot &amp;history:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="502"/>
+        <source>Plot history</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="503"/>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="504"/>
+        <source>Plot history in seconds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="505"/>
+        <source>How many seconds the plots show</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/livepanel.cpp" line="506"/>
+        <source>Live view</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::MainWindow</name>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="91"/>
+        <source>Stop sent.</source>
+        <translation>Arrêt envoyé.</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="172"/>
+        <source>Keyboard</source>
+        <translation>Clavier</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="173"/>
+        <source>Esc: Stop, from anywhere, even while typing.
+Space: Stop, except in a text field, where it types a space.
+Enter: press the focused button (Space is Stop).
+Ctrl+R: Resume after a stop.
+Ctrl+1 ... Ctrl+6: Connect, Live, Teach, Settings, Voice, Traffic.
+Tab, Shift+Tab: move between controls; Alt + underlined letter: that control.</source>
+        <translation>Échap : Arrêter, de n&apos;importe où, même pendant la saisie.
+Espace : Arrêter, sauf dans un champ de texte, où il tape une espace.
+Entrée : appuie sur le bouton qui a le focus (Espace, c&apos;est Arrêter).
+Ctrl+R : Reprendre après un arrêt.
+Ctrl+1 ... Ctrl+6 : Connexion, En direct, Apprentissage, Réglages, Voix, Trafic.
+Tab, Maj+Tab : passer d&apos;une commande à l&apos;autre ; Alt + lettre soulignée : cette commande.</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="181"/>
+        <source>About Spoonful Console</source>
+        <translation>À propos de Spoonful Console</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="182"/>
+        <source>Spoonful Console
+
+Teach, watch and relay voice to a Spoonful feeding robot, or to the simulated one.
+Open software.</source>
+        <translation>Spoonful Console
+
+Apprenez, surveillez et transmettez la voix à un robot d&apos;aide au repas Spoonful, ou au robot simulé.
+Logiciel libre.</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="190"/>
+        <source>Spoonful Console</source>
+        <translation>Spoonful Console</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="191"/>
+        <source>Connect</source>
+        <translation>Connexion</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="191"/>
+        <source>Live</source>
+        <translation>En direct</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="191"/>
+        <source>Teach</source>
+        <translation>Apprentissage</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="191"/>
+        <source>Settings</source>
+        <translation>Réglages</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="192"/>
+        <source>Voice</source>
+        <translation>Voix</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="192"/>
+        <source>Traffic</source>
+        <translation>Trafic</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="195"/>
+        <source>%1 (Ctrl+%2)</source>
+        <translation>%1 (Ctrl+%2)</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="198"/>
+        <source>Views</source>
+        <translation>Vues</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="199"/>
+        <source>Connection status</source>
+        <translation>État de la connexion</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="201"/>
+        <source>&amp;Robot</source>
+        <translation>&amp;Robot</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="202"/>
+        <source>&amp;Stop</source>
+        <translation>&amp;Arrêter</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="202"/>
+        <source>Esc, Space</source>
+        <translation>Échap, Espace</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="203"/>
+        <source>R&amp;esume</source>
+        <translation>Re&amp;prendre</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="204"/>
+        <source>Connect to the s&amp;imulated robot</source>
+        <translation>Se connecter au robot &amp;simulé</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="205"/>
+        <source>&amp;Disconnect</source>
+        <translation>&amp;Déconnecter</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="206"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="207"/>
+        <source>&amp;View</source>
+        <translation>A&amp;ffichage</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="208"/>
+        <source>&amp;Language</source>
+        <translation>&amp;Langue</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="209"/>
+        <source>&amp;System language</source>
+        <translation>Langue du &amp;système</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="210"/>
+        <source>&amp;Help</source>
+        <translation>Aid&amp;e</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="211"/>
+        <source>&amp;Keyboard</source>
+        <translation>&amp;Clavier</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="212"/>
+        <source>&amp;About</source>
+        <translation>À &amp;propos</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::SettingsPanel</name>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="68"/>
+        <source>No profile could be opened or made: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="80"/>
+        <source>Uploading: %1 of %2 changes sent…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="281"/>
+        <source>Servo &amp;speed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="282"/>
+        <source>Slower &amp;approach near the mouth:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="284"/>
+        <source>&amp;Presence threshold (ZX distance):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="285"/>
+        <source>&amp;Draw-back time:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="286"/>
+        <source>Closest face at the &amp;mouth (ZX distance, 0: off):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="287"/>
+        <source>&amp;Wait at the mouth (0: for ever):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="288"/>
+        <source>&amp;Bowls in use:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="289"/>
+        <source>&amp;Table plane (height in the base frame):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="290"/>
+        <source>Base offset:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="291"/>
+        <source>Shoulder offset:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="292"/>
+        <source>Elbow offset:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="293"/>
+        <source>Wrist offset:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="294"/>
+        <source>Base direction:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="295"/>
+        <source>Shoulder direction:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="296"/>
+        <source>Elbow direction:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="297"/>
+        <source>Wrist direction:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="306"/>
+        <source> deg/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="307"/>
+        <source> %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="308"/>
+        <source> ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="309"/>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="310"/>
+        <source> in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="314"/>
+        <source>°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="321"/>
+        <source>Profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="323"/>
+        <source>Profile in use</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="324"/>
+        <source>Switch to another profile (person and setting)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="325"/>
+        <source>&amp;Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="328"/>
+        <source>N&amp;otes:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="329"/>
+        <source>Profile name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="330"/>
+        <source>Person</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="331"/>
+        <source>Setting, e.g. bed or wheelchair</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="332"/>
+        <source>bed, wheelchair, table…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="333"/>
+        <source>Notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="335"/>
+        <source>Name of the new profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="336"/>
+        <source>name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="338"/>
+        <source>the robot&apos;s values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="339"/>
+        <source>a copy of this profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="340"/>
+        <source>factory defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="341"/>
+        <source>What the new profile starts from</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="342"/>
+        <source>&amp;Create</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="343"/>
+        <source>Create the new profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="344"/>
+        <source>&amp;Import…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="345"/>
+        <source>Import a profile file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="346"/>
+        <source>E&amp;xport…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="347"/>
+        <source>Export this profile to a file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="349"/>
+        <source>Motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="349"/>
+        <source>At the mouth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="349"/>
+        <source>Bowls and table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="349"/>
+        <source>Calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="352"/>
+        <source>Servo reading at which each joint&apos;s model angle is zero, and whether the servo turns the model&apos;s way (docs/kinematics.md)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="361"/>
+        <source>Robot setting &quot;%1&quot;, %2 to %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="363"/>
+        <source>+1 (turns the model&apos;s way)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="364"/>
+        <source>-1 (mounted the other way round)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="283"/>
+        <source>Part of the way taken slowl&amp;y:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="322"/>
+        <source>Pro&amp;file:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="326"/>
+        <source>P&amp;erson:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="327"/>
+        <source>Settin&amp;g:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="334"/>
+        <source>New p&amp;rofile:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="337"/>
+        <source>from</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="371"/>
+        <source>Detai&amp;ls</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="372"/>
+        <source>Show the differences</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="373"/>
+        <source>Ta&amp;ke the robot&apos;s values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="374"/>
+        <source>Take the robot&apos;s values into this profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="375"/>
+        <source>The robot is the source of truth: copy what it holds into this profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="376"/>
+        <source>What</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="376"/>
+        <source>This profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="376"/>
+        <source>The robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="377"/>
+        <source>Differences between this profile and the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="378"/>
+        <source>&amp;Upload to robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="379"/>
+        <source>Upload this profile to the robot and save it there</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="380"/>
+        <source>Sends every value and pose that differs, then saves them in the robot&apos;s memory</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="411"/>
+        <source>The profile folder cannot be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="413"/>
+        <source>These files in %1 could not be read and are left as they are:
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="474"/>
+        <source>1 difference with the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="475"/>
+        <source>%1 differences with the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="490"/>
+        <source>The robot has %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="503"/>
+        <source>No robot connected: this profile can be edited here and uploaded later.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="507"/>
+        <source>Reading the robot&apos;s settings…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="510"/>
+        <source>The robot&apos;s firmware does not speak this console&apos;s protocol.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="514"/>
+        <source>The robot holds this profile.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="516"/>
+        <source>The robot holds other values than this profile: upload the profile, or take the robot&apos;s values.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="519"/>
+        <source>The robot has changes that are not yet in its memory (they are lost at power-off until an upload or &quot;Keep on the robot&quot;).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="522"/>
+        <source>The robot&apos;s memory held no valid settings at start-up: it runs on factory defaults.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="542"/>
+        <location filename="../app/settingspanel.cpp" line="555"/>
+        <source>Not changed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="571"/>
+        <source>Profile &quot;%1&quot; created and opened.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="583"/>
+        <source>Not opened: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="587"/>
+        <source>Profile &quot;%1&quot; opened.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="594"/>
+        <source>Import a profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="596"/>
+        <source>Spoonful profiles (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="613"/>
+        <source>Export this profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="616"/>
+        <source>Spoonful profiles (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="633"/>
+        <source>Not imported: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="636"/>
+        <source>Imported as &quot;%1&quot; and opened.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="647"/>
+        <source>Exported to %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="647"/>
+        <source>Not exported: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="655"/>
+        <source>Uploading…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="660"/>
+        <source>Uploaded: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="660"/>
+        <source>Not uploaded: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="670"/>
+        <source>This profile now holds the robot&apos;s values.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="671"/>
+        <source>Not taken: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::SlowTry</name>
+    <message>
+        <location filename="../app/slowtry.cpp" line="26"/>
+        <source>A try is under way: wait for it to end, or stop it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/slowtry.cpp" line="39"/>
+        <source>The robot refused the try: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/slowtry.cpp" line="45"/>
+        <source>Trying at %1 deg/s; the speed goes back to %2 deg/s afterwards.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/slowtry.cpp" line="48"/>
+        <source>Trying at the robot&apos;s speed (%1 deg/s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/slowtry.cpp" line="60"/>
+        <source>Could not slow the robot down for the try: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/slowtry.cpp" line="94"/>
+        <source>Try over: the speed goes back to %1 deg/s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/slowtry.cpp" line="94"/>
+        <source>Try over.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::StopBar</name>
+    <message>
+        <location filename="../app/stopbar.cpp" line="55"/>
+        <source>Starting up: rising slowly to rest</source>
+        <translation>Démarrage : remonte lentement au repos</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="57"/>
+        <source>Ready, at rest</source>
+        <translation>Prêt, au repos</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="59"/>
+        <source>Jogging</source>
+        <translation>Déplacement manuel</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="61"/>
+        <source>Moving to a pose</source>
+        <translation>Vers une pose</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="63"/>
+        <source>Scooping food</source>
+        <translation>Prend de la nourriture</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="63"/>
+        <source>Scooping %1</source>
+        <translation>Prend : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="65"/>
+        <source>Carrying to the mouth</source>
+        <translation>Vers la bouche</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="65"/>
+        <source>Carrying %1 to the mouth</source>
+        <translation>Apporte %1 à la bouche</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="67"/>
+        <source>Approaching the mouth slowly</source>
+        <translation>S&apos;approche lentement de la bouche</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="69"/>
+        <source>At the mouth, waiting for the person</source>
+        <translation>À la bouche, attend la personne</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="71"/>
+        <source>Eating: waiting until the person draws back</source>
+        <translation>Repas : attend que la personne recule</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="73"/>
+        <source>Returning to rest</source>
+        <translation>Retour au repos</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="75"/>
+        <source>Stopped. Resume continues, any other command starts afresh.</source>
+        <translation>Arrêté. Reprendre continue ; toute autre commande repart de zéro.</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="77"/>
+        <source>Unknown state</source>
+        <translation>État inconnu</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="138"/>
+        <source>Not connected: there is no robot to stop.</source>
+        <translation>Non connecté : il n&apos;y a aucun robot à arrêter.</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="139"/>
+        <source>Not connected to a robot</source>
+        <translation>Non connecté à un robot</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="142"/>
+        <source>Waiting for the robot&apos;s status</source>
+        <translation>En attente de l&apos;état du robot</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="199"/>
+        <source>STOP</source>
+        <translation>ARRÊTER</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="200"/>
+        <source>Stop every joint now (Esc or Space, from anywhere in the window)</source>
+        <translation>Arrête tout de suite toutes les articulations (Échap ou Espace, de n&apos;importe où dans la fenêtre)</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="201"/>
+        <source>Stop the robot</source>
+        <translation>Arrêter le robot</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="202"/>
+        <source>Halts every joint at once. Esc or Space does the same.</source>
+        <translation>Arrête toutes les articulations immédiatement. Échap ou Espace font de même.</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="203"/>
+        <source>Resume</source>
+        <translation>Reprendre</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="204"/>
+        <source>Continue what the robot was doing before Stop (Ctrl+R)</source>
+        <translation>Continue ce que faisait le robot avant l&apos;arrêt (Ctrl+R)</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="205"/>
+        <source>Resume after stop</source>
+        <translation>Reprendre après l&apos;arrêt</translation>
+    </message>
+    <message>
+        <location filename="../app/stopbar.cpp" line="206"/>
+        <source>Robot state</source>
+        <translation>État du robot</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::TeachPanel</name>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="364"/>
+        <source>Base</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="364"/>
+        <source>Shoulder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="364"/>
+        <source>Elbow</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="365"/>
+        <source>Wrist pitch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="365"/>
+        <source>Wrist roll</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="365"/>
+        <source>Gripper</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="366"/>
+        <source>Joints</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="368"/>
+        <source>&amp;%1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="369"/>
+        <source>−</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="370"/>
+        <source>+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="371"/>
+        <source>Move %1 down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="372"/>
+        <source>Move %1 up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="373"/>
+        <source>Hold to keep moving %1; let go to stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="375"/>
+        <source>%1 angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="376"/>
+        <source>Drag to move %1; it stops when you let go</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="377"/>
+        <source>%1 angle now</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="379"/>
+        <source>Step:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="380"/>
+        <source>&amp;Fine (%1°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="381"/>
+        <source>&amp;Coarse (%1°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="382"/>
+        <source>Fine steps of %1 degree</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="383"/>
+        <source>Coarse steps of %1 degrees</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="384"/>
+        <source>Keys: 1-6 choose a joint; Left/Right or -/+ move it (Shift with the arrows: coarse steps). Holding a button or key keeps the joint moving; letting go stops it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="388"/>
+        <source>Move the spoon (kept at its angle)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="389"/>
+        <source>S&amp;tep:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="391"/>
+        <source>%1 cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="392"/>
+        <source>Spoon step size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="393"/>
+        <source>&amp;Up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="394"/>
+        <source>&amp;Down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="395"/>
+        <source>Towards the &amp;mouth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="396"/>
+        <source>&amp;Away from the mouth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="397"/>
+        <source>&amp;Left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="398"/>
+        <source>&amp;Right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="399"/>
+        <source>Le&amp;vel the spoon</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="400"/>
+        <source>Spoon up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="401"/>
+        <source>Spoon down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="402"/>
+        <source>Spoon towards the mouth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="403"/>
+        <source>Spoon away from the mouth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="404"/>
+        <source>Spoon to the robot&apos;s left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="405"/>
+        <source>Spoon to the robot&apos;s right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="406"/>
+        <source>Level the spoon</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="407"/>
+        <source>To the robot&apos;s left, looking from the robot towards the mouth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="408"/>
+        <source>To the robot&apos;s right, looking from the robot towards the mouth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="409"/>
+        <source>Turn the spoon level without moving its tip</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="410"/>
+        <source>Spoon position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="412"/>
+        <source>Save the present pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="413"/>
+        <source>&amp;Pose:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="414"/>
+        <source>approach</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="414"/>
+        <source>dip</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="414"/>
+        <source>scoop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="414"/>
+        <source>lift</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="416"/>
+        <source>Rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="417"/>
+        <source>Mouth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="418"/>
+        <location filename="../app/teachpanel.cpp" line="565"/>
+        <source>Bowl %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="421"/>
+        <source>Pose to save or try</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="422"/>
+        <source>&amp;Save pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="423"/>
+        <source>Save the arm&apos;s present pose to the chosen pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="424"/>
+        <source>The feeding cycles that use this pose are checked first: reachable, within the joint limits, above the table, spoon level while carrying food</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="426"/>
+        <source>A saved pose goes to the robot&apos;s working memory and to this console&apos;s profile. &quot;Keep on the robot&quot; stores everything in the robot&apos;s memory.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="429"/>
+        <source>Food names</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="431"/>
+        <source>Bowl %1:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="432"/>
+        <source>Food in bowl %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="433"/>
+        <source>Up to %1 letters a-z, spaces and hyphens; Enter sends it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="436"/>
+        <source>Send &amp;names</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="437"/>
+        <source>Send the changed food names to the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="439"/>
+        <source>Try it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="440"/>
+        <source>Tr&amp;y speed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="441"/>
+        <source> deg/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="442"/>
+        <source>Speed for trying</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="443"/>
+        <source>&amp;Go to the chosen pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="444"/>
+        <source>Go slowly to the chosen pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="445"/>
+        <source>&amp;Bowl:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="448"/>
+        <source>Try a &amp;whole cycle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="565"/>
+        <source>Bowl %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="447"/>
+        <source>Bowl to try</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="449"/>
+        <source>Try a whole feeding cycle slowly</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="450"/>
+        <source>&amp;Keep on the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="451"/>
+        <source>Store everything the robot holds now in its memory</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="452"/>
+        <source>A try lowers the robot&apos;s speed to the try speed, runs the pose or the cycle, and puts the speed back when it is over (the cycle is done, the move arrived, or the arm is idle again). Stop works as always.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="491"/>
+        <source>No robot connected: connect one to teach it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="495"/>
+        <source>Connecting to the robot…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="498"/>
+        <source>This robot&apos;s firmware does not speak this console&apos;s protocol: see the connection.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="502"/>
+        <source>Waiting for the robot&apos;s status…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="504"/>
+        <source>The robot is starting up (a slow move to rest); jogging works once it is done.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="506"/>
+        <source>Ready. Selected joint: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="519"/>
+        <source>%1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="530"/>
+        <source>Spoon tip: x %1, y %2, z %3 in; pitch %4° (0 is level)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="546"/>
+        <source>The robot stopped jogging: the jog lines stopped coming in time.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="579"/>
+        <source>The robot holds: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="74"/>
+        <source>Joint %1 is at its limit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="75"/>
+        <source>The robot refused the jog: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="750"/>
+        <source>The robot refused the move: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="743"/>
+        <source>Not moved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="770"/>
+        <source>Not saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="773"/>
+        <source>Saved the present pose as &quot;%1&quot; on the robot.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="791"/>
+        <source>Food %1 not sent: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="795"/>
+        <source>Bowl %1 has no food name now.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="796"/>
+        <source>Bowl %1 holds &quot;%2&quot; now.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="812"/>
+        <source>The robot has these names already.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="823"/>
+        <source>Stored: the robot keeps what it holds now after power-off.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="824"/>
+        <source>Not stored: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::TracePlot</name>
+    <message>
+        <location filename="../app/traceplot.cpp" line="287"/>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/traceplot.cpp" line="342"/>
+        <source>now</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/traceplot.cpp" line="342"/>
+        <source>-%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/traceplot.cpp" line="361"/>
+        <source>%1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::TrafficView</name>
+    <message numerus="yes">
+        <location filename="../app/trafficview.cpp" line="193"/>
+        <source>Paused: %n new line(s) not shown</source>
+        <translation>
+            <numerusform>En pause : %n nouvelle ligne non affichée</numerusform>
+            <numerusform>En pause : %n nouvelles lignes non affichées</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="195"/>
+        <source>Paused</source>
+        <translation>En pause</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/trafficview.cpp" line="197"/>
+        <source>%n line(s) kept (at most %1)</source>
+        <translation>
+            <numerusform>%n ligne conservée (au plus %1)</numerusform>
+            <numerusform>%n lignes conservées (au plus %1)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="202"/>
+        <source>Hide &amp;status lines</source>
+        <translation>Masquer les lignes d&apos;é&amp;tat</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="203"/>
+        <source>Hide the robot&apos;s 20 Hz status telemetry, so that commands and replies stand out</source>
+        <translation>Masque la télémétrie d&apos;état du robot (20 Hz), pour faire ressortir les commandes et les réponses</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="204"/>
+        <source>Hide status telemetry lines</source>
+        <translation>Masquer les lignes de télémétrie d&apos;état</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="205"/>
+        <source>Contin&amp;ue</source>
+        <translation>Contin&amp;uer</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="205"/>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pause</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="206"/>
+        <source>Freeze the view; lines are still recorded meanwhile</source>
+        <translation>Fige l&apos;affichage ; les lignes continuent d&apos;être enregistrées</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="207"/>
+        <source>Pause the traffic view</source>
+        <translation>Mettre en pause l&apos;affichage du trafic</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="208"/>
+        <source>Cl&amp;ear</source>
+        <translation>Effa&amp;cer</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="209"/>
+        <source>Clear the traffic view</source>
+        <translation>Effacer l&apos;affichage du trafic</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="210"/>
+        <source>&amp;Copy</source>
+        <translation>Cop&amp;ier</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="211"/>
+        <source>Copy the selected lines, or all lines shown when nothing is selected</source>
+        <translation>Copie les lignes sélectionnées, ou toutes les lignes affichées s&apos;il n&apos;y a pas de sélection</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="212"/>
+        <source>Copy traffic lines</source>
+        <translation>Copier les lignes du trafic</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="213"/>
+        <source>Protocol traffic</source>
+        <translation>Trafic du protocole</translation>
+    </message>
+    <message>
+        <location filename="../app/trafficview.cpp" line="214"/>
+        <source>Lines sent to the robot are marked with a right arrow, lines received with a left arrow</source>
+        <translation>Les lignes envoyées au robot sont marquées d&apos;une flèche vers la droite, les lignes reçues d&apos;une flèche vers la gauche</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::VoicePanel</name>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="103"/>
+        <source>&amp;Phrase:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="104"/>
+        <source>Phrase to send to the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="105"/>
+        <source>e.g. I want soup</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="106"/>
+        <source>What a phone&apos;s voice app would send; Enter sends it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="107"/>
+        <source>&amp;Send</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="108"/>
+        <source>Send the phrase to the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="109"/>
+        <source>The robot will read:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="110"/>
+        <source>What the robot will make of the phrase</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="111"/>
+        <source>&amp;History</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="112"/>
+        <source>Phrase</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="112"/>
+        <source>Understood as</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="112"/>
+        <source>Reply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="112"/>
+        <source>What followed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="113"/>
+        <source>Phrases sent and what the robot did</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="114"/>
+        <source>C&amp;lear history</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="115"/>
+        <source>Clear the history</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="132"/>
+        <source>Type what the person would say. The robot matches it against its food names as it would a phone&apos;s voice app.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="134"/>
+        <source>No robot connected: phrases can be sent once a robot is connected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="141"/>
+        <source>too long: the robot takes at most %1 bytes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="143"/>
+        <source>bowl %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="144"/>
+        <source>stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="145"/>
+        <source>resume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="146"/>
+        <source>none: no food name is close</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="147"/>
+        <source>ambiguous: %1 or %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="148"/>
+        <source>nothing to send</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="159"/>
+        <source>(no robot connected: its food names are not known)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="183"/>
+        <source>sent…</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+</TS>
