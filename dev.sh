@@ -13,6 +13,7 @@ PACKAGES=(
   qt6-base-dev qt6-serialport-dev qt6-connectivity-dev qt6-charts-dev
   qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libeigen3-dev libgl-dev libqt6opengl6-dev
   gcc-avr avr-libc arduino-core-avr
+  simavr libsimavr-dev libelf-dev
 )
 
 install_missing() {

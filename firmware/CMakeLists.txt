@@ -25,3 +25,7 @@ add_subdirectory(host)
 if(SPOONFUL_AVR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/avr/CMakeLists.txt)
   add_subdirectory(avr)
 endif()
+# The real Uno image on a simulated chip (spoonful-avrsim), for tests/simavr and the console.
+if(SPOONFUL_AVR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/simavr/CMakeLists.txt)
+  add_subdirectory(simavr)
+endif()

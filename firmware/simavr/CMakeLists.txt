@@ -1,0 +1,65 @@
+# spoonful-avrsim: the real Uno image (built here by firmware/avr/build.sh, at 9600 and at
+# 115200 baud) running on a simulated ATmega328P in simavr, its serial line on a pseudo-terminal.
+# Needs the Debian packages simavr libsimavr-dev libelf-dev (pkg-config simavr simavrparts) and
+# the AVR toolchain for the images. See docs/simavr.md.
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(SIMAVR IMPORTED_TARGET simavr simavrparts)
+endif()
+find_library(SPOONFUL_LIBELF elf)
+find_program(SPOONFUL_AVRSIM_AVR_GXX avr-g++)
+find_program(SPOONFUL_AVRSIM_BASH bash)
+
+set(_avrsim_missing "")
+if(NOT SIMAVR_FOUND OR NOT SPOONFUL_LIBELF)
+  set(_avrsim_missing "simavr or libelf not found (apt-get install simavr libsimavr-dev libelf-dev)")
+elseif(NOT SPOONFUL_AVRSIM_AVR_GXX)
+  set(_avrsim_missing "avr-g++ not found (apt-get install gcc-avr avr-libc arduino-core-avr)")
+endif()
+if(_avrsim_missing)
+  message(WARNING "spoonful-avrsim is not built: ${_avrsim_missing}; tests/simavr will fail and say so")
+  set(SPOONFUL_AVRSIM_MISSING "${_avrsim_missing}" CACHE INTERNAL "why spoonful-avrsim is not built")
+  return()
+endif()
+set(SPOONFUL_AVRSIM_MISSING "" CACHE INTERNAL "why spoonful-avrsim is not built")
+
+# The images, rebuilt when anything in the sketch folder changes.
+set(SKETCH_DIR ${CMAKE_SOURCE_DIR}/firmware/spoonful)
+file(GLOB_RECURSE _sketch_files CONFIGURE_DEPENDS ${SKETCH_DIR}/*.ino ${SKETCH_DIR}/*.h ${SKETCH_DIR}/*.cpp)
+set(_build_sh ${CMAKE_SOURCE_DIR}/firmware/avr/build.sh)
+set(SPOONFUL_AVRSIM_ELF_9600 ${CMAKE_CURRENT_BINARY_DIR}/uno9600/spoonful.ino.elf)
+set(SPOONFUL_AVRSIM_ELF_115200 ${CMAKE_CURRENT_BINARY_DIR}/uno115200/spoonful.ino.elf)
+add_custom_command(OUTPUT ${SPOONFUL_AVRSIM_ELF_9600}
+  COMMAND ${SPOONFUL_AVRSIM_BASH} ${_build_sh} ${CMAKE_CURRENT_BINARY_DIR}/uno9600
+  DEPENDS ${_sketch_files} ${_build_sh}
+  COMMENT "Building the Uno image (9600 baud) for spoonful-avrsim")
+add_custom_command(OUTPUT ${SPOONFUL_AVRSIM_ELF_115200}
+  COMMAND ${CMAKE_COMMAND} -E env SPOONFUL_DEFINES=-DSPOONFUL_BAUD=115200
+          ${SPOONFUL_AVRSIM_BASH} ${_build_sh} ${CMAKE_CURRENT_BINARY_DIR}/uno115200
+  DEPENDS ${_sketch_files} ${_build_sh}
+  COMMENT "Building the Uno image (115200 baud) for spoonful-avrsim")
+add_custom_target(spoonful-avrsim-images ALL
+  DEPENDS ${SPOONFUL_AVRSIM_ELF_9600} ${SPOONFUL_AVRSIM_ELF_115200})
+
+add_executable(spoonful-avrsim
+  avrsim_main.cpp
+  uno_chip.h uno_chip.cpp
+  uart_line.h uart_line.cpp
+  servo_probe.h servo_probe.cpp
+  zx_slave.h zx_slave.cpp
+  person.h person.cpp
+  elf_facts.h elf_facts.cpp
+  simavr_api.h
+  ${CMAKE_SOURCE_DIR}/firmware/host/pty.cpp
+)
+# firmware/host for pty.h and sim_person.h (spoonful-sim's pty and person-script parser);
+# the sketch folder for uno_pins.h, the one pin table.
+target_include_directories(spoonful-avrsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_SOURCE_DIR}/firmware/host ${SKETCH_DIR})
+target_compile_definitions(spoonful-avrsim PRIVATE
+  SPOONFUL_AVRSIM_ELF_9600="${SPOONFUL_AVRSIM_ELF_9600}"
+  SPOONFUL_AVRSIM_ELF_115200="${SPOONFUL_AVRSIM_ELF_115200}")
+target_compile_options(spoonful-avrsim PRIVATE -Wall -Wextra)
+target_link_libraries(spoonful-avrsim PRIVATE PkgConfig::SIMAVR ${SPOONFUL_LIBELF} spoonful_host)
+add_dependencies(spoonful-avrsim spoonful-avrsim-images)
+install(TARGETS spoonful-avrsim RUNTIME DESTINATION bin)

@@ -1,0 +1,532 @@
+// avrsim_main.cpp - spoonful-avrsim: the real Uno firmware on a simulated chip, on a serial
+// line you can open.
+//
+// The AVR image that firmware/avr/build.sh makes runs instruction by instruction in simavr
+// (uno_chip.h) with the board around it: the serial line on a pseudo-terminal, the six servo
+// lines decoded to angles, the soft-start line watched, a ZX sensor with a scripted person in
+// front of it, the EEPROM in a file. The first line on stdout is "pty: /dev/pts/N", as with
+// spoonful-sim, so the console's --port and the tests open it the same way. See --help and
+// docs/simavr.md.
+#include <getopt.h>
+#include <poll.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "person.h"
+#include "pty.h"
+#include "sim_person.h"
+#include "uno_chip.h"
+
+using avrsim::kCyclesPerMs;
+using avrsim::UnoChip;
+
+namespace {
+
+volatile std::sig_atomic_t g_signalled = 0;
+void onSignal(int) { g_signalled = 1; }
+
+const char kUsage[] =
+    "Usage: spoonful-avrsim [options]\n"
+    "The Spoonful firmware's real AVR image on a simulated ATmega328P at 16 MHz (simavr), with\n"
+    "the serial line on a pseudo-terminal, servo pulses decoded, a ZX sensor and a person.\n"
+    "\n"
+    "  --elf FILE         the firmware (default: the build's %s)\n"
+    "  --baud N           9600 (default) or 115200: picks the default ELF built for that rate\n"
+    "                     (the sketch's rate is fixed at compile time: SPOONFUL_BAUD)\n"
+    "  --link PATH        also make PATH a symlink to the pseudo-terminal (removed at exit)\n"
+    "  --speed X          time factor: 1 = real time (default), 0 = as fast as the CPU goes\n"
+    "                     (about 7x real time here)\n"
+    "  --eeprom FILE      keep the EEPROM in FILE between runs (created blank if missing)\n"
+    "  --person SCRIPT    what the person in front of the sensor does (default below)\n"
+    "  --no-person        nobody ever comes\n"
+    "  --no-zx            start with the ZX sensor unplugged\n"
+    "  --optiboot         clear MCUSR after every reset, as the Uno's bootloader does\n"
+    "  --monitor          once per simulated second a status line on stderr\n"
+    "  --duration S       stop after S simulated seconds\n"
+    "  --help             this text\n"
+    "\n"
+    "Person script: steps separated by ';' (as spoonful-sim's):\n"
+    "  away | z N | glide N SECONDS | wait SECONDS | until-mouth | until-rest |\n"
+    "  swipe right|left|up | hover | unplug | plug | repeat\n"
+    "  until-mouth waits for the robot's \"[cycle N mouth]\", until-rest for \"[cycle N done]\"\n"
+    "  or \"[ready]\", then for the servo pulses to hold still for 100 ms.\n"
+    "  default: \"%s\"\n"
+    "\n"
+    "stdin takes control commands, one a line, each answered on stderr by \"ok\" or\n"
+    "\"error: ...\" (servos and stats first print one line of data):\n"
+    "  person SCRIPT | zx unplug|plug | z N|away | swipe right|left|up | hover\n"
+    "  reset              press the reset button (EXTRF)\n"
+    "  watchdog           withhold the main loop's watchdog kicks until the watchdog resets\n"
+    "                     the chip (the firmware's 1 s timeout, interrupt and reset run as on\n"
+    "                     the chip)\n"
+    "  servos             the decoded servo angles, pulse widths and soft-start state\n"
+    "  stats              the figures so far (stack, main loop, overruns, stops, ...)\n"
+    "  stats clear        start the maxima afresh (longest pass, kick gap, stop latencies)\n"
+    "  quit               stop (as SIGTERM or SIGINT do)\n"
+    "Notes (resets, stops, soft start) go to stderr as lines starting \"avrsim: \".\n";
+
+struct Config {
+    std::string elf;
+    unsigned baud = 9600;
+    std::string link;
+    double speed = 1.0;
+    std::string eeprom;
+    std::string person = spoonful::sim::SimPerson::kDefaultScript;
+    bool noPerson = false;
+    bool zx = true;
+    bool optiboot = false;
+    bool monitor = false;
+    double duration = 0;
+};
+
+bool parseNumber(const char *text, double &out)
+{
+    char *end = nullptr;
+    errno = 0;
+    const double v = std::strtod(text, &end);
+    if (errno || end == text || *end || !std::isfinite(v))
+        return false;
+    out = v;
+    return true;
+}
+
+int parseOptions(int argc, char **argv, Config &c)
+{
+    enum { kElf = 1, kBaud, kPty, kLink, kSpeed, kEeprom, kPerson, kNoPerson, kNoZx, kOptiboot, kMonitor,
+           kDuration, kHelp };
+    static const option longOptions[] = {
+        {"elf", required_argument, nullptr, kElf},     {"baud", required_argument, nullptr, kBaud},
+        {"pty", no_argument, nullptr, kPty},           {"link", required_argument, nullptr, kLink},
+        {"speed", required_argument, nullptr, kSpeed}, {"eeprom", required_argument, nullptr, kEeprom},
+        {"person", required_argument, nullptr, kPerson}, {"no-person", no_argument, nullptr, kNoPerson},
+        {"no-zx", no_argument, nullptr, kNoZx},        {"optiboot", no_argument, nullptr, kOptiboot},
+        {"monitor", no_argument, nullptr, kMonitor},   {"duration", required_argument, nullptr, kDuration},
+        {"help", no_argument, nullptr, kHelp},         {nullptr, 0, nullptr, 0},
+    };
+    opterr = 0;
+    int o;
+    while ((o = getopt_long(argc, argv, "", longOptions, nullptr)) != -1) {
+        double v = 0;
+        switch (o) {
+        case kElf: c.elf = optarg; break;
+        case kBaud:
+            if (!std::strcmp(optarg, "9600"))
+                c.baud = 9600;
+            else if (!std::strcmp(optarg, "115200"))
+                c.baud = 115200;
+            else {
+                std::fprintf(stderr, "spoonful-avrsim: --baud is 9600 or 115200, not '%s'\n", optarg);
+                return 2;
+            }
+            break;
+        case kPty: break; // the only mode; accepted for spoonful-sim's command lines
+        case kLink: c.link = optarg; break;
+        case kSpeed:
+            if (!parseNumber(optarg, v) || v < 0 || v > 1000) {
+                std::fprintf(stderr, "spoonful-avrsim: --speed wants a factor 0-1000, not '%s'\n", optarg);
+                return 2;
+            }
+            c.speed = v;
+            break;
+        case kEeprom: c.eeprom = optarg; break;
+        case kPerson: c.person = optarg; c.noPerson = false; break;
+        case kNoPerson: c.noPerson = true; break;
+        case kNoZx: c.zx = false; break;
+        case kOptiboot: c.optiboot = true; break;
+        case kMonitor: c.monitor = true; break;
+        case kDuration:
+            if (!parseNumber(optarg, v) || v <= 0) {
+                std::fprintf(stderr, "spoonful-avrsim: --duration wants seconds > 0, not '%s'\n", optarg);
+                return 2;
+            }
+            c.duration = v;
+            break;
+        case kHelp:
+            std::printf(kUsage, SPOONFUL_AVRSIM_ELF_9600, spoonful::sim::SimPerson::kDefaultScript);
+            return 0;
+        default:
+            std::fprintf(stderr, "spoonful-avrsim: unknown or incomplete option '%s' (see --help)\n",
+                         argv[optind - 1]);
+            return 2;
+        }
+    }
+    if (optind < argc) {
+        std::fprintf(stderr, "spoonful-avrsim: unexpected argument '%s' (see --help)\n", argv[optind]);
+        return 2;
+    }
+    if (c.elf.empty())
+        c.elf = c.baud == 115200 ? SPOONFUL_AVRSIM_ELF_115200 : SPOONFUL_AVRSIM_ELF_9600;
+    return -1;
+}
+
+double monotonicMs()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1000.0 + ts.tv_nsec / 1e6;
+}
+
+std::string tenths(int v)
+{
+    if (v < 0)
+        return "-";
+    char t[16];
+    std::snprintf(t, sizeof t, "%d.%d", v / 10, v % 10);
+    return t;
+}
+
+class Harness {
+public:
+    Harness(const Config &c, UnoChip &chip, spoonful::sim::Pty &pty)
+        : c_(c), chip_(chip), pty_(pty), person_(chip.zx(), chip.servos())
+    {
+    }
+    bool start(std::string &error);
+    int run();
+    void printFigures();
+
+private:
+    void control(const std::string &line);
+    void reply(const std::string &text) { std::fprintf(stderr, "%s\n", text.c_str()); }
+    void millisecond();
+    void readStdin();
+    std::string servosLine();
+    std::string statsLine();
+
+    const Config &c_;
+    UnoChip &chip_;
+    spoonful::sim::Pty &pty_;
+    avrsim::Person person_;
+    std::string control_;
+    bool stdinOpen_ = true;
+    bool quit_ = false;
+    std::string sentLine_; // the robot's current output line, for the person's cues
+    uint64_t nextMonitor_ = 0;
+};
+
+bool Harness::start(std::string &error)
+{
+    if (!c_.noPerson && !person_.setScript(c_.person, error)) {
+        error = "--person: " + error;
+        return false;
+    }
+    chip_.zx().setPlugged(c_.zx);
+    chip_.note = [](const std::string &text) { std::fprintf(stderr, "avrsim: %s\n", text.c_str()); };
+    return true;
+}
+
+void Harness::millisecond()
+{
+    chip_.runUntil((chip_.cycle() / kCyclesPerMs + 1) * kCyclesPerMs);
+    chip_.tick();
+    person_.tick(chip_.cycle());
+    std::string out;
+    chip_.line().takeSent(chip_.cycle(), out);
+    if (!out.empty()) {
+        pty_.write(reinterpret_cast<const uint8_t *>(out.data()), out.size());
+        for (char ch : out) {
+            if (ch == '\n') {
+                person_.noteLine(sentLine_);
+                sentLine_.clear();
+            } else if (ch != '\r' && sentLine_.size() < 128) {
+                sentLine_ += ch;
+            }
+        }
+    }
+    if (c_.monitor && chip_.cycle() >= nextMonitor_) {
+        nextMonitor_ = chip_.cycle() + 1000 * kCyclesPerMs;
+        const int z = chip_.zx().distance();
+        std::fprintf(stderr, "avrsim: t=%.1f %s z=%s%s\n", chip_.cycle() / 16e6, servosLine().c_str(),
+                     z < 0 ? "-" : std::to_string(z).c_str(), chip_.zx().plugged() ? "" : " (unplugged)");
+    }
+}
+
+std::string Harness::servosLine()
+{
+    auto &s = chip_.servos();
+    std::string j = "j=", us = "us=";
+    for (int i = 0; i < avrsim::ServoProbe::kJoints; ++i) {
+        if (i) {
+            j += ',';
+            us += ',';
+        }
+        j += tenths(s.angle(i, chip_.cycle()));
+        us += std::to_string(s.widthUs(i));
+    }
+    char tail[96];
+    std::snprintf(tail, sizeof tail, " power=%s duty=%.3f still=%s", avrsim::powerName(s.power()),
+                  s.powerDuty(), s.still(chip_.cycle(), 100 * kCyclesPerMs) ? "yes" : "no");
+    return j + " " + us + tail;
+}
+
+std::string Harness::statsLine()
+{
+    const UnoChip::Figures f = chip_.figures();
+    char t[1024];
+    std::snprintf(
+        t, sizeof t,
+        "stats t=%.6f cycles=%llu flash=%u sram=%u stack_free_painted=%d stack_free_sp=%d loop_passes=%llu "
+        "loop_max_cycles=%llu loop_max_at=%.6f loop_max_noeeprom_cycles=%llu kick_gap_max_cycles=%llu "
+        "rx_frames=%llu rx_overruns=%llu rx_lost_receiver_off=%llu fw_overruns=%d tx_bytes=%llu stops=%llu "
+        "stop_taken_max_cycles=%llu stop_settle_max_cycles=%llu resets_watchdog=%llu resets_external=%llu "
+        "eeprom_writes=%llu longest_pulse_us=%u chip_baud=%.0f host_baud=%.0f zx_transactions=%llu",
+        f.cycles / 16e6, static_cast<unsigned long long>(f.cycles), f.flash, f.sram, f.stackFreePainted,
+        f.stackFreeSp, static_cast<unsigned long long>(f.loopPasses),
+        static_cast<unsigned long long>(f.loopMax), f.loopMaxAt / 16e6,
+        static_cast<unsigned long long>(f.loopMaxNoEeprom), static_cast<unsigned long long>(f.kickGapMax),
+        static_cast<unsigned long long>(f.rxFrames), static_cast<unsigned long long>(f.rxOverruns),
+        static_cast<unsigned long long>(f.rxLostOff), f.fwOverruns,
+        static_cast<unsigned long long>(f.txBytes), static_cast<unsigned long long>(f.stops),
+        static_cast<unsigned long long>(f.stopTakenMax), static_cast<unsigned long long>(f.stopSettleMax),
+        static_cast<unsigned long long>(f.resetsWatchdog), static_cast<unsigned long long>(f.resetsExternal),
+        static_cast<unsigned long long>(f.eepromWrites), f.longestPulseUs, chip_.line().chipBaud(),
+        chip_.line().hostBaud(), static_cast<unsigned long long>(chip_.zx().transactions()));
+    return t;
+}
+
+void Harness::printFigures()
+{
+    chip_.finishOpenStops();
+    const UnoChip::Figures f = chip_.figures();
+    auto ms = [](uint64_t c) { return avrsim::cyclesToMs(c); };
+    std::fprintf(stderr, "avrsim: figures after %.3f simulated s:\n", f.cycles / 16e6);
+    std::fprintf(stderr, "avrsim:   flash %u bytes, static SRAM %u bytes\n", f.flash, f.sram);
+    std::fprintf(stderr,
+                 "avrsim:   free stack at the deepest point: %d bytes (painted), %d bytes (lowest SP)\n",
+                 f.stackFreePainted, f.stackFreeSp);
+    std::fprintf(stderr,
+                 "avrsim:   main loop: %llu passes, longest %llu cycles (%.3f ms), longest without an EEPROM "
+                 "write %llu cycles (%.3f ms); longest gap between watchdog kicks %.3f ms\n",
+                 static_cast<unsigned long long>(f.loopPasses), static_cast<unsigned long long>(f.loopMax),
+                 ms(f.loopMax), static_cast<unsigned long long>(f.loopMaxNoEeprom), ms(f.loopMaxNoEeprom),
+                 ms(f.kickGapMax));
+    std::fprintf(
+        stderr,
+        "avrsim:   serial: %llu frames in, %llu lost to receive overruns, %llu while the receiver was "
+        "off, firmware's overrun count %d; %llu bytes out\n",
+        static_cast<unsigned long long>(f.rxFrames), static_cast<unsigned long long>(f.rxOverruns),
+        static_cast<unsigned long long>(f.rxLostOff), f.fwOverruns,
+        static_cast<unsigned long long>(f.txBytes));
+    std::fprintf(
+        stderr,
+        "avrsim:   stops: %llu, taken by the main loop within %llu cycles (%.3f ms), last pulse change "
+        "within %llu cycles (%.3f ms)\n",
+        static_cast<unsigned long long>(f.stops), static_cast<unsigned long long>(f.stopTakenMax),
+        ms(f.stopTakenMax), static_cast<unsigned long long>(f.stopSettleMax), ms(f.stopSettleMax));
+    std::fprintf(stderr, "avrsim:   resets: %llu watchdog, %llu external; longest servo pulse %u us\n",
+                 static_cast<unsigned long long>(f.resetsWatchdog),
+                 static_cast<unsigned long long>(f.resetsExternal), f.longestPulseUs);
+}
+
+void Harness::control(const std::string &raw)
+{
+    std::string line = raw;
+    while (!line.empty() && std::strchr("\r \t", line.back()))
+        line.pop_back();
+    const size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos)
+        return;
+    line.erase(0, start);
+    const size_t space = line.find_first_of(" \t");
+    const std::string word = line.substr(0, space);
+    std::string rest = space == std::string::npos ? std::string() : line.substr(space + 1);
+    rest.erase(0, std::min(rest.size(), rest.find_first_not_of(" \t")));
+
+    if (word == "person") {
+        std::string error;
+        if (!person_.setScript(rest, error))
+            return reply("error: " + error);
+        return reply("ok");
+    }
+    if (word == "zx") {
+        if (rest == "unplug")
+            chip_.zx().setPlugged(false);
+        else if (rest == "plug")
+            chip_.zx().setPlugged(true);
+        else
+            return reply("error: zx wants unplug or plug");
+        return reply("ok");
+    }
+    if (word == "z") {
+        if (rest == "away") {
+            chip_.zx().setDistance(-1);
+            return reply("ok");
+        }
+        char *end = nullptr;
+        const long z = std::strtol(rest.c_str(), &end, 10);
+        if (rest.empty() || *end || z < 0 || z > 240)
+            return reply("error: z wants a distance 0-240 or away");
+        chip_.zx().setDistance(static_cast<int>(z));
+        return reply("ok");
+    }
+    if (word == "swipe") {
+        const uint8_t code = rest == "right" ? 1 : rest == "left" ? 2 : rest == "up" ? 3 : 0;
+        if (!code)
+            return reply("error: swipe wants right, left or up");
+        chip_.zx().swipe(code);
+        return reply("ok");
+    }
+    if (word == "stats" && rest == "clear") {
+        chip_.clearMaxima();
+        return reply("ok");
+    }
+    if (!rest.empty())
+        return reply("error: " + word + " takes no arguments");
+    if (word == "hover") {
+        chip_.zx().hover();
+        return reply("ok");
+    }
+    if (word == "reset") {
+        chip_.externalReset();
+        return reply("ok");
+    }
+    if (word == "watchdog") {
+        chip_.withholdKicks();
+        return reply("ok");
+    }
+    if (word == "servos") {
+        reply("servos " + servosLine());
+        return reply("ok");
+    }
+    if (word == "stats") {
+        reply(statsLine());
+        return reply("ok");
+    }
+    if (word == "quit") {
+        quit_ = true;
+        return reply("ok");
+    }
+    std::string shown;
+    for (char ch : word)
+        shown += (ch >= 0x20 && ch < 0x7F) ? ch : '?';
+    reply("error: unknown command '" + shown +
+          "' (person, zx, z, swipe, hover, reset, watchdog, servos, stats, quit)");
+}
+
+void Harness::readStdin()
+{
+    if (!stdinOpen_)
+        return;
+    pollfd p{STDIN_FILENO, POLLIN, 0};
+    if (::poll(&p, 1, 0) <= 0)
+        return;
+    char buf[512];
+    const ssize_t n = ::read(STDIN_FILENO, buf, sizeof buf);
+    if (n <= 0) {
+        if (n == 0 || (errno != EINTR && errno != EAGAIN))
+            stdinOpen_ = false; // end of the control channel only, not of the simulation
+        return;
+    }
+    control_.append(buf, static_cast<size_t>(n));
+    size_t nl;
+    while (!quit_ && (nl = control_.find('\n')) != std::string::npos) {
+        control(control_.substr(0, nl));
+        control_.erase(0, nl + 1);
+    }
+}
+
+int Harness::run()
+{
+    constexpr uint32_t kBatchMs = 5;        // simulated ms between looks at stdin and the pty
+    constexpr double kMaxLagRealMs = 200.0; // further behind: drop the backlog
+    const uint64_t limit = c_.duration > 0 ? static_cast<uint64_t>(c_.duration * 16e6) : 0;
+    double startReal = monotonicMs();
+    uint64_t startCycle = chip_.cycle();
+    while (!g_signalled && !quit_ && !chip_.crashed()) {
+        readStdin();
+        if (quit_)
+            break;
+        uint8_t in[512];
+        size_t n;
+        while ((n = pty_.read(in, sizeof in)) > 0)
+            chip_.line().send(in, n);
+        if (limit && chip_.cycle() >= limit)
+            break;
+        uint32_t batch = kBatchMs;
+        if (c_.speed > 0) {
+            const double realMs = monotonicMs() - startReal;
+            const double simMs = avrsim::cyclesToMs(chip_.cycle() - startCycle);
+            double behind = realMs * c_.speed - simMs;
+            if (behind > kMaxLagRealMs * c_.speed) {
+                // The CPU cannot keep up (or we were stopped): run on from here.
+                startReal = monotonicMs();
+                startCycle = chip_.cycle();
+                behind = 1.0;
+            }
+            if (behind < 1.0) {
+                const int timeout = std::max(1, static_cast<int>(std::ceil((1.0 - behind) / c_.speed)));
+                pollfd p[2] = {{stdinOpen_ ? STDIN_FILENO : -1, POLLIN, 0}, {pty_.masterFd(), POLLIN, 0}};
+                ::poll(p, 2, std::min(timeout, 20));
+                continue;
+            }
+            batch = static_cast<uint32_t>(std::min<double>(behind, kBatchMs));
+        }
+        for (uint32_t i = 0; i < batch && !chip_.crashed(); ++i)
+            millisecond();
+    }
+    return chip_.crashed() ? 1 : 0;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    Config config;
+    const int early = parseOptions(argc, argv, config);
+    if (early >= 0)
+        return early;
+
+    struct sigaction sa{};
+    sa.sa_handler = onSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGTERM, &sa, nullptr);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGHUP, &sa, nullptr);
+    std::signal(SIGPIPE, SIG_IGN);
+
+    UnoChip chip;
+    UnoChip::Options options;
+    options.elf = config.elf;
+    options.eeprom = config.eeprom;
+    options.optiboot = config.optiboot;
+    std::string error;
+    if (!chip.load(options, error)) {
+        std::fprintf(stderr, "spoonful-avrsim: %s\n", error.c_str());
+        return 1;
+    }
+    spoonful::sim::Pty pty;
+    if (!pty.open(error)) {
+        std::fprintf(stderr, "spoonful-avrsim: %s\n", error.c_str());
+        return 1;
+    }
+    if (!config.link.empty() && !pty.link(config.link, error)) {
+        std::fprintf(stderr, "spoonful-avrsim: --link: %s\n", error.c_str());
+        return 1;
+    }
+    Harness harness(config, chip, pty);
+    if (!harness.start(error)) {
+        std::fprintf(stderr, "spoonful-avrsim: %s\n", error.c_str());
+        return 2;
+    }
+    std::printf("pty: %s\n", pty.slavePath().c_str());
+    std::fflush(stdout);
+    const int code = harness.run();
+    harness.printFigures();
+    if (!chip.saveEeprom(error)) {
+        std::fprintf(stderr, "spoonful-avrsim: %s\n", error.c_str());
+        pty.close();
+        return 1;
+    }
+    pty.close();
+    return code;
+}

@@ -1,0 +1,31 @@
+# The console's core against the real Uno firmware: spoonful-avrsim runs the AVR image in
+# simavr and the tests talk to it through a real QSerialPort on its pseudo-terminal. Without
+# simavr or the AVR toolchain the tests are still registered, and fail saying what to install;
+# with SPOONFUL_AVR=OFF (no Uno image wanted) there are none, as for firmware/avr.
+set(_avrsim_tests tst_avrsim_link tst_avrsim_cycle tst_avrsim_faults tst_avrsim_burst)
+
+if(NOT SPOONFUL_AVR)
+  return()
+endif()
+if(NOT TARGET spoonful-avrsim)
+  set(_why "${SPOONFUL_AVRSIM_MISSING}")
+  if(NOT _why)
+    set(_why "spoonful-avrsim is not built")
+  endif()
+  foreach(name ${_avrsim_tests})
+    add_test(NAME ${name} COMMAND sh -c "echo '${name}: ${_why}' >&2; exit 1")
+    set_tests_properties(${name} PROPERTIES LABELS "simavr")
+  endforeach()
+  return()
+endif()
+
+foreach(name ${_avrsim_tests})
+  spoonful_add_test(NAME ${name}
+    SOURCES ${name}.cpp avrsim_fixture.cpp avrsim_process.cpp
+    LIBS spoonful_core
+    TIMEOUT 240)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "SPOONFUL_AVRSIM=$<TARGET_FILE:spoonful-avrsim>")
+  set_property(TEST ${name} APPEND PROPERTY LABELS "simavr")
+  add_dependencies(${name} spoonful-avrsim)
+endforeach()
