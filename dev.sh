@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # dev.sh - one command for each everyday job on a fresh Debian 12 machine.
-#   ./dev.sh sim    install what is missing, build, start the simulated robot in this terminal
-#   ./dev.sh test   install what is missing, build, run every test (what CI runs)
-#   ./dev.sh build  install what is missing and build
+#   ./dev.sh console  install what is missing, build, start the console on the simulated robot
+#   ./dev.sh test     install what is missing, build, run every test (what CI runs)
+#   ./dev.sh sim      ... start the simulated robot in this terminal instead (no window)
+#   ./dev.sh build    install what is missing and build
 # Packages come from Debian only (apt-get); run as root or with sudo available.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -41,6 +42,10 @@ case "${1:-}" in
     build
     ctest --test-dir "$BUILD" --output-on-failure --parallel 2
     ;;
+  console)
+    build
+    exec "$BUILD/app/spoonful-console" --sim "${@:2}"
+    ;;
   sim)
     build
     echo "Simulated Spoonful robot. Type a food (rice, soup, yogurt) or a command (\$V, \$S, \$H);"
@@ -48,7 +53,7 @@ case "${1:-}" in
     exec "$BUILD/firmware/host/spoonful-sim" --stdio --monitor "${@:2}"
     ;;
   *)
-    sed -n '2,6p' "$0"
+    sed -n '2,7p' "$0"
     exit 2
     ;;
 esac
