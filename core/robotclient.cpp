@@ -246,6 +246,8 @@ void RobotClient::finish(RobotResult r)
         return;
     requestTimer_.stop();
     inFlight_ = false;
+    if (current_.line == "$W")
+        sinceTelemetry_.start(); // the silence of the EEPROM write is over
     r.data = currentData_;
     if (r.ok && !currentData_.isEmpty())
         absorb(currentData_);
@@ -324,6 +326,9 @@ void RobotClient::onDown(const QString &why)
 
 void RobotClient::checkSilence()
 {
+    // The Uno sends nothing while it writes its EEPROM (up to about a second for a first $W).
+    if (inFlight_ && current_.line == "$W")
+        return;
     if (status_ == Status::Ready && sinceTelemetry_.isValid() && sinceTelemetry_.elapsed() > silenceMs_)
         onDown(QStringLiteral("the robot stopped sending status for %1 ms").arg(sinceTelemetry_.elapsed()));
 }
