@@ -20,23 +20,31 @@ int32_t scaledSin(int32_t length, int32_t tenths) { return length * sinTenths(te
 int32_t scaledCos(int32_t length, int32_t tenths) { return scaledSin(length, tenths + 900); }
 } // namespace
 
-int32_t sinTenths(int32_t a)
+int32_t sinTenths(int32_t angle)
 {
-    a %= 3600;
-    if (a < 0)
-        a += 3600;
-    int32_t sign = 1;
+    // 16-bit arithmetic from here on: on the Uno a 32-bit division costs ~40 us, and a cycle's
+    // path check evaluates this some 300 times.
+    while (angle >= 3600)
+        angle -= 3600;
+    while (angle < 0)
+        angle += 3600;
+    uint16_t a = static_cast<uint16_t>(angle);
+    int8_t sign = 1;
     if (a >= 1800) { // sin(a) = -sin(a - 180)
-        a -= 1800;
+        a = static_cast<uint16_t>(a - 1800);
         sign = -1;
     }
     if (a > 900) // sin(a) = sin(180 - a)
-        a = 1800 - a;
+        a = static_cast<uint16_t>(1800 - a);
     uint8_t whole = static_cast<uint8_t>(a / 10);
-    int32_t frac = a % 10;
-    int32_t lo = sinTable(whole);
-    int32_t v = frac == 0 ? lo : lo + (sinTable(static_cast<uint8_t>(whole + 1)) - lo) * frac / 10;
-    return sign * v;
+    uint8_t frac = static_cast<uint8_t>(a - whole * 10);
+    int16_t lo = static_cast<int16_t>(sinTable(whole));
+    int16_t v = lo;
+    if (frac != 0) {
+        int16_t step = static_cast<int16_t>(sinTable(static_cast<uint8_t>(whole + 1)) - lo); // <= 286
+        v = static_cast<int16_t>(lo + step * frac / 10);
+    }
+    return sign * static_cast<int32_t>(v);
 }
 
 int16_t dhTenths(const Settings &s, uint8_t joint, int16_t servo)
