@@ -1,6 +1,7 @@
 // servo_probe.cpp - pulse decoding on the servo pins and the soft-start watch (servo_probe.h).
 #include "servo_probe.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -76,6 +77,20 @@ void ServoProbe::edge(Pin &p, bool high, uint64_t now)
     }
     if (w > longest_)
         longest_ = w;
+    if (p.awaitingFirst) {
+        p.awaitingFirst = false;
+        p.firstWidth = w;
+        p.firstRise = p.rise;
+        if (--awaitingFirst_ == 0 && onFirstPulses) {
+            int tenths[kJoints];
+            uint64_t last = 0;
+            for (int i = 0; i < kJoints; ++i) {
+                tenths[i] = static_cast<int>(std::lround((pins_[i].firstWidth / 16.0 - 544.0) * 1800.0 / 1856.0));
+                last = std::max(last, pins_[i].firstRise);
+            }
+            onFirstPulses(tenths, resetAt_, last);
+        }
+    }
     const uint32_t previous = p.width;
     p.width = w;
     if (!p.haveHeld) {
@@ -123,6 +138,14 @@ int ServoProbe::widthUs(int joint) const
     if (joint < 0 || joint >= kJoints)
         return 0;
     return static_cast<int>(std::lround(pins_[joint].held / 16.0));
+}
+
+void ServoProbe::markReset(uint64_t cycle)
+{
+    resetAt_ = cycle;
+    awaitingFirst_ = kJoints;
+    for (int i = 0; i < kJoints; ++i)
+        pins_[i].awaitingFirst = true;
 }
 
 bool ServoProbe::anyHigh() const

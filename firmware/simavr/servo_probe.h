@@ -48,6 +48,10 @@ public:
 
     // Called on every soft-start phase change (off, ramp, full) with the cycle it happened.
     std::function<void(Power, uint64_t)> onPower;
+    // After markReset(), called once every servo pin has given its first pulse, with those
+    // pulses' angles in tenths (single pulses: interrupt jitter of up to 6 us included).
+    void markReset(uint64_t cycle);
+    std::function<void(const int *tenths, uint64_t resetAt, uint64_t lastFirstRise)> onFirstPulses;
 
 private:
     struct Pin {
@@ -62,6 +66,9 @@ private:
         bool candidate = false;  // one pulse off the held width, awaiting confirmation
         uint32_t candidateWidth = 0;
         uint64_t candidateRise = 0;
+        bool awaitingFirst = false; // since markReset()
+        uint32_t firstWidth = 0;
+        uint64_t firstRise = 0;
     };
     static void onEdge(avr_irq_t *irq, uint32_t value, void *param);
     void edge(Pin &p, bool high, uint64_t now);
@@ -70,6 +77,8 @@ private:
     Pin pins_[kJoints + 1]; // the servos, then D12
     std::vector<uint64_t> changes_;
     uint64_t lastMotion_ = 0;
+    uint64_t resetAt_ = 0;
+    int awaitingFirst_ = 0;
     uint64_t rises_ = 0;
     uint64_t longest_ = 0;
     // Soft start: cumulative high time of D12, sampled each millisecond over 20 ms.

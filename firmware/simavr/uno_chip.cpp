@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <cstdarg>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <vector>
@@ -85,6 +86,10 @@ bool UnoChip::load(const Options &options, std::string &error)
     avr_init(avr_);
     avr_->frequency = kCpuHz;
     avr_load_firmware(avr_, &firmware);
+    // simavr copied the images into the chip; its symbol table it may keep for tracing.
+    std::free(firmware.flash);
+    std::free(firmware.eeprom);
+    firmware.flash = firmware.eeprom = nullptr;
     avr_->frequency = kCpuHz; // the ELF carries no .mmcu section; the Uno's crystal it is
     avr_->sleep = &UnoChip::noSleep;
     run_ = avr_->run;
@@ -96,6 +101,15 @@ bool UnoChip::load(const Options &options, std::string &error)
     line_.onReceived = [this](uint8_t b, uint64_t c) { onByte(b, c); };
     servos_.onPower = [this](ServoProbe::Power p, uint64_t c) {
         say("power %s t=%.6f", powerName(p), seconds(c));
+    };
+    servos_.onFirstPulses = [this](const int *tenths, uint64_t resetAt, uint64_t last) {
+        char j[80];
+        std::snprintf(j, sizeof j, "%d.%d,%d.%d,%d.%d,%d.%d,%d.%d,%d.%d", tenths[0] / 10, std::abs(tenths[0] % 10),
+                      tenths[1] / 10, std::abs(tenths[1] % 10), tenths[2] / 10, std::abs(tenths[2] % 10),
+                      tenths[3] / 10, std::abs(tenths[3] % 10), tenths[4] / 10, std::abs(tenths[4] % 10),
+                      tenths[5] / 10, std::abs(tenths[5] % 10));
+        say("first pulses after reset t=%.6f after=%.3fms power=%s j=%s", seconds(last),
+            cyclesToMs(last - resetAt), powerName(servos_.power()), j);
     };
 
     watchdog_ = findModule(avr_, "watchdog");
@@ -153,6 +167,7 @@ bool UnoChip::load(const Options &options, std::string &error)
 
 void UnoChip::mendAfterReset()
 {
+    servos_.markReset(avr_->cycle);
     // simavr's reset turns the strict level trigger back on.
     avr_extint_set_strict_lvl_trig(avr_, 0, 0);
     avr_extint_set_strict_lvl_trig(avr_, 1, 0);

@@ -4,6 +4,7 @@
 #include <QEventLoop>
 #include <QTimer>
 #include <cstdlib>
+#include <memory>
 
 #include "seriallink.h"
 
@@ -123,15 +124,19 @@ bool AvrSimFixture::waitState(char s, int timeoutMs)
 
 RobotResult AvrSimFixture::request(const std::function<void(RobotClient::Callback)> &call, int timeoutMs)
 {
-    bool done = false;
-    RobotResult result;
-    result.timedOut = true;
-    call([&](const RobotResult &r) {
-        result = r;
-        done = true;
+    // Shared: a reply that comes after the wait gave up must not write into a dead frame.
+    struct Pending {
+        bool done = false;
+        RobotResult result;
+    };
+    auto pending = std::make_shared<Pending>();
+    pending->result.timedOut = true;
+    call([pending](const RobotResult &r) {
+        pending->result = r;
+        pending->done = true;
     });
-    waitUntil([&] { return done; }, timeoutMs, &sim);
-    return result;
+    waitUntil([&] { return pending->done; }, timeoutMs, &sim);
+    return pending->result;
 }
 
 int AvrSimFixture::waitEvent(const QString &text, int timeoutMs, int from)

@@ -83,13 +83,13 @@ void AvrSimProcess::pump(int ms)
     QCoreApplication::processEvents(QEventLoop::AllEvents, 2); // keep the serial port drained
 }
 
-QByteArray AvrSimProcess::dataThenReply(const QByteArray &command, const QByteArray &dataPrefix)
+QByteArray AvrSimProcess::dataThenReply(const QByteArray &command, const QByteArray &dataPrefix, int timeoutMs)
 {
     process_.write(command + "\n");
     QElapsedTimer timer;
     timer.start();
     QByteArray data;
-    while (timer.elapsed() < 10000) {
+    while (timer.elapsed() < timeoutMs) {
         const QList<QByteArray> lines = stderrLines();
         for (; consumed_ < lines.size(); ++consumed_) {
             const QByteArray &l = lines[consumed_];
@@ -105,9 +105,9 @@ QByteArray AvrSimProcess::dataThenReply(const QByteArray &command, const QByteAr
     return QByteArray();
 }
 
-QByteArray AvrSimProcess::control(const QByteArray &command, int)
+QByteArray AvrSimProcess::control(const QByteArray &command, int timeoutMs)
 {
-    const QByteArray r = dataThenReply(command, QByteArray());
+    const QByteArray r = dataThenReply(command, QByteArray(), timeoutMs);
     return r.isEmpty() ? QByteArray("(no reply)") : r;
 }
 

@@ -54,7 +54,7 @@ public:
     QList<QByteArray> stderrLines();
 
 private:
-    QByteArray dataThenReply(const QByteArray &command, const QByteArray &dataPrefix);
+    QByteArray dataThenReply(const QByteArray &command, const QByteArray &dataPrefix, int timeoutMs = 10000);
     void pump(int ms);
 
     QProcess process_;

@@ -5,6 +5,7 @@
 // 2-byte FIFO and by the firmware itself.
 #include <QRandomGenerator>
 #include <QtTest>
+#include <memory>
 
 #include "avrsim_fixture.h"
 
@@ -45,25 +46,29 @@ Counts sendNoise(AvrSimFixture &f, int bytes, quint32 seed, const QByteArray &fi
     Counts c;
     const QMap<QByteArray, QByteArray> before = f.sim.stats();
     const int errors14 = f.errorLinesSeen(14);
-    spoonful::RobotResult firstReply;
-    bool firstDone = first.isEmpty();
+    struct Reply {
+        bool done = false;
+        spoonful::RobotResult result;
+    };
+    auto reply = std::make_shared<Reply>(); // outlives this function if the robot never answers
+    reply->done = first.isEmpty();
     if (!first.isEmpty())
-        f.client()->send(first, [&](const spoonful::RobotResult &r) {
-            firstReply = r;
-            firstDone = true;
+        f.client()->send(first, [reply](const spoonful::RobotResult &r) {
+            reply->result = r;
+            reply->done = true;
         });
     const QByteArray junk = noise(bytes, seed);
     if (f.connection()->link()->write(junk) != junk.size())
         return c;
     const int framesBefore = before.value("rx_frames").toInt() + (first.isEmpty() ? 0 : first.size() + 1);
-    waitUntil([&] { return f.sim.stats().value("rx_frames").toInt() >= framesBefore + bytes && firstDone; },
+    waitUntil([&] { return f.sim.stats().value("rx_frames").toInt() >= framesBefore + bytes && reply->done; },
               kReadyMs, &f.sim);
     QTest::qWait(500); // the robot's replies to the last lines
     const QMap<QByteArray, QByteArray> after = f.sim.stats();
     c.dor = after.value("rx_overruns").toInt() - before.value("rx_overruns").toInt();
     c.firmware = after.value("fw_overruns").toInt() - before.value("fw_overruns").toInt();
     c.answered14 = f.errorLinesSeen(14) - errors14;
-    if (!first.isEmpty() && !firstReply.ok)
+    if (!first.isEmpty() && !reply->result.ok)
         c.firmware = -1; // the command itself failed: the caller's check reports it
     return c;
 }

@@ -61,11 +61,23 @@ void watchdogResetAndRecovery(bool optiboot)
     int i = at;
     const QByteArray ramp = f_.sim.waitForNote("power ramp", kReplyMs, at, &i);
     QVERIFY(!ramp.isEmpty());
+    // Rule 7: the first pulse on every servo line after the reset is the rest pose, sent while
+    // the shield's power is still ramping, not where the arm was before the reset.
+    const QByteArray first = f_.sim.waitForNote("first pulses after reset", kReplyMs, at);
+    QVERIFY2(!first.isEmpty(), "no servo pulses after the reset");
+    qInfo("%s", first.constData());
+    QVERIFY2(first.contains("power=ramp"), first.constData());
+    Pose firstPose{};
+    const QList<QByteArray> parts = first.mid(first.indexOf("j=") + 2).split(',');
+    QCOMPARE(parts.size(), 6);
+    for (int j = 0; j < 6; ++j)
+        firstPose[j] = qRound(parts[j].toDouble() * 10);
+    // Single pulses: interrupt jitter (up to about 6 us) is in them.
+    QVERIFY2(maxDifference(firstPose, rest) <= 8, qPrintable(poseText(firstPose) + " vs rest " + poseText(rest)));
     const QByteArray full = f_.sim.waitForNote("power full", kReadyMs, i);
     QVERIFY(!full.isEmpty());
     const double rampSeconds = noteValue(full, "t") - noteValue(ramp, "t");
     QVERIFY2(rampSeconds > 3.0, qPrintable(QString("soft start took %1 s").arg(rampSeconds)));
-    // Rule 7: the first pulses after the reset are the rest pose, not where the arm was.
     QVERIFY2(maxDifference(f_.servoPose(), rest) <= kPinTolerance, qPrintable(poseText(f_.servoPose())));
 
     // The console noticed the silence, reconnected and read the robot again.
