@@ -151,87 +151,87 @@
     <message>
         <location filename="../app/armview.cpp" line="68"/>
         <source>Arm drawing</source>
-        <translation type="unfinished"></translation>
+        <translation>Dibujo del brazo</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="69"/>
         <source>The arm seen from the side and from above, with the spoon and the taught poses</source>
-        <translation type="unfinished"></translation>
+        <translation>El brazo visto de lado y desde arriba, con la cuchara y las poses enseñadas</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="71"/>
         <source>Side view: the arm&apos;s own plane (reach against height). Top view: seen from above. Faint dots are the taught poses.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vista lateral: el plano propio del brazo (alcance frente a altura). Vista superior: vista desde arriba. Los puntos tenues son las poses enseñadas.</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="147"/>
         <source>rest</source>
-        <translation type="unfinished"></translation>
+        <translation>reposo</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="149"/>
         <source>mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>boca</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="152"/>
         <source>bowl %1 approach</source>
-        <translation type="unfinished"></translation>
+        <translation>cuenco %1: aproximación</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="153"/>
         <source>bowl %1 dip</source>
-        <translation type="unfinished"></translation>
+        <translation>cuenco %1: inmersión</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="154"/>
         <source>bowl %1 scoop</source>
-        <translation type="unfinished"></translation>
+        <translation>cuenco %1: recogida</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="155"/>
         <source>bowl %1 lift</source>
-        <translation type="unfinished"></translation>
+        <translation>cuenco %1: elevación</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="231"/>
         <source>Side view</source>
-        <translation type="unfinished"></translation>
+        <translation>Vista lateral</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="275"/>
         <source>table</source>
-        <translation type="unfinished"></translation>
+        <translation>mesa</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="298"/>
         <source>dip</source>
-        <translation type="unfinished"></translation>
+        <translation>inmersión</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="299"/>
         <source>lift</source>
-        <translation type="unfinished"></translation>
+        <translation>elevación</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="323"/>
         <source>Waiting for the arm&apos;s position</source>
-        <translation type="unfinished"></translation>
+        <translation>Esperando la posición del brazo</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="356"/>
         <source>5 in</source>
-        <translation type="unfinished"></translation>
+        <translation>5 pulg.</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="373"/>
         <source>Top view</source>
-        <translation type="unfinished"></translation>
+        <translation>Vista superior</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="414"/>
         <source>bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>cuenco %1</translation>
     </message>
 </context>
 <context>
@@ -677,428 +677,428 @@
     <message>
         <location filename="../app/livepanel.cpp" line="267"/>
         <source>Starting</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrancando</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="268"/>
         <source>Idle</source>
-        <translation type="unfinished"></translation>
+        <translation>Inactivo</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="269"/>
         <source>Jogging</source>
-        <translation type="unfinished">Movimiento manual</translation>
+        <translation>Movimiento manual</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="270"/>
         <source>Moving</source>
-        <translation type="unfinished"></translation>
+        <translation>En movimiento</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="271"/>
         <source>Scooping</source>
-        <translation type="unfinished"></translation>
+        <translation>Recogiendo</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="272"/>
         <source>Carrying</source>
-        <translation type="unfinished"></translation>
+        <translation>Llevando</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="273"/>
         <source>Approaching</source>
-        <translation type="unfinished"></translation>
+        <translation>Acercándose</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="274"/>
         <source>At the mouth (waiting)</source>
-        <translation type="unfinished"></translation>
+        <translation>En la boca (esperando)</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="275"/>
         <source>Eating</source>
-        <translation type="unfinished"></translation>
+        <translation>Comiendo</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="276"/>
         <source>Returning</source>
-        <translation type="unfinished"></translation>
+        <translation>Volviendo</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="277"/>
         <source>Held</source>
-        <translation type="unfinished"></translation>
+        <translation>Detenido</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="279"/>
         <location filename="../app/livepanel.cpp" line="375"/>
         <source>Unknown state</source>
-        <translation type="unfinished">Estado desconocido</translation>
+        <translation>Estado desconocido</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="361"/>
         <source>–</source>
-        <translation type="unfinished"></translation>
+        <translation>–</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="363"/>
         <location filename="../app/livepanel.cpp" line="388"/>
         <source>No spoonful yet</source>
-        <translation type="unfinished"></translation>
+        <translation>Aún no hay cucharadas</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="364"/>
         <source>Presence: unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Presencia: desconocida</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="365"/>
         <source>Distance sensor: unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor de distancia: desconocido</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="366"/>
         <source>Settings: unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajustes: desconocidos</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="367"/>
         <source>Robot memory: unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Memoria del robot: desconocida</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="370"/>
         <source>Distance: –</source>
-        <translation type="unfinished"></translation>
+        <translation>Distancia: –</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="371"/>
         <source>Spoon: –</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuchara: –</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="383"/>
         <source>Bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuenco %1</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="383"/>
         <source>Bowl %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuenco %1: %2</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="385"/>
         <source>Last spoonful: bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Última cucharada: cuenco %1</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="386"/>
         <source>Last spoonful: bowl %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Última cucharada: cuenco %1 (%2)</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="393"/>
         <source>Presence: unknown (no sensor reading)</source>
-        <translation type="unfinished"></translation>
+        <translation>Presencia: desconocida (sin lectura del sensor)</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="395"/>
         <source>Someone is at the spoon</source>
-        <translation type="unfinished"></translation>
+        <translation>Hay alguien ante la cuchara</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="396"/>
         <source>Nobody at the spoon</source>
-        <translation type="unfinished"></translation>
+        <translation>No hay nadie ante la cuchara</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="397"/>
         <source>Distance sensor working</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor de distancia en funcionamiento</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="398"/>
         <source>⚠ Distance sensor not answering: the arm will not go to the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>⚠ El sensor de distancia no responde: el brazo no irá a la boca</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="399"/>
         <source>⚠ Unsaved changes: not yet stored on the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>⚠ Cambios sin guardar: aún no se han almacenado en el robot</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="400"/>
         <source>Settings stored on the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajustes almacenados en el robot</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="402"/>
         <source>⚠ The robot&apos;s memory was bad at start-up: it is using defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>⚠ La memoria del robot estaba dañada al arrancar: está usando los valores predeterminados</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="403"/>
         <source>Robot memory good</source>
-        <translation type="unfinished"></translation>
+        <translation>Memoria del robot correcta</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="411"/>
         <source>%1°</source>
-        <translation type="unfinished"></translation>
+        <translation>%1°</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="412"/>
         <source>Distance: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Distancia: %1</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="413"/>
         <source>Distance: nothing in range</source>
-        <translation type="unfinished"></translation>
+        <translation>Distancia: nada al alcance</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="415"/>
         <source>Spoon: x %1 in, y %2 in, z %3 in</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuchara: x %1 pulg., y %2 pulg., z %3 pulg.</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="431"/>
         <source>Connecting to the robot…</source>
-        <translation type="unfinished"></translation>
+        <translation>Conectando con el robot…</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="432"/>
         <source>Reading the robot&apos;s settings.</source>
-        <translation type="unfinished"></translation>
+        <translation>Leyendo los ajustes del robot.</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="435"/>
         <source>This robot&apos;s firmware does not match the console</source>
-        <translation type="unfinished"></translation>
+        <translation>El firmware de este robot no coincide con la consola</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="439"/>
         <source>No robot connected</source>
-        <translation type="unfinished"></translation>
+        <translation>Ningún robot conectado</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="441"/>
         <source>Trying to reach the robot…</source>
-        <translation type="unfinished"></translation>
+        <translation>Intentando contactar con el robot…</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="442"/>
         <source>Trying again: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Reintentando: %1</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="444"/>
         <source>Connect to a robot (or the simulated robot) to watch it work.</source>
-        <translation type="unfinished"></translation>
+        <translation>Conéctese a un robot (o al robot simulado) para verlo trabajar.</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="455"/>
         <source>Connection</source>
-        <translation type="unfinished">Conexión</translation>
+        <translation>Conexión</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="456"/>
         <source>Connection details</source>
-        <translation type="unfinished">Detalles de la conexión</translation>
+        <translation>Detalles de la conexión</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="457"/>
         <location filename="../app/livepanel.cpp" line="458"/>
         <source>Feeding cycle</source>
-        <translation type="unfinished"></translation>
+        <translation>Ciclo de alimentación</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="459"/>
         <source>Cycle state</source>
-        <translation type="unfinished"></translation>
+        <translation>Estado del ciclo</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="460"/>
         <source>Bowl and food</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuenco y comida</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="461"/>
         <source>Presence</source>
-        <translation type="unfinished"></translation>
+        <translation>Presencia</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="462"/>
         <source>Distance sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor de distancia</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="463"/>
         <source>Unsaved changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambios sin guardar</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="464"/>
         <source>Robot memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Memoria del robot</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="466"/>
         <location filename="../app/livepanel.cpp" line="467"/>
         <source>Joints</source>
-        <translation type="unfinished"></translation>
+        <translation>Articulaciones</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="468"/>
         <source>Base</source>
-        <translation type="unfinished"></translation>
+        <translation>Base</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="468"/>
         <source>Shoulder</source>
-        <translation type="unfinished"></translation>
+        <translation>Hombro</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="468"/>
         <source>Elbow</source>
-        <translation type="unfinished"></translation>
+        <translation>Codo</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="469"/>
         <source>Wrist pitch</source>
-        <translation type="unfinished"></translation>
+        <translation>Inclinación de muñeca</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="469"/>
         <source>Wrist roll</source>
-        <translation type="unfinished"></translation>
+        <translation>Giro de muñeca</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="469"/>
         <source>Gripper</source>
-        <translation type="unfinished"></translation>
+        <translation>Pinza</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="472"/>
         <source>%1 joint</source>
-        <translation type="unfinished"></translation>
+        <translation>Articulación: %1</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="473"/>
         <source>%1 angle</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ángulo</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="474"/>
         <source>%1 angle gauge</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: indicador de ángulo</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="476"/>
         <source>%1: %2° to %3°</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: de %2° a %3°</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="481"/>
         <location filename="../app/livepanel.cpp" line="490"/>
         <source>ZX distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Distancia ZX</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="482"/>
         <source>sensor units, larger is farther</source>
-        <translation type="unfinished"></translation>
+        <translation>unidades del sensor, mayor = más lejos</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="483"/>
         <source>distance</source>
-        <translation type="unfinished"></translation>
+        <translation>distancia</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="484"/>
         <source>presence</source>
-        <translation type="unfinished"></translation>
+        <translation>presencia</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="485"/>
         <source>mouth stop</source>
-        <translation type="unfinished"></translation>
+        <translation>parada en la boca</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="486"/>
         <source>ZX distance plot</source>
-        <translation type="unfinished"></translation>
+        <translation>Gráfica de la distancia ZX</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="488"/>
         <source>The ZX sensor&apos;s distance over time; the dashed lines are the presence threshold and the taught mouth distance; gaps mean nothing was in range</source>
-        <translation type="unfinished"></translation>
+        <translation>La distancia del sensor ZX a lo largo del tiempo; las líneas discontinuas son el umbral de presencia y la distancia de la boca enseñada; los huecos indican que no había nada al alcance</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="492"/>
         <location filename="../app/livepanel.cpp" line="499"/>
         <source>Spoon position</source>
-        <translation type="unfinished"></translation>
+        <translation>Posición de la cuchara</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="493"/>
         <source>inches</source>
-        <translation type="unfinished"></translation>
+        <translation>pulgadas</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="494"/>
         <source>x</source>
-        <translation type="unfinished"></translation>
+        <translation>x</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="495"/>
         <source>y</source>
-        <translation type="unfinished"></translation>
+        <translation>y</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="496"/>
         <source>z</source>
-        <translation type="unfinished"></translation>
+        <translation>z</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="497"/>
         <source>Spoon position plot</source>
-        <translation type="unfinished"></translation>
+        <translation>Gráfica de la posición de la cuchara</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="498"/>
         <source>The spoon tip&apos;s x, y and z over time, in the arm&apos;s base frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Las coordenadas x, y, z de la punta de la cuchara a lo largo del tiempo, en el sistema de referencia de la base del brazo</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="501"/>
         <source>Plot &amp;history:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Historial de las gráficas:</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="502"/>
         <source>Plot history</source>
-        <translation type="unfinished"></translation>
+        <translation>Historial de las gráficas</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="503"/>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="504"/>
         <source>Plot history in seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>Historial de las gráficas en segundos</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="505"/>
         <source>How many seconds the plots show</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuántos segundos muestran las gráficas</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="506"/>
         <source>Live view</source>
-        <translation type="unfinished"></translation>
+        <translation>Vista en directo</translation>
     </message>
 </context>
 <context>
@@ -1265,509 +1265,510 @@ Software libre.</translation>
     <message>
         <location filename="../app/settingspanel.cpp" line="68"/>
         <source>No profile could be opened or made: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se pudo abrir ni crear ningún perfil: %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="80"/>
         <source>Uploading: %1 of %2 changes sent…</source>
-        <translation type="unfinished"></translation>
+        <translation>Enviando: %1 de %2 cambios…</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="281"/>
         <source>Servo &amp;speed:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Velocidad de los servos:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="282"/>
         <source>Slower &amp;approach near the mouth:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Acercamiento más lento cerca de la boca:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="284"/>
         <source>&amp;Presence threshold (ZX distance):</source>
-        <translation type="unfinished"></translation>
+        <translation>Umbral de presencia (distancia &amp;ZX):</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="285"/>
         <source>&amp;Draw-back time:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Tiempo de retirada:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="286"/>
         <source>Closest face at the &amp;mouth (ZX distance, 0: off):</source>
-        <translation type="unfinished"></translation>
+        <translation>Cara más próxima en la &amp;boca (distancia ZX, 0: desactivado):</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="287"/>
         <source>&amp;Wait at the mouth (0: for ever):</source>
-        <translation type="unfinished"></translation>
+        <translation>E&amp;spera en la boca (0: sin límite):</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="288"/>
         <source>&amp;Bowls in use:</source>
-        <translation type="unfinished"></translation>
+        <translation>C&amp;uencos en uso:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="289"/>
         <source>&amp;Table plane (height in the base frame):</source>
-        <translation type="unfinished"></translation>
+        <translation>Plano de la &amp;mesa (altura en el sistema de la base):</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="290"/>
         <source>Base offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>Desfase de la base:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="291"/>
         <source>Shoulder offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>Desfase del hombro:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="292"/>
         <source>Elbow offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>Desfase del codo:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="293"/>
         <source>Wrist offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>Desfase de la muñeca:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="294"/>
         <source>Base direction:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sentido de la base:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="295"/>
         <source>Shoulder direction:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sentido del hombro:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="296"/>
         <source>Elbow direction:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sentido del codo:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="297"/>
         <source>Wrist direction:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sentido de la muñeca:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="306"/>
         <source> deg/s</source>
-        <translation type="unfinished"></translation>
+        <translation> °/s</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="307"/>
         <source> %</source>
-        <translation type="unfinished"></translation>
+        <translation> %</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="308"/>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="309"/>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="310"/>
         <source> in</source>
-        <translation type="unfinished"></translation>
+        <translation> pulg.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="314"/>
         <source>°</source>
-        <translation type="unfinished"></translation>
+        <translation>°</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="321"/>
         <source>Profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Perfil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="323"/>
         <source>Profile in use</source>
-        <translation type="unfinished"></translation>
+        <translation>Perfil en uso</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="324"/>
         <source>Switch to another profile (person and setting)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambiar a otro perfil (persona y lugar)</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="325"/>
         <source>&amp;Name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nombre:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="328"/>
         <source>N&amp;otes:</source>
-        <translation type="unfinished"></translation>
+        <translation>N&amp;otas:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="329"/>
         <source>Profile name</source>
-        <translation type="unfinished"></translation>
+        <translation>Nombre del perfil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="330"/>
         <source>Person</source>
-        <translation type="unfinished"></translation>
+        <translation>Persona</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="331"/>
         <source>Setting, e.g. bed or wheelchair</source>
-        <translation type="unfinished"></translation>
+        <translation>Lugar, p. ej. cama o silla de ruedas</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="332"/>
         <source>bed, wheelchair, table…</source>
-        <translation type="unfinished"></translation>
+        <translation>cama, silla de ruedas, mesa…</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="333"/>
         <source>Notes</source>
-        <translation type="unfinished"></translation>
+        <translation>Notas</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="335"/>
         <source>Name of the new profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Nombre del nuevo perfil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="336"/>
         <source>name</source>
-        <translation type="unfinished"></translation>
+        <translation>nombre</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="338"/>
         <source>the robot&apos;s values</source>
-        <translation type="unfinished"></translation>
+        <translation>los valores del robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="339"/>
         <source>a copy of this profile</source>
-        <translation type="unfinished"></translation>
+        <translation>una copia de este perfil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="340"/>
         <source>factory defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>los valores de fábrica</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="341"/>
         <source>What the new profile starts from</source>
-        <translation type="unfinished"></translation>
+        <translation>Punto de partida del nuevo perfil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="342"/>
         <source>&amp;Create</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Crear</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="343"/>
         <source>Create the new profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Crear el nuevo perfil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="344"/>
         <source>&amp;Import…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Importar…</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="345"/>
         <source>Import a profile file</source>
-        <translation type="unfinished"></translation>
+        <translation>Importar un archivo de perfil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="346"/>
         <source>E&amp;xport…</source>
-        <translation type="unfinished"></translation>
+        <translation>E&amp;xportar…</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="347"/>
         <source>Export this profile to a file</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar este perfil a un archivo</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="349"/>
         <source>Motion</source>
-        <translation type="unfinished"></translation>
+        <translation>Movimiento</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="349"/>
         <source>At the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>En la boca</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="349"/>
         <source>Bowls and table</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuencos y mesa</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="349"/>
         <source>Calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibración</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="352"/>
         <source>Servo reading at which each joint&apos;s model angle is zero, and whether the servo turns the model&apos;s way (docs/kinematics.md)</source>
-        <translation type="unfinished"></translation>
+        <translation>Lectura del servo a la que el ángulo de cada articulación en el modelo es cero, y si el servo gira en el sentido del modelo (docs/kinematics.md)</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="361"/>
         <source>Robot setting &quot;%1&quot;, %2 to %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajuste del robot &quot;%1&quot;, de %2 a %3</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="363"/>
         <source>+1 (turns the model&apos;s way)</source>
-        <translation type="unfinished"></translation>
+        <translation>+1 (gira en el sentido del modelo)</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="364"/>
         <source>-1 (mounted the other way round)</source>
-        <translation type="unfinished"></translation>
+        <translation>-1 (montado al revés)</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="283"/>
         <source>Part of the way taken slowl&amp;y:</source>
-        <translation type="unfinished"></translation>
+        <translation>Parte del recorrido &amp;hecha despacio:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="322"/>
         <source>Pro&amp;file:</source>
-        <translation type="unfinished"></translation>
+        <translation>Per&amp;fil:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="326"/>
         <source>P&amp;erson:</source>
-        <translation type="unfinished"></translation>
+        <translation>Pe&amp;rsona:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="327"/>
         <source>Settin&amp;g:</source>
-        <translation type="unfinished"></translation>
+        <translation>Lu&amp;gar:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="334"/>
         <source>New p&amp;rofile:</source>
-        <translation type="unfinished"></translation>
+        <translation>Nuevo &amp;perfil:</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="337"/>
         <source>from</source>
-        <translation type="unfinished"></translation>
+        <translation>a partir de</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="371"/>
         <source>Detai&amp;ls</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Detalles</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="372"/>
         <source>Show the differences</source>
-        <translation type="unfinished"></translation>
+        <translation>Mostrar las diferencias</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="373"/>
         <source>Ta&amp;ke the robot&apos;s values</source>
-        <translation type="unfinished"></translation>
+        <translation>Tomar &amp;los valores del robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="374"/>
         <source>Take the robot&apos;s values into this profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Copiar los valores del robot en este perfil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="375"/>
         <source>The robot is the source of truth: copy what it holds into this profile</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot es la referencia: copiar en este perfil lo que tiene</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="376"/>
         <source>What</source>
-        <translation type="unfinished"></translation>
+        <translation>Elemento</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="376"/>
         <source>This profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Este perfil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="376"/>
         <source>The robot</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="377"/>
         <source>Differences between this profile and the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Diferencias entre este perfil y el robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="378"/>
         <source>&amp;Upload to robot</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Enviar al robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="379"/>
         <source>Upload this profile to the robot and save it there</source>
-        <translation type="unfinished"></translation>
+        <translation>Enviar este perfil al robot y guardarlo allí</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="380"/>
         <source>Sends every value and pose that differs, then saves them in the robot&apos;s memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Envía cada valor y pose que difiera y después los guarda en la memoria del robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="411"/>
         <source>The profile folder cannot be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede leer la carpeta de perfiles: %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="413"/>
         <source>These files in %1 could not be read and are left as they are:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Estos archivos de %1 no se pudieron leer y se dejan como están:
+%2</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="474"/>
         <source>1 difference with the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>1 diferencia con el robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="475"/>
         <source>%1 differences with the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 diferencias con el robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="490"/>
         <source>The robot has %1</source>
-        <translation type="unfinished"></translation>
+        <translation>En el robot: %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="503"/>
         <source>No robot connected: this profile can be edited here and uploaded later.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ningún robot conectado: este perfil se puede editar aquí y enviar más tarde.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="507"/>
         <source>Reading the robot&apos;s settings…</source>
-        <translation type="unfinished"></translation>
+        <translation>Leyendo los ajustes del robot…</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="510"/>
         <source>The robot&apos;s firmware does not speak this console&apos;s protocol.</source>
-        <translation type="unfinished"></translation>
+        <translation>El firmware del robot no habla el protocolo de esta consola.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="514"/>
         <source>The robot holds this profile.</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot tiene los valores de este perfil.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="516"/>
         <source>The robot holds other values than this profile: upload the profile, or take the robot&apos;s values.</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot tiene valores distintos de los de este perfil: envíe el perfil o tome los valores del robot.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="519"/>
         <source>The robot has changes that are not yet in its memory (they are lost at power-off until an upload or &quot;Keep on the robot&quot;).</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot tiene cambios que aún no están en su memoria (se pierden al apagarlo, salvo que se envíe el perfil o se use &quot;Conservar en el robot&quot;).</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="522"/>
         <source>The robot&apos;s memory held no valid settings at start-up: it runs on factory defaults.</source>
-        <translation type="unfinished"></translation>
+        <translation>La memoria del robot no tenía ajustes válidos al arrancar: funciona con los valores de fábrica.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="542"/>
         <location filename="../app/settingspanel.cpp" line="555"/>
         <source>Not changed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se cambió: %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="571"/>
         <source>Profile &quot;%1&quot; created and opened.</source>
-        <translation type="unfinished"></translation>
+        <translation>Perfil &quot;%1&quot; creado y abierto.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="583"/>
         <source>Not opened: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se abrió: %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="587"/>
         <source>Profile &quot;%1&quot; opened.</source>
-        <translation type="unfinished"></translation>
+        <translation>Perfil &quot;%1&quot; abierto.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="594"/>
         <source>Import a profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Importar un perfil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="596"/>
         <source>Spoonful profiles (*.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Perfiles de Spoonful (*.json);;Todos los archivos (*)</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="613"/>
         <source>Export this profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar este perfil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="616"/>
         <source>Spoonful profiles (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Perfiles de Spoonful (*.json)</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="633"/>
         <source>Not imported: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se importó: %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="636"/>
         <source>Imported as &quot;%1&quot; and opened.</source>
-        <translation type="unfinished"></translation>
+        <translation>Importado como &quot;%1&quot; y abierto.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="647"/>
         <source>Exported to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportado a %1.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="647"/>
         <source>Not exported: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se exportó: %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="655"/>
         <source>Uploading…</source>
-        <translation type="unfinished"></translation>
+        <translation>Enviando…</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="660"/>
         <source>Uploaded: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enviado: %1.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="660"/>
         <source>Not uploaded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se envió: %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="670"/>
         <source>This profile now holds the robot&apos;s values.</source>
-        <translation type="unfinished"></translation>
+        <translation>Este perfil tiene ahora los valores del robot.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="671"/>
         <source>Not taken: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se tomaron: %1</translation>
     </message>
 </context>
 <context>
@@ -1775,37 +1776,37 @@ Software libre.</translation>
     <message>
         <location filename="../app/slowtry.cpp" line="26"/>
         <source>A try is under way: wait for it to end, or stop it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Hay una prueba en curso: espere a que termine o deténgala.</translation>
     </message>
     <message>
         <location filename="../app/slowtry.cpp" line="39"/>
         <source>The robot refused the try: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot rechazó la prueba: %1</translation>
     </message>
     <message>
         <location filename="../app/slowtry.cpp" line="45"/>
         <source>Trying at %1 deg/s; the speed goes back to %2 deg/s afterwards.</source>
-        <translation type="unfinished"></translation>
+        <translation>Probando a %1 °/s; después la velocidad vuelve a %2 °/s.</translation>
     </message>
     <message>
         <location filename="../app/slowtry.cpp" line="48"/>
         <source>Trying at the robot&apos;s speed (%1 deg/s).</source>
-        <translation type="unfinished"></translation>
+        <translation>Probando a la velocidad del robot (%1 °/s).</translation>
     </message>
     <message>
         <location filename="../app/slowtry.cpp" line="60"/>
         <source>Could not slow the robot down for the try: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se pudo reducir la velocidad del robot para la prueba: %1</translation>
     </message>
     <message>
         <location filename="../app/slowtry.cpp" line="94"/>
         <source>Try over: the speed goes back to %1 deg/s.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prueba terminada: la velocidad vuelve a %1 °/s.</translation>
     </message>
     <message>
         <location filename="../app/slowtry.cpp" line="94"/>
         <source>Try over.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prueba terminada.</translation>
     </message>
 </context>
 <context>
@@ -1941,503 +1942,503 @@ Software libre.</translation>
     <message>
         <location filename="../app/teachpanel.cpp" line="364"/>
         <source>Base</source>
-        <translation type="unfinished"></translation>
+        <translation>Base</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="364"/>
         <source>Shoulder</source>
-        <translation type="unfinished"></translation>
+        <translation>Hombro</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="364"/>
         <source>Elbow</source>
-        <translation type="unfinished"></translation>
+        <translation>Codo</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="365"/>
         <source>Wrist pitch</source>
-        <translation type="unfinished"></translation>
+        <translation>Inclinación de muñeca</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="365"/>
         <source>Wrist roll</source>
-        <translation type="unfinished"></translation>
+        <translation>Giro de muñeca</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="365"/>
         <source>Gripper</source>
-        <translation type="unfinished"></translation>
+        <translation>Pinza</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="366"/>
         <source>Joints</source>
-        <translation type="unfinished"></translation>
+        <translation>Articulaciones</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="368"/>
         <source>&amp;%1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;%1 %2</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="369"/>
         <source>−</source>
-        <translation type="unfinished"></translation>
+        <translation>−</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="370"/>
         <source>+</source>
-        <translation type="unfinished"></translation>
+        <translation>+</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="371"/>
         <source>Move %1 down</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: mover hacia abajo</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="372"/>
         <source>Move %1 up</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: mover hacia arriba</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="373"/>
         <source>Hold to keep moving %1; let go to stop</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: mantenga pulsado para seguir moviendo; suelte para parar</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="375"/>
         <source>%1 angle</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ángulo</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="376"/>
         <source>Drag to move %1; it stops when you let go</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: arrastre para mover; se detiene al soltar</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="377"/>
         <source>%1 angle now</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ángulo actual</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="379"/>
         <source>Step:</source>
-        <translation type="unfinished"></translation>
+        <translation>Paso:</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="380"/>
         <source>&amp;Fine (%1°)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fino (%1°)</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="381"/>
         <source>&amp;Coarse (%1°)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Grueso (%1°)</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="382"/>
         <source>Fine steps of %1 degree</source>
-        <translation type="unfinished"></translation>
+        <translation>Pasos finos de %1 grado</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="383"/>
         <source>Coarse steps of %1 degrees</source>
-        <translation type="unfinished"></translation>
+        <translation>Pasos gruesos de %1 grados</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="384"/>
         <source>Keys: 1-6 choose a joint; Left/Right or -/+ move it (Shift with the arrows: coarse steps). Holding a button or key keeps the joint moving; letting go stops it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Teclas: 1-6 eligen una articulación; Izquierda/Derecha o -/+ la mueven (Mayús con las flechas: pasos gruesos). Mantener pulsado un botón o una tecla sigue moviendo la articulación; al soltarlo, se detiene.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="388"/>
         <source>Move the spoon (kept at its angle)</source>
-        <translation type="unfinished"></translation>
+        <translation>Mover la cuchara (manteniendo su ángulo)</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="389"/>
         <source>S&amp;tep:</source>
-        <translation type="unfinished"></translation>
+        <translation>Pa&amp;so:</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="391"/>
         <source>%1 cm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 cm</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="392"/>
         <source>Spoon step size</source>
-        <translation type="unfinished"></translation>
+        <translation>Tamaño del paso de la cuchara</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="393"/>
         <source>&amp;Up</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Arriba</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="394"/>
         <source>&amp;Down</source>
-        <translation type="unfinished"></translation>
+        <translation>Aba&amp;jo</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="395"/>
         <source>Towards the &amp;mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Hacia la &amp;boca</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="396"/>
         <source>&amp;Away from the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Lejos de la boca</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="397"/>
         <source>&amp;Left</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Izquierda</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="398"/>
         <source>&amp;Right</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Derecha</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="399"/>
         <source>Le&amp;vel the spoon</source>
-        <translation type="unfinished"></translation>
+        <translation>Ni&amp;velar la cuchara</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="400"/>
         <source>Spoon up</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuchara hacia arriba</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="401"/>
         <source>Spoon down</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuchara hacia abajo</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="402"/>
         <source>Spoon towards the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuchara hacia la boca</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="403"/>
         <source>Spoon away from the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuchara lejos de la boca</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="404"/>
         <source>Spoon to the robot&apos;s left</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuchara hacia la izquierda del robot</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="405"/>
         <source>Spoon to the robot&apos;s right</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuchara hacia la derecha del robot</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="406"/>
         <source>Level the spoon</source>
-        <translation type="unfinished"></translation>
+        <translation>Nivelar la cuchara</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="407"/>
         <source>To the robot&apos;s left, looking from the robot towards the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Hacia la izquierda del robot, mirando desde el robot hacia la boca</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="408"/>
         <source>To the robot&apos;s right, looking from the robot towards the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Hacia la derecha del robot, mirando desde el robot hacia la boca</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="409"/>
         <source>Turn the spoon level without moving its tip</source>
-        <translation type="unfinished"></translation>
+        <translation>Poner la cuchara horizontal sin mover su punta</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="410"/>
         <source>Spoon position</source>
-        <translation type="unfinished"></translation>
+        <translation>Posición de la cuchara</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="412"/>
         <source>Save the present pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar la pose actual</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="413"/>
         <source>&amp;Pose:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pose:</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="414"/>
         <source>approach</source>
-        <translation type="unfinished"></translation>
+        <translation>aproximación</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="414"/>
         <source>dip</source>
-        <translation type="unfinished"></translation>
+        <translation>inmersión</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="414"/>
         <source>scoop</source>
-        <translation type="unfinished"></translation>
+        <translation>recogida</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="414"/>
         <source>lift</source>
-        <translation type="unfinished"></translation>
+        <translation>elevación</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="416"/>
         <source>Rest</source>
-        <translation type="unfinished"></translation>
+        <translation>Reposo</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="417"/>
         <source>Mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Boca</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="418"/>
         <location filename="../app/teachpanel.cpp" line="565"/>
         <source>Bowl %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuenco %1: %2</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="421"/>
         <source>Pose to save or try</source>
-        <translation type="unfinished"></translation>
+        <translation>Pose que guardar o probar</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="422"/>
         <source>&amp;Save pose</source>
-        <translation type="unfinished"></translation>
+        <translation>G&amp;uardar pose</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="423"/>
         <source>Save the arm&apos;s present pose to the chosen pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar la pose actual del brazo en la pose elegida</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="424"/>
         <source>The feeding cycles that use this pose are checked first: reachable, within the joint limits, above the table, spoon level while carrying food</source>
-        <translation type="unfinished"></translation>
+        <translation>Antes se comprueban los ciclos de alimentación que usan esta pose: alcanzable, dentro de los límites de las articulaciones, por encima de la mesa, cuchara horizontal al llevar comida</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="426"/>
         <source>A saved pose goes to the robot&apos;s working memory and to this console&apos;s profile. &quot;Keep on the robot&quot; stores everything in the robot&apos;s memory.</source>
-        <translation type="unfinished"></translation>
+        <translation>Una pose guardada va a la memoria de trabajo del robot y al perfil de esta consola. &quot;Conservar en el robot&quot; almacena todo en la memoria del robot.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="429"/>
         <source>Food names</source>
-        <translation type="unfinished"></translation>
+        <translation>Nombres de las comidas</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="431"/>
         <source>Bowl %1:</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuenco %1:</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="432"/>
         <source>Food in bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Comida del cuenco %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="433"/>
         <source>Up to %1 letters a-z, spaces and hyphens; Enter sends it</source>
-        <translation type="unfinished"></translation>
+        <translation>Hasta %1 letras a-z, espacios y guiones; Intro lo envía</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="436"/>
         <source>Send &amp;names</source>
-        <translation type="unfinished"></translation>
+        <translation>Enviar &amp;nombres</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="437"/>
         <source>Send the changed food names to the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Enviar al robot los nombres de comida cambiados</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="439"/>
         <source>Try it</source>
-        <translation type="unfinished"></translation>
+        <translation>Probar</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="440"/>
         <source>Tr&amp;y speed:</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocidad de p&amp;rueba:</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="441"/>
         <source> deg/s</source>
-        <translation type="unfinished"></translation>
+        <translation> °/s</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="442"/>
         <source>Speed for trying</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocidad para las pruebas</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="443"/>
         <source>&amp;Go to the chosen pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Ir a la pose &amp;elegida</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="444"/>
         <source>Go slowly to the chosen pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Ir despacio a la pose elegida</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="445"/>
         <source>&amp;Bowl:</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuen&amp;co:</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="448"/>
         <source>Try a &amp;whole cycle</source>
-        <translation type="unfinished"></translation>
+        <translation>Probar un ciclo co&amp;mpleto</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="565"/>
         <source>Bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuenco %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="447"/>
         <source>Bowl to try</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuenco para la prueba</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="449"/>
         <source>Try a whole feeding cycle slowly</source>
-        <translation type="unfinished"></translation>
+        <translation>Probar despacio un ciclo de alimentación completo</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="450"/>
         <source>&amp;Keep on the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>C&amp;onservar en el robot</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="451"/>
         <source>Store everything the robot holds now in its memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Almacenar en su memoria todo lo que el robot tiene ahora</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="452"/>
         <source>A try lowers the robot&apos;s speed to the try speed, runs the pose or the cycle, and puts the speed back when it is over (the cycle is done, the move arrived, or the arm is idle again). Stop works as always.</source>
-        <translation type="unfinished"></translation>
+        <translation>Una prueba baja la velocidad del robot a la velocidad de prueba, ejecuta la pose o el ciclo y restablece la velocidad al terminar (el ciclo ha acabado, el movimiento ha llegado o el brazo vuelve a estar inactivo). Parar funciona como siempre.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="491"/>
         <source>No robot connected: connect one to teach it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ningún robot conectado: conecte uno para enseñarle.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="495"/>
         <source>Connecting to the robot…</source>
-        <translation type="unfinished"></translation>
+        <translation>Conectando con el robot…</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="498"/>
         <source>This robot&apos;s firmware does not speak this console&apos;s protocol: see the connection.</source>
-        <translation type="unfinished"></translation>
+        <translation>El firmware de este robot no habla el protocolo de esta consola: consulte la conexión.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="502"/>
         <source>Waiting for the robot&apos;s status…</source>
-        <translation type="unfinished"></translation>
+        <translation>Esperando el estado del robot…</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="504"/>
         <source>The robot is starting up (a slow move to rest); jogging works once it is done.</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot está arrancando (un movimiento lento a reposo); el movimiento paso a paso funcionará cuando termine.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="506"/>
         <source>Ready. Selected joint: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Listo. Articulación seleccionada: %1.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="519"/>
         <source>%1°</source>
-        <translation type="unfinished"></translation>
+        <translation>%1°</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="530"/>
         <source>Spoon tip: x %1, y %2, z %3 in; pitch %4° (0 is level)</source>
-        <translation type="unfinished"></translation>
+        <translation>Punta de la cuchara: x %1, y %2, z %3 pulg.; inclinación %4° (0 es horizontal)</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="546"/>
         <source>The robot stopped jogging: the jog lines stopped coming in time.</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot dejó de moverse paso a paso: las órdenes de movimiento no llegaron a tiempo.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="579"/>
         <source>The robot holds: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot tiene: %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="74"/>
         <source>Joint %1 is at its limit.</source>
-        <translation type="unfinished"></translation>
+        <translation>La articulación %1 está en su límite.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="75"/>
         <source>The robot refused the jog: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot rechazó el movimiento paso a paso: %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="750"/>
         <source>The robot refused the move: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot rechazó el movimiento: %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="743"/>
         <source>Not moved: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se movió: %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="770"/>
         <source>Not saved: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se guardó: %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="773"/>
         <source>Saved the present pose as &quot;%1&quot; on the robot.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pose actual guardada como &quot;%1&quot; en el robot.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="791"/>
         <source>Food %1 not sent: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Comida %1 no enviada: %2</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="795"/>
         <source>Bowl %1 has no food name now.</source>
-        <translation type="unfinished"></translation>
+        <translation>El cuenco %1 ya no tiene nombre de comida.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="796"/>
         <source>Bowl %1 holds &quot;%2&quot; now.</source>
-        <translation type="unfinished"></translation>
+        <translation>El cuenco %1 contiene ahora &quot;%2&quot;.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="812"/>
         <source>The robot has these names already.</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot ya tiene estos nombres.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="823"/>
         <source>Stored: the robot keeps what it holds now after power-off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Almacenado: el robot conserva lo que tiene ahora aunque se apague.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="824"/>
         <source>Not stored: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se almacenó: %1</translation>
     </message>
 </context>
 <context>
@@ -2445,22 +2446,22 @@ Software libre.</translation>
     <message>
         <location filename="../app/traceplot.cpp" line="287"/>
         <source>%1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2)</translation>
     </message>
     <message>
         <location filename="../app/traceplot.cpp" line="342"/>
         <source>now</source>
-        <translation type="unfinished"></translation>
+        <translation>ahora</translation>
     </message>
     <message>
         <location filename="../app/traceplot.cpp" line="342"/>
         <source>-%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>-%1 s</translation>
     </message>
     <message>
         <location filename="../app/traceplot.cpp" line="361"/>
         <source>%1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2</translation>
     </message>
 </context>
 <context>
@@ -2562,137 +2563,137 @@ Software libre.</translation>
     <message>
         <location filename="../app/voicepanel.cpp" line="103"/>
         <source>&amp;Phrase:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Frase:</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="104"/>
         <source>Phrase to send to the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Frase que enviar al robot</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="105"/>
         <source>e.g. I want soup</source>
-        <translation type="unfinished"></translation>
+        <translation>p. ej. quiero sopa</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="106"/>
         <source>What a phone&apos;s voice app would send; Enter sends it</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que enviaría la aplicación de voz de un teléfono; Intro la envía</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="107"/>
         <source>&amp;Send</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Enviar</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="108"/>
         <source>Send the phrase to the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Enviar la frase al robot</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="109"/>
         <source>The robot will read:</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot entenderá:</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="110"/>
         <source>What the robot will make of the phrase</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que el robot entenderá de la frase</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="111"/>
         <source>&amp;History</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Historial</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="112"/>
         <source>Phrase</source>
-        <translation type="unfinished"></translation>
+        <translation>Frase</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="112"/>
         <source>Understood as</source>
-        <translation type="unfinished"></translation>
+        <translation>Entendido como</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="112"/>
         <source>Reply</source>
-        <translation type="unfinished"></translation>
+        <translation>Respuesta</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="112"/>
         <source>What followed</source>
-        <translation type="unfinished"></translation>
+        <translation>Qué ocurrió después</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="113"/>
         <source>Phrases sent and what the robot did</source>
-        <translation type="unfinished"></translation>
+        <translation>Frases enviadas y lo que hizo el robot</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="114"/>
         <source>C&amp;lear history</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Borrar historial</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="115"/>
         <source>Clear the history</source>
-        <translation type="unfinished"></translation>
+        <translation>Borrar el historial</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="132"/>
         <source>Type what the person would say. The robot matches it against its food names as it would a phone&apos;s voice app.</source>
-        <translation type="unfinished"></translation>
+        <translation>Escriba lo que diría la persona. El robot lo compara con sus nombres de comida, como haría con la aplicación de voz de un teléfono.</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="134"/>
         <source>No robot connected: phrases can be sent once a robot is connected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ningún robot conectado: podrá enviar frases cuando haya un robot conectado.</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="141"/>
         <source>too long: the robot takes at most %1 bytes</source>
-        <translation type="unfinished"></translation>
+        <translation>demasiado larga: el robot admite como máximo %1 bytes</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="143"/>
         <source>bowl %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>cuenco %1: %2</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="144"/>
         <source>stop</source>
-        <translation type="unfinished"></translation>
+        <translation>parar</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="145"/>
         <source>resume</source>
-        <translation type="unfinished"></translation>
+        <translation>reanudar</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="146"/>
         <source>none: no food name is close</source>
-        <translation type="unfinished"></translation>
+        <translation>nada: ningún nombre de comida se parece</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="147"/>
         <source>ambiguous: %1 or %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ambigua: %1 o %2</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="148"/>
         <source>nothing to send</source>
-        <translation type="unfinished"></translation>
+        <translation>nada que enviar</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="159"/>
         <source>(no robot connected: its food names are not known)</source>
-        <translation type="unfinished"></translation>
+        <translation>(ningún robot conectado: no se conocen sus nombres de comida)</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="183"/>
         <source>sent…</source>
-        <translation type="unfinished"></translation>
+        <translation>enviada…</translation>
     </message>
 </context>
 </TS>

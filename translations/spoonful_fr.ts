@@ -151,87 +151,87 @@
     <message>
         <location filename="../app/armview.cpp" line="68"/>
         <source>Arm drawing</source>
-        <translation type="unfinished"></translation>
+        <translation>Dessin du bras</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="69"/>
         <source>The arm seen from the side and from above, with the spoon and the taught poses</source>
-        <translation type="unfinished"></translation>
+        <translation>Le bras vu de côté et de dessus, avec la cuillère et les poses mémorisées</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="71"/>
         <source>Side view: the arm&apos;s own plane (reach against height). Top view: seen from above. Faint dots are the taught poses.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vue de côté : le plan propre du bras (portée en fonction de la hauteur). Vue de dessus : vu d&apos;en haut. Les points pâles sont les poses mémorisées.</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="147"/>
         <source>rest</source>
-        <translation type="unfinished"></translation>
+        <translation>repos</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="149"/>
         <source>mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>bouche</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="152"/>
         <source>bowl %1 approach</source>
-        <translation type="unfinished"></translation>
+        <translation>bol %1 : approche</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="153"/>
         <source>bowl %1 dip</source>
-        <translation type="unfinished"></translation>
+        <translation>bol %1 : plongée</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="154"/>
         <source>bowl %1 scoop</source>
-        <translation type="unfinished"></translation>
+        <translation>bol %1 : ramassage</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="155"/>
         <source>bowl %1 lift</source>
-        <translation type="unfinished"></translation>
+        <translation>bol %1 : remontée</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="231"/>
         <source>Side view</source>
-        <translation type="unfinished"></translation>
+        <translation>Vue de côté</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="275"/>
         <source>table</source>
-        <translation type="unfinished"></translation>
+        <translation>table</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="298"/>
         <source>dip</source>
-        <translation type="unfinished"></translation>
+        <translation>plongée</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="299"/>
         <source>lift</source>
-        <translation type="unfinished"></translation>
+        <translation>remontée</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="323"/>
         <source>Waiting for the arm&apos;s position</source>
-        <translation type="unfinished"></translation>
+        <translation>En attente de la position du bras</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="356"/>
         <source>5 in</source>
-        <translation type="unfinished"></translation>
+        <translation>5 po</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="373"/>
         <source>Top view</source>
-        <translation type="unfinished"></translation>
+        <translation>Vue de dessus</translation>
     </message>
     <message>
         <location filename="../app/armview.cpp" line="414"/>
         <source>bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>bol %1</translation>
     </message>
 </context>
 <context>
@@ -500,7 +500,7 @@
     <message>
         <location filename="../app/connectpanel.cpp" line="319"/>
         <source>Addr&amp;ess:</source>
-        <translation>Adresse :</translation>
+        <translation>Adr&amp;esse :</translation>
     </message>
     <message>
         <location filename="../app/connectpanel.cpp" line="320"/>
@@ -677,428 +677,428 @@
     <message>
         <location filename="../app/livepanel.cpp" line="267"/>
         <source>Starting</source>
-        <translation type="unfinished"></translation>
+        <translation>Démarrage</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="268"/>
         <source>Idle</source>
-        <translation type="unfinished"></translation>
+        <translation>Inactif</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="269"/>
         <source>Jogging</source>
-        <translation type="unfinished">Déplacement manuel</translation>
+        <translation>Déplacement manuel</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="270"/>
         <source>Moving</source>
-        <translation type="unfinished"></translation>
+        <translation>En mouvement</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="271"/>
         <source>Scooping</source>
-        <translation type="unfinished"></translation>
+        <translation>Ramassage</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="272"/>
         <source>Carrying</source>
-        <translation type="unfinished"></translation>
+        <translation>Transport</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="273"/>
         <source>Approaching</source>
-        <translation type="unfinished"></translation>
+        <translation>Approche</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="274"/>
         <source>At the mouth (waiting)</source>
-        <translation type="unfinished"></translation>
+        <translation>À la bouche (en attente)</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="275"/>
         <source>Eating</source>
-        <translation type="unfinished"></translation>
+        <translation>Repas en cours</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="276"/>
         <source>Returning</source>
-        <translation type="unfinished"></translation>
+        <translation>Retour</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="277"/>
         <source>Held</source>
-        <translation type="unfinished"></translation>
+        <translation>En pause</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="279"/>
         <location filename="../app/livepanel.cpp" line="375"/>
         <source>Unknown state</source>
-        <translation type="unfinished">État inconnu</translation>
+        <translation>État inconnu</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="361"/>
         <source>–</source>
-        <translation type="unfinished"></translation>
+        <translation>–</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="363"/>
         <location filename="../app/livepanel.cpp" line="388"/>
         <source>No spoonful yet</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune cuillerée pour l&apos;instant</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="364"/>
         <source>Presence: unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Présence : inconnue</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="365"/>
         <source>Distance sensor: unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Capteur de distance : inconnu</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="366"/>
         <source>Settings: unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Réglages : inconnus</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="367"/>
         <source>Robot memory: unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Mémoire du robot : inconnue</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="370"/>
         <source>Distance: –</source>
-        <translation type="unfinished"></translation>
+        <translation>Distance : –</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="371"/>
         <source>Spoon: –</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuillère : –</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="383"/>
         <source>Bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Bol %1</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="383"/>
         <source>Bowl %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Bol %1 : %2</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="385"/>
         <source>Last spoonful: bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Dernière cuillerée : bol %1</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="386"/>
         <source>Last spoonful: bowl %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Dernière cuillerée : bol %1 (%2)</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="393"/>
         <source>Presence: unknown (no sensor reading)</source>
-        <translation type="unfinished"></translation>
+        <translation>Présence : inconnue (aucune mesure du capteur)</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="395"/>
         <source>Someone is at the spoon</source>
-        <translation type="unfinished"></translation>
+        <translation>Quelqu&apos;un est devant la cuillère</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="396"/>
         <source>Nobody at the spoon</source>
-        <translation type="unfinished"></translation>
+        <translation>Personne devant la cuillère</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="397"/>
         <source>Distance sensor working</source>
-        <translation type="unfinished"></translation>
+        <translation>Capteur de distance opérationnel</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="398"/>
         <source>⚠ Distance sensor not answering: the arm will not go to the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>⚠ Le capteur de distance ne répond pas : le bras n&apos;ira pas à la bouche</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="399"/>
         <source>⚠ Unsaved changes: not yet stored on the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>⚠ Modifications non enregistrées : pas encore stockées sur le robot</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="400"/>
         <source>Settings stored on the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Réglages enregistrés sur le robot</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="402"/>
         <source>⚠ The robot&apos;s memory was bad at start-up: it is using defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>⚠ La mémoire du robot était corrompue au démarrage : il utilise les valeurs par défaut</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="403"/>
         <source>Robot memory good</source>
-        <translation type="unfinished"></translation>
+        <translation>Mémoire du robot correcte</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="411"/>
         <source>%1°</source>
-        <translation type="unfinished"></translation>
+        <translation>%1°</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="412"/>
         <source>Distance: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Distance : %1</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="413"/>
         <source>Distance: nothing in range</source>
-        <translation type="unfinished"></translation>
+        <translation>Distance : rien à portée</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="415"/>
         <source>Spoon: x %1 in, y %2 in, z %3 in</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuillère : x %1 po, y %2 po, z %3 po</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="431"/>
         <source>Connecting to the robot…</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion au robot…</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="432"/>
         <source>Reading the robot&apos;s settings.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lecture des réglages du robot.</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="435"/>
         <source>This robot&apos;s firmware does not match the console</source>
-        <translation type="unfinished"></translation>
+        <translation>Le micrologiciel de ce robot ne correspond pas à la console</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="439"/>
         <source>No robot connected</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun robot connecté</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="441"/>
         <source>Trying to reach the robot…</source>
-        <translation type="unfinished"></translation>
+        <translation>Tentative de connexion au robot…</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="442"/>
         <source>Trying again: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Nouvelle tentative : %1</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="444"/>
         <source>Connect to a robot (or the simulated robot) to watch it work.</source>
-        <translation type="unfinished"></translation>
+        <translation>Connectez-vous à un robot (ou au robot simulé) pour le voir travailler.</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="455"/>
         <source>Connection</source>
-        <translation type="unfinished">Connexion</translation>
+        <translation>Connexion</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="456"/>
         <source>Connection details</source>
-        <translation type="unfinished">Détails de la connexion</translation>
+        <translation>Détails de la connexion</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="457"/>
         <location filename="../app/livepanel.cpp" line="458"/>
         <source>Feeding cycle</source>
-        <translation type="unfinished"></translation>
+        <translation>Cycle de repas</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="459"/>
         <source>Cycle state</source>
-        <translation type="unfinished"></translation>
+        <translation>État du cycle</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="460"/>
         <source>Bowl and food</source>
-        <translation type="unfinished"></translation>
+        <translation>Bol et aliment</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="461"/>
         <source>Presence</source>
-        <translation type="unfinished"></translation>
+        <translation>Présence</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="462"/>
         <source>Distance sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Capteur de distance</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="463"/>
         <source>Unsaved changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Modifications non enregistrées</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="464"/>
         <source>Robot memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Mémoire du robot</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="466"/>
         <location filename="../app/livepanel.cpp" line="467"/>
         <source>Joints</source>
-        <translation type="unfinished"></translation>
+        <translation>Articulations</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="468"/>
         <source>Base</source>
-        <translation type="unfinished"></translation>
+        <translation>Base</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="468"/>
         <source>Shoulder</source>
-        <translation type="unfinished"></translation>
+        <translation>Épaule</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="468"/>
         <source>Elbow</source>
-        <translation type="unfinished"></translation>
+        <translation>Coude</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="469"/>
         <source>Wrist pitch</source>
-        <translation type="unfinished"></translation>
+        <translation>Inclinaison du poignet</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="469"/>
         <source>Wrist roll</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotation du poignet</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="469"/>
         <source>Gripper</source>
-        <translation type="unfinished"></translation>
+        <translation>Pince</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="472"/>
         <source>%1 joint</source>
-        <translation type="unfinished"></translation>
+        <translation>Articulation : %1</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="473"/>
         <source>%1 angle</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : angle</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="474"/>
         <source>%1 angle gauge</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : jauge d&apos;angle</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="476"/>
         <source>%1: %2° to %3°</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : de %2° à %3°</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="481"/>
         <location filename="../app/livepanel.cpp" line="490"/>
         <source>ZX distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Distance ZX</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="482"/>
         <source>sensor units, larger is farther</source>
-        <translation type="unfinished"></translation>
+        <translation>unités du capteur, plus grand = plus loin</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="483"/>
         <source>distance</source>
-        <translation type="unfinished"></translation>
+        <translation>distance</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="484"/>
         <source>presence</source>
-        <translation type="unfinished"></translation>
+        <translation>présence</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="485"/>
         <source>mouth stop</source>
-        <translation type="unfinished"></translation>
+        <translation>arrêt à la bouche</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="486"/>
         <source>ZX distance plot</source>
-        <translation type="unfinished"></translation>
+        <translation>Courbe de la distance ZX</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="488"/>
         <source>The ZX sensor&apos;s distance over time; the dashed lines are the presence threshold and the taught mouth distance; gaps mean nothing was in range</source>
-        <translation type="unfinished"></translation>
+        <translation>La distance mesurée par le capteur ZX au fil du temps ; les lignes pointillées sont le seuil de présence et la distance de la bouche mémorisée ; les interruptions signifient que rien n&apos;était à portée</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="492"/>
         <location filename="../app/livepanel.cpp" line="499"/>
         <source>Spoon position</source>
-        <translation type="unfinished"></translation>
+        <translation>Position de la cuillère</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="493"/>
         <source>inches</source>
-        <translation type="unfinished"></translation>
+        <translation>pouces</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="494"/>
         <source>x</source>
-        <translation type="unfinished"></translation>
+        <translation>x</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="495"/>
         <source>y</source>
-        <translation type="unfinished"></translation>
+        <translation>y</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="496"/>
         <source>z</source>
-        <translation type="unfinished"></translation>
+        <translation>z</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="497"/>
         <source>Spoon position plot</source>
-        <translation type="unfinished"></translation>
+        <translation>Courbe de la position de la cuillère</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="498"/>
         <source>The spoon tip&apos;s x, y and z over time, in the arm&apos;s base frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Les coordonnées x, y et z de la pointe de la cuillère au fil du temps, dans le repère de la base du bras</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="501"/>
         <source>Plot &amp;history:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Historique des courbes :</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="502"/>
         <source>Plot history</source>
-        <translation type="unfinished"></translation>
+        <translation>Historique des courbes</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="503"/>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="504"/>
         <source>Plot history in seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>Historique des courbes en secondes</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="505"/>
         <source>How many seconds the plots show</source>
-        <translation type="unfinished"></translation>
+        <translation>Nombre de secondes affichées par les courbes</translation>
     </message>
     <message>
         <location filename="../app/livepanel.cpp" line="506"/>
         <source>Live view</source>
-        <translation type="unfinished"></translation>
+        <translation>Vue en direct</translation>
     </message>
 </context>
 <context>
@@ -1265,509 +1265,510 @@ Logiciel libre.</translation>
     <message>
         <location filename="../app/settingspanel.cpp" line="68"/>
         <source>No profile could be opened or made: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun profil n&apos;a pu être ouvert ni créé : %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="80"/>
         <source>Uploading: %1 of %2 changes sent…</source>
-        <translation type="unfinished"></translation>
+        <translation>Envoi : %1 modifications sur %2 envoyées…</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="281"/>
         <source>Servo &amp;speed:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Vitesse des servos :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="282"/>
         <source>Slower &amp;approach near the mouth:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Approche ralentie près de la bouche :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="284"/>
         <source>&amp;Presence threshold (ZX distance):</source>
-        <translation type="unfinished"></translation>
+        <translation>Seuil de présence (distance &amp;ZX) :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="285"/>
         <source>&amp;Draw-back time:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Délai de recul :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="286"/>
         <source>Closest face at the &amp;mouth (ZX distance, 0: off):</source>
-        <translation type="unfinished"></translation>
+        <translation>Visage le plus proche à la &amp;bouche (distance ZX, 0 : désactivé) :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="287"/>
         <source>&amp;Wait at the mouth (0: for ever):</source>
-        <translation type="unfinished"></translation>
+        <translation>Attente à la bouche (0 : &amp;sans limite) :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="288"/>
         <source>&amp;Bowls in use:</source>
-        <translation type="unfinished"></translation>
+        <translation>Bols &amp;utilisés :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="289"/>
         <source>&amp;Table plane (height in the base frame):</source>
-        <translation type="unfinished"></translation>
+        <translation>Plan de la table (&amp;hauteur dans le repère de la base) :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="290"/>
         <source>Base offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>Décalage de la base :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="291"/>
         <source>Shoulder offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>Décalage de l&apos;épaule :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="292"/>
         <source>Elbow offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>Décalage du coude :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="293"/>
         <source>Wrist offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>Décalage du poignet :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="294"/>
         <source>Base direction:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sens de la base :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="295"/>
         <source>Shoulder direction:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sens de l&apos;épaule :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="296"/>
         <source>Elbow direction:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sens du coude :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="297"/>
         <source>Wrist direction:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sens du poignet :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="306"/>
         <source> deg/s</source>
-        <translation type="unfinished"></translation>
+        <translation> °/s</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="307"/>
         <source> %</source>
-        <translation type="unfinished"></translation>
+        <translation> %</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="308"/>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="309"/>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="310"/>
         <source> in</source>
-        <translation type="unfinished"></translation>
+        <translation> po</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="314"/>
         <source>°</source>
-        <translation type="unfinished"></translation>
+        <translation>°</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="321"/>
         <source>Profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Profil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="323"/>
         <source>Profile in use</source>
-        <translation type="unfinished"></translation>
+        <translation>Profil utilisé</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="324"/>
         <source>Switch to another profile (person and setting)</source>
-        <translation type="unfinished"></translation>
+        <translation>Passer à un autre profil (personne et lieu)</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="325"/>
         <source>&amp;Name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nom :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="328"/>
         <source>N&amp;otes:</source>
-        <translation type="unfinished"></translation>
+        <translation>N&amp;otes :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="329"/>
         <source>Profile name</source>
-        <translation type="unfinished"></translation>
+        <translation>Nom du profil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="330"/>
         <source>Person</source>
-        <translation type="unfinished"></translation>
+        <translation>Personne</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="331"/>
         <source>Setting, e.g. bed or wheelchair</source>
-        <translation type="unfinished"></translation>
+        <translation>Lieu, par ex. lit ou fauteuil roulant</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="332"/>
         <source>bed, wheelchair, table…</source>
-        <translation type="unfinished"></translation>
+        <translation>lit, fauteuil roulant, table…</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="333"/>
         <source>Notes</source>
-        <translation type="unfinished"></translation>
+        <translation>Notes</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="335"/>
         <source>Name of the new profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Nom du nouveau profil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="336"/>
         <source>name</source>
-        <translation type="unfinished"></translation>
+        <translation>nom</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="338"/>
         <source>the robot&apos;s values</source>
-        <translation type="unfinished"></translation>
+        <translation>les valeurs du robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="339"/>
         <source>a copy of this profile</source>
-        <translation type="unfinished"></translation>
+        <translation>une copie de ce profil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="340"/>
         <source>factory defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>les réglages d&apos;usine</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="341"/>
         <source>What the new profile starts from</source>
-        <translation type="unfinished"></translation>
+        <translation>Point de départ du nouveau profil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="342"/>
         <source>&amp;Create</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Créer</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="343"/>
         <source>Create the new profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Créer le nouveau profil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="344"/>
         <source>&amp;Import…</source>
-        <translation type="unfinished"></translation>
+        <translation>I&amp;mporter…</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="345"/>
         <source>Import a profile file</source>
-        <translation type="unfinished"></translation>
+        <translation>Importer un fichier de profil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="346"/>
         <source>E&amp;xport…</source>
-        <translation type="unfinished"></translation>
+        <translation>E&amp;xporter…</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="347"/>
         <source>Export this profile to a file</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter ce profil dans un fichier</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="349"/>
         <source>Motion</source>
-        <translation type="unfinished"></translation>
+        <translation>Mouvement</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="349"/>
         <source>At the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>À la bouche</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="349"/>
         <source>Bowls and table</source>
-        <translation type="unfinished"></translation>
+        <translation>Bols et table</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="349"/>
         <source>Calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibrage</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="352"/>
         <source>Servo reading at which each joint&apos;s model angle is zero, and whether the servo turns the model&apos;s way (docs/kinematics.md)</source>
-        <translation type="unfinished"></translation>
+        <translation>Valeur lue sur le servo pour laquelle l&apos;angle de chaque articulation dans le modèle vaut zéro, et si le servo tourne dans le sens du modèle (docs/kinematics.md)</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="361"/>
         <source>Robot setting &quot;%1&quot;, %2 to %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Réglage du robot « %1 », de %2 à %3</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="363"/>
         <source>+1 (turns the model&apos;s way)</source>
-        <translation type="unfinished"></translation>
+        <translation>+1 (tourne dans le sens du modèle)</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="364"/>
         <source>-1 (mounted the other way round)</source>
-        <translation type="unfinished"></translation>
+        <translation>-1 (monté à l&apos;envers)</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="283"/>
         <source>Part of the way taken slowl&amp;y:</source>
-        <translation type="unfinished"></translation>
+        <translation>Part du tra&amp;jet faite lentement :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="322"/>
         <source>Pro&amp;file:</source>
-        <translation type="unfinished"></translation>
+        <translation>Pro&amp;fil :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="326"/>
         <source>P&amp;erson:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Personne :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="327"/>
         <source>Settin&amp;g:</source>
-        <translation type="unfinished"></translation>
+        <translation>L&amp;ieu :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="334"/>
         <source>New p&amp;rofile:</source>
-        <translation type="unfinished"></translation>
+        <translation>Nouveau p&amp;rofil :</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="337"/>
         <source>from</source>
-        <translation type="unfinished"></translation>
+        <translation>basé sur</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="371"/>
         <source>Detai&amp;ls</source>
-        <translation type="unfinished"></translation>
+        <translation>Dé&amp;tails</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="372"/>
         <source>Show the differences</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher les différences</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="373"/>
         <source>Ta&amp;ke the robot&apos;s values</source>
-        <translation type="unfinished"></translation>
+        <translation>Récupérer &amp;les valeurs du robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="374"/>
         <source>Take the robot&apos;s values into this profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Copier les valeurs du robot dans ce profil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="375"/>
         <source>The robot is the source of truth: copy what it holds into this profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot fait foi : copier dans ce profil ce qu&apos;il contient</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="376"/>
         <source>What</source>
-        <translation type="unfinished"></translation>
+        <translation>Élément</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="376"/>
         <source>This profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce profil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="376"/>
         <source>The robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="377"/>
         <source>Differences between this profile and the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Différences entre ce profil et le robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="378"/>
         <source>&amp;Upload to robot</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Envoyer au robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="379"/>
         <source>Upload this profile to the robot and save it there</source>
-        <translation type="unfinished"></translation>
+        <translation>Envoyer ce profil au robot et l&apos;y enregistrer</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="380"/>
         <source>Sends every value and pose that differs, then saves them in the robot&apos;s memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Envoie chaque valeur et pose qui diffère, puis les enregistre dans la mémoire du robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="411"/>
         <source>The profile folder cannot be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible de lire le dossier des profils : %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="413"/>
         <source>These files in %1 could not be read and are left as they are:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Ces fichiers de %1 n&apos;ont pas pu être lus et sont laissés tels quels :
+%2</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="474"/>
         <source>1 difference with the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>1 différence avec le robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="475"/>
         <source>%1 differences with the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 différences avec le robot</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="490"/>
         <source>The robot has %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sur le robot : %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="503"/>
         <source>No robot connected: this profile can be edited here and uploaded later.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun robot connecté : ce profil peut être modifié ici et envoyé plus tard.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="507"/>
         <source>Reading the robot&apos;s settings…</source>
-        <translation type="unfinished"></translation>
+        <translation>Lecture des réglages du robot…</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="510"/>
         <source>The robot&apos;s firmware does not speak this console&apos;s protocol.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le micrologiciel du robot ne parle pas le protocole de cette console.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="514"/>
         <source>The robot holds this profile.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot a les valeurs de ce profil.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="516"/>
         <source>The robot holds other values than this profile: upload the profile, or take the robot&apos;s values.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot a d&apos;autres valeurs que ce profil : envoyez le profil ou récupérez les valeurs du robot.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="519"/>
         <source>The robot has changes that are not yet in its memory (they are lost at power-off until an upload or &quot;Keep on the robot&quot;).</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot a des modifications qui ne sont pas encore dans sa mémoire (elles sont perdues à l&apos;extinction, sauf après un envoi ou « Conserver sur le robot »).</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="522"/>
         <source>The robot&apos;s memory held no valid settings at start-up: it runs on factory defaults.</source>
-        <translation type="unfinished"></translation>
+        <translation>La mémoire du robot ne contenait aucun réglage valide au démarrage : il fonctionne avec les réglages d&apos;usine.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="542"/>
         <location filename="../app/settingspanel.cpp" line="555"/>
         <source>Not changed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Non modifié : %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="571"/>
         <source>Profile &quot;%1&quot; created and opened.</source>
-        <translation type="unfinished"></translation>
+        <translation>Profil « %1 » créé et ouvert.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="583"/>
         <source>Not opened: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Non ouvert : %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="587"/>
         <source>Profile &quot;%1&quot; opened.</source>
-        <translation type="unfinished"></translation>
+        <translation>Profil « %1 » ouvert.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="594"/>
         <source>Import a profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Importer un profil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="596"/>
         <source>Spoonful profiles (*.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Profils Spoonful (*.json);;Tous les fichiers (*)</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="613"/>
         <source>Export this profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter ce profil</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="616"/>
         <source>Spoonful profiles (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Profils Spoonful (*.json)</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="633"/>
         <source>Not imported: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Non importé : %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="636"/>
         <source>Imported as &quot;%1&quot; and opened.</source>
-        <translation type="unfinished"></translation>
+        <translation>Importé sous le nom « %1 » et ouvert.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="647"/>
         <source>Exported to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporté vers %1.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="647"/>
         <source>Not exported: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Non exporté : %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="655"/>
         <source>Uploading…</source>
-        <translation type="unfinished"></translation>
+        <translation>Envoi en cours…</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="660"/>
         <source>Uploaded: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Envoyé : %1.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="660"/>
         <source>Not uploaded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Non envoyé : %1</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="670"/>
         <source>This profile now holds the robot&apos;s values.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce profil contient maintenant les valeurs du robot.</translation>
     </message>
     <message>
         <location filename="../app/settingspanel.cpp" line="671"/>
         <source>Not taken: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Non récupérées : %1</translation>
     </message>
 </context>
 <context>
@@ -1775,37 +1776,37 @@ Logiciel libre.</translation>
     <message>
         <location filename="../app/slowtry.cpp" line="26"/>
         <source>A try is under way: wait for it to end, or stop it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un essai est en cours : attendez qu&apos;il se termine ou arrêtez-le.</translation>
     </message>
     <message>
         <location filename="../app/slowtry.cpp" line="39"/>
         <source>The robot refused the try: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot a refusé l&apos;essai : %1</translation>
     </message>
     <message>
         <location filename="../app/slowtry.cpp" line="45"/>
         <source>Trying at %1 deg/s; the speed goes back to %2 deg/s afterwards.</source>
-        <translation type="unfinished"></translation>
+        <translation>Essai à %1 °/s ; la vitesse revient ensuite à %2 °/s.</translation>
     </message>
     <message>
         <location filename="../app/slowtry.cpp" line="48"/>
         <source>Trying at the robot&apos;s speed (%1 deg/s).</source>
-        <translation type="unfinished"></translation>
+        <translation>Essai à la vitesse du robot (%1 °/s).</translation>
     </message>
     <message>
         <location filename="../app/slowtry.cpp" line="60"/>
         <source>Could not slow the robot down for the try: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible de ralentir le robot pour l&apos;essai : %1</translation>
     </message>
     <message>
         <location filename="../app/slowtry.cpp" line="94"/>
         <source>Try over: the speed goes back to %1 deg/s.</source>
-        <translation type="unfinished"></translation>
+        <translation>Essai terminé : la vitesse revient à %1 °/s.</translation>
     </message>
     <message>
         <location filename="../app/slowtry.cpp" line="94"/>
         <source>Try over.</source>
-        <translation type="unfinished"></translation>
+        <translation>Essai terminé.</translation>
     </message>
 </context>
 <context>
@@ -1941,503 +1942,503 @@ Logiciel libre.</translation>
     <message>
         <location filename="../app/teachpanel.cpp" line="364"/>
         <source>Base</source>
-        <translation type="unfinished"></translation>
+        <translation>Base</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="364"/>
         <source>Shoulder</source>
-        <translation type="unfinished"></translation>
+        <translation>Épaule</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="364"/>
         <source>Elbow</source>
-        <translation type="unfinished"></translation>
+        <translation>Coude</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="365"/>
         <source>Wrist pitch</source>
-        <translation type="unfinished"></translation>
+        <translation>Inclinaison du poignet</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="365"/>
         <source>Wrist roll</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotation du poignet</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="365"/>
         <source>Gripper</source>
-        <translation type="unfinished"></translation>
+        <translation>Pince</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="366"/>
         <source>Joints</source>
-        <translation type="unfinished"></translation>
+        <translation>Articulations</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="368"/>
         <source>&amp;%1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;%1 %2</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="369"/>
         <source>−</source>
-        <translation type="unfinished"></translation>
+        <translation>−</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="370"/>
         <source>+</source>
-        <translation type="unfinished"></translation>
+        <translation>+</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="371"/>
         <source>Move %1 down</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : déplacer vers le bas</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="372"/>
         <source>Move %1 up</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : déplacer vers le haut</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="373"/>
         <source>Hold to keep moving %1; let go to stop</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : maintenez appuyé pour continuer le déplacement ; relâchez pour arrêter</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="375"/>
         <source>%1 angle</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : angle</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="376"/>
         <source>Drag to move %1; it stops when you let go</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : faites glisser pour déplacer ; le mouvement s&apos;arrête quand vous relâchez</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="377"/>
         <source>%1 angle now</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : angle actuel</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="379"/>
         <source>Step:</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas :</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="380"/>
         <source>&amp;Fine (%1°)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fin (%1°)</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="381"/>
         <source>&amp;Coarse (%1°)</source>
-        <translation type="unfinished"></translation>
+        <translation>Gross&amp;ier (%1°)</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="382"/>
         <source>Fine steps of %1 degree</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas fins de %1 degré</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="383"/>
         <source>Coarse steps of %1 degrees</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas grossiers de %1 degrés</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="384"/>
         <source>Keys: 1-6 choose a joint; Left/Right or -/+ move it (Shift with the arrows: coarse steps). Holding a button or key keeps the joint moving; letting go stops it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Touches : 1-6 choisissent une articulation ; Gauche/Droite ou -/+ la déplacent (Maj avec les flèches : pas grossiers). Maintenir un bouton ou une touche enfoncé poursuit le déplacement ; le relâcher l&apos;arrête.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="388"/>
         <source>Move the spoon (kept at its angle)</source>
-        <translation type="unfinished"></translation>
+        <translation>Déplacer la cuillère (en gardant son angle)</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="389"/>
         <source>S&amp;tep:</source>
-        <translation type="unfinished"></translation>
+        <translation>Pa&amp;s :</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="391"/>
         <source>%1 cm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 cm</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="392"/>
         <source>Spoon step size</source>
-        <translation type="unfinished"></translation>
+        <translation>Taille du pas de la cuillère</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="393"/>
         <source>&amp;Up</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Haut</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="394"/>
         <source>&amp;Down</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Bas</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="395"/>
         <source>Towards the &amp;mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Ve&amp;rs la bouche</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="396"/>
         <source>&amp;Away from the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Loin de la bouche</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="397"/>
         <source>&amp;Left</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Gauche</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="398"/>
         <source>&amp;Right</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Droite</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="399"/>
         <source>Le&amp;vel the spoon</source>
-        <translation type="unfinished"></translation>
+        <translation>Mettre la cuillère à ni&amp;veau</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="400"/>
         <source>Spoon up</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuillère vers le haut</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="401"/>
         <source>Spoon down</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuillère vers le bas</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="402"/>
         <source>Spoon towards the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuillère vers la bouche</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="403"/>
         <source>Spoon away from the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuillère loin de la bouche</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="404"/>
         <source>Spoon to the robot&apos;s left</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuillère vers la gauche du robot</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="405"/>
         <source>Spoon to the robot&apos;s right</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuillère vers la droite du robot</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="406"/>
         <source>Level the spoon</source>
-        <translation type="unfinished"></translation>
+        <translation>Mettre la cuillère à niveau</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="407"/>
         <source>To the robot&apos;s left, looking from the robot towards the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Vers la gauche du robot, en regardant du robot vers la bouche</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="408"/>
         <source>To the robot&apos;s right, looking from the robot towards the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Vers la droite du robot, en regardant du robot vers la bouche</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="409"/>
         <source>Turn the spoon level without moving its tip</source>
-        <translation type="unfinished"></translation>
+        <translation>Mettre la cuillère à l&apos;horizontale sans déplacer sa pointe</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="410"/>
         <source>Spoon position</source>
-        <translation type="unfinished"></translation>
+        <translation>Position de la cuillère</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="412"/>
         <source>Save the present pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Mémoriser la pose actuelle</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="413"/>
         <source>&amp;Pose:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pose :</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="414"/>
         <source>approach</source>
-        <translation type="unfinished"></translation>
+        <translation>approche</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="414"/>
         <source>dip</source>
-        <translation type="unfinished"></translation>
+        <translation>plongée</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="414"/>
         <source>scoop</source>
-        <translation type="unfinished"></translation>
+        <translation>ramassage</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="414"/>
         <source>lift</source>
-        <translation type="unfinished"></translation>
+        <translation>remontée</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="416"/>
         <source>Rest</source>
-        <translation type="unfinished"></translation>
+        <translation>Repos</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="417"/>
         <source>Mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Bouche</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="418"/>
         <location filename="../app/teachpanel.cpp" line="565"/>
         <source>Bowl %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Bol %1 : %2</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="421"/>
         <source>Pose to save or try</source>
-        <translation type="unfinished"></translation>
+        <translation>Pose à mémoriser ou à essayer</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="422"/>
         <source>&amp;Save pose</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Mémoriser la pose</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="423"/>
         <source>Save the arm&apos;s present pose to the chosen pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Mémoriser la pose actuelle du bras dans la pose choisie</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="424"/>
         <source>The feeding cycles that use this pose are checked first: reachable, within the joint limits, above the table, spoon level while carrying food</source>
-        <translation type="unfinished"></translation>
+        <translation>Les cycles de repas qui utilisent cette pose sont vérifiés d&apos;abord : atteignable, dans les limites des articulations, au-dessus de la table, cuillère à plat pendant le transport de nourriture</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="426"/>
         <source>A saved pose goes to the robot&apos;s working memory and to this console&apos;s profile. &quot;Keep on the robot&quot; stores everything in the robot&apos;s memory.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une pose mémorisée va dans la mémoire de travail du robot et dans le profil de cette console. « Conserver sur le robot » enregistre tout dans la mémoire du robot.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="429"/>
         <source>Food names</source>
-        <translation type="unfinished"></translation>
+        <translation>Noms des aliments</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="431"/>
         <source>Bowl %1:</source>
-        <translation type="unfinished"></translation>
+        <translation>Bol %1 :</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="432"/>
         <source>Food in bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Aliment du bol %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="433"/>
         <source>Up to %1 letters a-z, spaces and hyphens; Enter sends it</source>
-        <translation type="unfinished"></translation>
+        <translation>Jusqu&apos;à %1 lettres a-z, espaces et traits d&apos;union ; Entrée l&apos;envoie</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="436"/>
         <source>Send &amp;names</source>
-        <translation type="unfinished"></translation>
+        <translation>Envoyer les &amp;noms</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="437"/>
         <source>Send the changed food names to the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Envoyer au robot les noms d&apos;aliments modifiés</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="439"/>
         <source>Try it</source>
-        <translation type="unfinished"></translation>
+        <translation>Essayer</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="440"/>
         <source>Tr&amp;y speed:</source>
-        <translation type="unfinished"></translation>
+        <translation>Vitesse d&apos;&amp;essai :</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="441"/>
         <source> deg/s</source>
-        <translation type="unfinished"></translation>
+        <translation> °/s</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="442"/>
         <source>Speed for trying</source>
-        <translation type="unfinished"></translation>
+        <translation>Vitesse pour les essais</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="443"/>
         <source>&amp;Go to the chosen pose</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Aller à la pose choisie</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="444"/>
         <source>Go slowly to the chosen pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Aller lentement à la pose choisie</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="445"/>
         <source>&amp;Bowl:</source>
-        <translation type="unfinished"></translation>
+        <translation>B&amp;ol :</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="448"/>
         <source>Try a &amp;whole cycle</source>
-        <translation type="unfinished"></translation>
+        <translation>Essayer un cycle &amp;complet</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="565"/>
         <source>Bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Bol %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="447"/>
         <source>Bowl to try</source>
-        <translation type="unfinished"></translation>
+        <translation>Bol à essayer</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="449"/>
         <source>Try a whole feeding cycle slowly</source>
-        <translation type="unfinished"></translation>
+        <translation>Essayer lentement un cycle de repas complet</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="450"/>
         <source>&amp;Keep on the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Conserver sur le robo&amp;t</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="451"/>
         <source>Store everything the robot holds now in its memory</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer dans sa mémoire tout ce que le robot contient maintenant</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="452"/>
         <source>A try lowers the robot&apos;s speed to the try speed, runs the pose or the cycle, and puts the speed back when it is over (the cycle is done, the move arrived, or the arm is idle again). Stop works as always.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un essai abaisse la vitesse du robot à la vitesse d&apos;essai, exécute la pose ou le cycle, puis rétablit la vitesse une fois terminé (cycle achevé, mouvement arrivé ou bras de nouveau inactif). Arrêter fonctionne comme toujours.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="491"/>
         <source>No robot connected: connect one to teach it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun robot connecté : connectez-en un pour lui apprendre des poses.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="495"/>
         <source>Connecting to the robot…</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion au robot…</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="498"/>
         <source>This robot&apos;s firmware does not speak this console&apos;s protocol: see the connection.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le micrologiciel de ce robot ne parle pas le protocole de cette console : voir la connexion.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="502"/>
         <source>Waiting for the robot&apos;s status…</source>
-        <translation type="unfinished"></translation>
+        <translation>En attente de l&apos;état du robot…</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="504"/>
         <source>The robot is starting up (a slow move to rest); jogging works once it is done.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot démarre (un déplacement lent vers le repos) ; le déplacement pas à pas fonctionnera une fois le démarrage terminé.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="506"/>
         <source>Ready. Selected joint: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prêt. Articulation sélectionnée : %1.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="519"/>
         <source>%1°</source>
-        <translation type="unfinished"></translation>
+        <translation>%1°</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="530"/>
         <source>Spoon tip: x %1, y %2, z %3 in; pitch %4° (0 is level)</source>
-        <translation type="unfinished"></translation>
+        <translation>Pointe de la cuillère : x %1, y %2, z %3 po ; inclinaison %4° (0 = à plat)</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="546"/>
         <source>The robot stopped jogging: the jog lines stopped coming in time.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot a arrêté le déplacement pas à pas : les lignes de déplacement ne sont pas arrivées à temps.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="579"/>
         <source>The robot holds: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot contient : %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="74"/>
         <source>Joint %1 is at its limit.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;articulation %1 est en butée.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="75"/>
         <source>The robot refused the jog: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot a refusé le déplacement pas à pas : %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="750"/>
         <source>The robot refused the move: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot a refusé le mouvement : %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="743"/>
         <source>Not moved: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Non déplacé : %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="770"/>
         <source>Not saved: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Non mémorisée : %1</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="773"/>
         <source>Saved the present pose as &quot;%1&quot; on the robot.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pose actuelle mémorisée sous « %1 » sur le robot.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="791"/>
         <source>Food %1 not sent: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Aliment %1 non envoyé : %2</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="795"/>
         <source>Bowl %1 has no food name now.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le bol %1 n&apos;a plus de nom d&apos;aliment.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="796"/>
         <source>Bowl %1 holds &quot;%2&quot; now.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le bol %1 contient maintenant « %2 ».</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="812"/>
         <source>The robot has these names already.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot a déjà ces noms.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="823"/>
         <source>Stored: the robot keeps what it holds now after power-off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistré : le robot conserve ce qu&apos;il contient maintenant, même après extinction.</translation>
     </message>
     <message>
         <location filename="../app/teachpanel.cpp" line="824"/>
         <source>Not stored: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Non enregistré : %1</translation>
     </message>
 </context>
 <context>
@@ -2445,22 +2446,22 @@ Logiciel libre.</translation>
     <message>
         <location filename="../app/traceplot.cpp" line="287"/>
         <source>%1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2)</translation>
     </message>
     <message>
         <location filename="../app/traceplot.cpp" line="342"/>
         <source>now</source>
-        <translation type="unfinished"></translation>
+        <translation>maintenant</translation>
     </message>
     <message>
         <location filename="../app/traceplot.cpp" line="342"/>
         <source>-%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>-%1 s</translation>
     </message>
     <message>
         <location filename="../app/traceplot.cpp" line="361"/>
         <source>%1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2</translation>
     </message>
 </context>
 <context>
@@ -2562,137 +2563,137 @@ Logiciel libre.</translation>
     <message>
         <location filename="../app/voicepanel.cpp" line="103"/>
         <source>&amp;Phrase:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Phrase :</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="104"/>
         <source>Phrase to send to the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Phrase à envoyer au robot</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="105"/>
         <source>e.g. I want soup</source>
-        <translation type="unfinished"></translation>
+        <translation>par ex. je veux de la soupe</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="106"/>
         <source>What a phone&apos;s voice app would send; Enter sends it</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce qu&apos;enverrait l&apos;application vocale d&apos;un téléphone ; Entrée l&apos;envoie</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="107"/>
         <source>&amp;Send</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Envoyer</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="108"/>
         <source>Send the phrase to the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Envoyer la phrase au robot</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="109"/>
         <source>The robot will read:</source>
-        <translation type="unfinished"></translation>
+        <translation>Le robot comprendra :</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="110"/>
         <source>What the robot will make of the phrase</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce que le robot comprendra de la phrase</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="111"/>
         <source>&amp;History</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Historique</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="112"/>
         <source>Phrase</source>
-        <translation type="unfinished"></translation>
+        <translation>Phrase</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="112"/>
         <source>Understood as</source>
-        <translation type="unfinished"></translation>
+        <translation>Compris comme</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="112"/>
         <source>Reply</source>
-        <translation type="unfinished"></translation>
+        <translation>Réponse</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="112"/>
         <source>What followed</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce qui a suivi</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="113"/>
         <source>Phrases sent and what the robot did</source>
-        <translation type="unfinished"></translation>
+        <translation>Phrases envoyées et ce qu&apos;a fait le robot</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="114"/>
         <source>C&amp;lear history</source>
-        <translation type="unfinished"></translation>
+        <translation>Effa&amp;cer l&apos;historique</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="115"/>
         <source>Clear the history</source>
-        <translation type="unfinished"></translation>
+        <translation>Effacer l&apos;historique</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="132"/>
         <source>Type what the person would say. The robot matches it against its food names as it would a phone&apos;s voice app.</source>
-        <translation type="unfinished"></translation>
+        <translation>Saisissez ce que dirait la personne. Le robot le compare à ses noms d&apos;aliments, comme il le ferait pour l&apos;application vocale d&apos;un téléphone.</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="134"/>
         <source>No robot connected: phrases can be sent once a robot is connected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun robot connecté : vous pourrez envoyer des phrases une fois un robot connecté.</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="141"/>
         <source>too long: the robot takes at most %1 bytes</source>
-        <translation type="unfinished"></translation>
+        <translation>trop longue : le robot accepte au plus %1 octets</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="143"/>
         <source>bowl %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>bol %1 : %2</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="144"/>
         <source>stop</source>
-        <translation type="unfinished"></translation>
+        <translation>arrêter</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="145"/>
         <source>resume</source>
-        <translation type="unfinished"></translation>
+        <translation>reprendre</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="146"/>
         <source>none: no food name is close</source>
-        <translation type="unfinished"></translation>
+        <translation>rien : aucun nom d&apos;aliment n&apos;est proche</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="147"/>
         <source>ambiguous: %1 or %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ambiguë : %1 ou %2</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="148"/>
         <source>nothing to send</source>
-        <translation type="unfinished"></translation>
+        <translation>rien à envoyer</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="159"/>
         <source>(no robot connected: its food names are not known)</source>
-        <translation type="unfinished"></translation>
+        <translation>(aucun robot connecté : ses noms d&apos;aliments sont inconnus)</translation>
     </message>
     <message>
         <location filename="../app/voicepanel.cpp" line="183"/>
         <source>sent…</source>
-        <translation type="unfinished"></translation>
+        <translation>envoyée…</translation>
     </message>
 </context>
 </TS>
