@@ -18,3 +18,9 @@ foreach(dir voice zx store firmware sim kinematics profiles links client cli app
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# Every translation is finished: a new string without its Spanish and French fails here
+# (refresh the files with `cmake --build BUILD --target update_translations`).
+add_test(NAME translations_complete
+  COMMAND bash -c "for f in \"$@\"; do n=$(grep -c 'type=\"unfinished\"' \"$f\"); echo \"$f: $n unfinished\"; [ \"$n\" -eq 0 ] || exit 1; done"
+    _ ${CMAKE_SOURCE_DIR}/translations/spoonful_es.ts ${CMAKE_SOURCE_DIR}/translations/spoonful_fr.ts)
