@@ -45,4 +45,6 @@ qt_add_translations(spoonful_app
 
 add_executable(spoonful-console main.cpp)
 target_link_libraries(spoonful-console PRIVATE spoonful_app)
+qt_add_resources(spoonful-console "icons" PREFIX "/" BASE ${CMAKE_SOURCE_DIR}/resources
+  FILES ${CMAKE_SOURCE_DIR}/resources/spoonful.png)
 install(TARGETS spoonful-console RUNTIME DESTINATION bin)

@@ -6,6 +6,7 @@
 // Without an option it connects to what the preferences say: the simulated robot unless the
 // caregiver chose otherwise in the Connect view.
 #include <QApplication>
+#include <QIcon>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFile>
@@ -108,6 +109,7 @@ int main(int argc, char **argv)
     QApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("Spoonful"));
     QCoreApplication::setApplicationName(QStringLiteral("Spoonful Console"));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/spoonful.png")));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("The Spoonful caregiver console."));
