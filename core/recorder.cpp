@@ -1,6 +1,8 @@
 // recorder.cpp - see recorder.h.
 #include "recorder.h"
 
+#include <cmath>
+
 #include "kinematics.h"
 #include "robotclient.h"
 
@@ -28,7 +30,8 @@ QString Recorder::row(double t, const proto::Telemetry &s, const Settings &robot
     for (int j = 0; j < proto::kJoints; ++j)
         cells << QString::number(s.joints[j] / 10.0, 'f', 1);
     cells << QString::number(f.tip.x(), 'f', 3) << QString::number(f.tip.y(), 'f', 3)
-          << QString::number(f.tip.z(), 'f', 3) << QString::number(f.pitch, 'f', 2)
+          << QString::number(f.tip.z(), 'f', 3)
+          << QString::number(std::abs(f.pitch) < 0.005 ? 0.0 : f.pitch, 'f', 2) // never "-0.00"
           << (s.z == proto::kNoDistance ? QString() : QString::number(s.z))
           << QString::number((s.flags & proto::kFlagPresent) ? 1 : 0);
     return cells.join(',');
