@@ -19,6 +19,7 @@
 
 #include "armview.h"
 #include "connection.h"
+#include "robotwait.h"
 #include "kinematics.h"
 #include "livepanel.h"
 #include "simlink.h"
@@ -79,18 +80,6 @@ QPalette darkPalette()
     p.setColor(QPalette::Disabled, QPalette::WindowText, QColor(0x70, 0x70, 0x70));
     return p;
 }
-
-// Marks every string of the console's widgets, so a test sees the language change arrive.
-class MarkingTranslator : public QTranslator {
-public:
-    QString translate(const char *context, const char *source, const char *, int) const override
-    {
-        if (!QByteArray(context).startsWith("spoonful::ui::"))
-            return QString();
-        return QStringLiteral("«%1»").arg(QString::fromUtf8(source));
-    }
-    bool isEmpty() const override { return false; }
-};
 
 proto::Telemetry sample(proto::State state, uint8_t flags, const ServoPose &pose, uint16_t z)
 {
@@ -410,7 +399,7 @@ private slots:
         auto *name = find<QLabel>(panel, "liveJointName3");
         auto *banner = find<QLabel>(panel, "liveBanner");
         QCOMPARE(name->text(), QStringLiteral("Wrist pitch"));
-        MarkingTranslator marking;
+        test::MarkingTranslator marking;
         QVERIFY(qApp->installTranslator(&marking));
         QTRY_COMPARE(name->text(), QStringLiteral("«Wrist pitch»"));
         QCOMPARE(banner->text(), QStringLiteral("«No robot connected»"));

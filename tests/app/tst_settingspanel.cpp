@@ -28,6 +28,7 @@
 #include "consolemodel.h"
 #include "profile.h"
 #include "robotclient.h"
+#include "robotwait.h"
 #include "settingspanel.h"
 #include "simlink.h"
 
@@ -35,34 +36,6 @@ using namespace spoonful;
 using spoonful::ui::SettingsPanel;
 
 namespace {
-
-RobotResult wait(const std::function<void(RobotClient::Callback)> &call, int ms = 10000)
-{
-    RobotResult result;
-    bool done = false;
-    call([&](const RobotResult &r) {
-        result = r;
-        done = true;
-    });
-    QElapsedTimer t;
-    t.start();
-    while (!done && t.elapsed() < ms)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-    if (!done)
-        result.timedOut = true;
-    return result;
-}
-
-class MarkingTranslator : public QTranslator {
-public:
-    QString translate(const char *context, const char *source, const char *, int) const override
-    {
-        if (QByteArray(context) == "spoonful::ui::SettingsPanel")
-            return QStringLiteral("«") + QString::fromUtf8(source) + QStringLiteral("»");
-        return QString();
-    }
-    bool isEmpty() const override { return false; }
-};
 
 const QByteArray kDamaged = "{\"schema\": 2, \"name\": \"Ana\", \"poses\": [";
 
@@ -196,8 +169,8 @@ private slots:
     {
         QVERIFY(!bannerShown());
         // Someone changed the robot (a terminal, another console): shown, not overwritten.
-        QVERIFY(wait([&](auto cb) { c().setSetting(proto::Setting::Presence, 60, cb); }).ok);
-        QVERIFY(wait([&](auto cb) { c().setFood(0, "porridge", cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().setSetting(proto::Setting::Presence, 60, cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().setFood(0, "porridge", cb); }).ok);
         QTRY_VERIFY(bannerShown());
         QCOMPARE(find<QLabel>("settings.bannerText")->text(), QStringLiteral("2 differences with the robot"));
         QVERIFY(find<QLabel>("settings.robot")->text().contains("other values"));
@@ -327,7 +300,7 @@ private slots:
             if (control && !qobject_cast<QAbstractSpinBox *>(w->parentWidget()))
                 QVERIFY2(!w->accessibleName().isEmpty(), qPrintable(w->objectName()));
         }
-        MarkingTranslator marks;
+        test::MarkingTranslator marks{"spoonful::ui::SettingsPanel"};
         QVERIFY(qApp->installTranslator(&marks));
         QTRY_VERIFY(find<QPushButton>("settings.upload")->text().startsWith("«"));
         QVERIFY(find<QLabel>("settings.robot")->text().startsWith("«"));

@@ -26,6 +26,7 @@
 #include "connection.h"
 #include "consolemodel.h"
 #include "robotclient.h"
+#include "robotwait.h"
 #include "simlink.h"
 #include "teachpanel.h"
 
@@ -37,35 +38,6 @@ namespace {
 // Above the table, but the bowl-1 cycle with it as the approach would take the spoon below it
 // (see tst_consolemodel: the console's fine path check catches what the firmware's cannot).
 const ServoPose kNearTableApproach{1500, 180, 70, 1550, 900, 730};
-
-RobotResult wait(const std::function<void(RobotClient::Callback)> &call, int ms = 10000)
-{
-    RobotResult result;
-    bool done = false;
-    call([&](const RobotResult &r) {
-        result = r;
-        done = true;
-    });
-    QElapsedTimer t;
-    t.start();
-    while (!done && t.elapsed() < ms)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-    if (!done)
-        result.timedOut = true;
-    return result;
-}
-
-// Marks every string of the Teach panel, to see a language change reach every label.
-class MarkingTranslator : public QTranslator {
-public:
-    QString translate(const char *context, const char *source, const char *, int) const override
-    {
-        if (QByteArray(context) == "spoonful::ui::TeachPanel")
-            return QStringLiteral("«") + QString::fromUtf8(source) + QStringLiteral("»");
-        return QString();
-    }
-    bool isEmpty() const override { return false; }
-};
 
 } // namespace
 
@@ -270,7 +242,7 @@ private slots:
         QTest::mouseClick(find<QPushButton>("teach.save"), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(find<QLabel>("teach.message")->text().startsWith("Saved"), 3000);
         QCOMPARE(poseOf(c().state(), proto::kSlotMouth), here);
-        QVERIFY(wait([&](auto cb) { c().resync(cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().resync(cb); }).ok);
         QCOMPARE(poseOf(c().state(), proto::kSlotMouth), here);
         QVERIFY(find<QLabel>("teach.slotPose")->text().contains(formatTenths(here[1])));
         // ... and so does the console's profile.
@@ -285,8 +257,8 @@ private slots:
     void saveBelowTheTableIsRefused()
     {
         const uint8_t spare = proto::bowlSlot(3, proto::Approach);
-        QVERIFY(wait([&](auto cb) { c().setPose(spare, kNearTableApproach.data(), cb); }).ok);
-        QVERIFY(wait([&](auto cb) { c().goTo(spare, cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().setPose(spare, kNearTableApproach.data(), cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().goTo(spare, cb); }).ok);
         QVERIFY(armAt(kNearTableApproach));
 
         const uint8_t b1 = proto::bowlSlot(0, proto::Approach);
@@ -299,7 +271,7 @@ private slots:
                  qPrintable(message));
         QTest::qWait(200);
         QCOMPARE(sent.count(), 0); // nothing went to the robot
-        QVERIFY(wait([&](auto cb) { c().resync(cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().resync(cb); }).ok);
         QCOMPARE(poseOf(c().state(), b1), before);
     }
 
@@ -378,7 +350,7 @@ private slots:
                 !qobject_cast<QAbstractSpinBox *>(w->parentWidget()))
                 QVERIFY2(!w->accessibleName().isEmpty(), qPrintable(w->objectName()));
         }
-        MarkingTranslator marks;
+        test::MarkingTranslator marks{"spoonful::ui::TeachPanel"};
         QVERIFY(qApp->installTranslator(&marks));
         QTRY_VERIFY(find<QPushButton>("teach.save")->text().startsWith("«"));
         QVERIFY(find<QPushButton>("teach.up")->accessibleName().startsWith("«"));

@@ -21,43 +21,12 @@
 #include "connection.h"
 #include "consolemodel.h"
 #include "robotclient.h"
+#include "robotwait.h"
 #include "simlink.h"
 #include "voicepanel.h"
 
 using namespace spoonful;
 using spoonful::ui::VoicePanel;
-
-namespace {
-
-RobotResult wait(const std::function<void(RobotClient::Callback)> &call, int ms = 10000)
-{
-    RobotResult result;
-    bool done = false;
-    call([&](const RobotResult &r) {
-        result = r;
-        done = true;
-    });
-    QElapsedTimer t;
-    t.start();
-    while (!done && t.elapsed() < ms)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-    if (!done)
-        result.timedOut = true;
-    return result;
-}
-
-class MarkingTranslator : public QTranslator {
-public:
-    QString translate(const char *context, const char *source, const char *, int) const override
-    {
-        if (QByteArray(context) == "spoonful::ui::VoicePanel")
-            return QStringLiteral("«") + QString::fromUtf8(source) + QStringLiteral("»");
-        return QString();
-    }
-    bool isEmpty() const override { return false; }
-};
-
-} // namespace
 
 class TestVoicePanel : public QObject {
     Q_OBJECT
@@ -168,11 +137,11 @@ private slots:
 
         type("bread"); // bowl 4 is not in use
         QCOMPARE(preview(), QStringLiteral("none: no food name is close"));
-        QVERIFY(wait([&](auto cb) { c().setSetting(proto::Setting::Bowls, 4, cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().setSetting(proto::Setting::Bowls, 4, cb); }).ok);
         QTRY_COMPARE(preview(), QStringLiteral("bowl 4: bread"));
 
-        QVERIFY(wait([&](auto cb) { c().setFood(0, "peas", cb); }).ok);
-        QVERIFY(wait([&](auto cb) { c().setFood(1, "teas", cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().setFood(0, "peas", cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().setFood(1, "teas", cb); }).ok);
         type("leas");
         QCOMPARE(preview(), QStringLiteral("ambiguous: peas or teas"));
         QTest::keyClick(input(), Qt::Key_Return);
@@ -208,7 +177,7 @@ private slots:
             if (qobject_cast<QAbstractButton *>(w) || qobject_cast<QLineEdit *>(w) || qobject_cast<QTreeWidget *>(w))
                 QVERIFY2(!w->accessibleName().isEmpty(), qPrintable(w->objectName()));
         type("soup");
-        MarkingTranslator marks;
+        test::MarkingTranslator marks{"spoonful::ui::VoicePanel"};
         QVERIFY(qApp->installTranslator(&marks));
         QTRY_VERIFY(find<QPushButton>("voice.send")->text().startsWith("«"));
         QVERIFY(preview().startsWith("«"));

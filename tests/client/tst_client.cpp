@@ -9,6 +9,7 @@
 #include "kinematics.h"
 #include "recorder.h"
 #include "robotclient.h"
+#include "robotwait.h"
 #include "seriallink.h"
 #include "sim_process.h"
 #include "simlink.h"
@@ -23,21 +24,9 @@ using namespace spoonful;
 namespace {
 
 // Runs callback-style requests synchronously for a test.
-RobotResult wait(RobotClient &c, const std::function<void(RobotClient::Callback)> &call, int ms = 10000)
+RobotResult wait(RobotClient &, const std::function<void(RobotClient::Callback)> &call, int ms = 10000)
 {
-    RobotResult result;
-    bool done = false;
-    call([&](const RobotResult &r) {
-        result = r;
-        done = true;
-    });
-    QElapsedTimer t;
-    t.start();
-    while (!done && t.elapsed() < ms)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-    if (!done)
-        result.timedOut = true;
-    return result;
+    return test::wait(call, ms);
 }
 
 double cpuSeconds()

@@ -12,6 +12,7 @@
 #include "connection.h"
 #include "consolemodel.h"
 #include "robotclient.h"
+#include "robotwait.h"
 #include "simlink.h"
 
 using namespace spoonful;
@@ -28,23 +29,6 @@ Settings defaults()
     Settings s;
     loadDefaults(s);
     return s;
-}
-
-RobotResult wait(const std::function<void(RobotClient::Callback)> &call, int ms = 10000)
-{
-    RobotResult result;
-    bool done = false;
-    call([&](const RobotResult &r) {
-        result = r;
-        done = true;
-    });
-    QElapsedTimer t;
-    t.start();
-    while (!done && t.elapsed() < ms)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-    if (!done)
-        result.timedOut = true;
-    return result;
 }
 
 struct Outcome {
@@ -306,7 +290,7 @@ private slots:
         QVERIFY(m->differences().isEmpty());
 
         // The robot changed behind the console's back: shown, and taken on request only.
-        QVERIFY(wait([&](auto cb) { c().setSetting(proto::Setting::Wait, 30, cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().setSetting(proto::Setting::Wait, 30, cb); }).ok);
         QCOMPARE(m->differences().size(), 1);
         QCOMPARE(m->profile().value(proto::Setting::Wait), 0);
         QCOMPARE(m->takeRobotValues(), QString());
@@ -315,7 +299,7 @@ private slots:
         QVERIFY(m->differences().isEmpty());
 
         // An upload refused by the robot stops and says where.
-        QVERIFY(wait([&](auto cb) { c().feed(0, cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().feed(0, cb); }).ok);
         QCOMPARE(m->setValue(proto::Setting::Near, 50), QString());
         const Outcome busy = waitModel([&](auto done) { m->upload(done); });
         QVERIFY(busy.done && !busy.ok);
@@ -334,8 +318,8 @@ private slots:
 
         // Put the arm near the table by way of the spare bowl 4 slot.
         const uint8_t spare = proto::bowlSlot(3, proto::Approach);
-        QVERIFY(wait([&](auto cb) { c().setPose(spare, kNearTableApproach.data(), cb); }).ok);
-        QVERIFY(wait([&](auto cb) { c().goTo(spare, cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().setPose(spare, kNearTableApproach.data(), cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().goTo(spare, cb); }).ok);
         QVERIFY(armAt(kNearTableApproach));
 
         const uint8_t b1 = proto::bowlSlot(0, proto::Approach);
@@ -349,14 +333,14 @@ private slots:
         QVERIFY2(o.message.contains("below the table"), qPrintable(o.message));
         QVERIFY(sent.filter("$P").isEmpty()); // nothing was sent
         QCOMPARE(poseOf(c().state(), b1), before);
-        QVERIFY(wait([&](auto cb) { c().resync(cb); }).ok); // and the robot really has the old pose
+        QVERIFY(test::wait([&](auto cb) { c().resync(cb); }).ok); // and the robot really has the old pose
         QCOMPARE(poseOf(c().state(), b1), before);
         QCOMPARE(m->profile().poses[b1][0], int(before[0]));
 
         // Back to rest, a degree to the side, and taught as rest: checked, taught, in the profile.
-        QVERIFY(wait([&](auto cb) { c().home(cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().home(cb); }).ok);
         QVERIFY(armAt(poseOf(c().state(), proto::kSlotRest)));
-        QVERIFY(wait([&](auto cb) { c().jog(1, 1.0, cb); }).ok);
+        QVERIFY(test::wait([&](auto cb) { c().jog(1, 1.0, cb); }).ok);
         ServoPose side = poseOf(c().state(), proto::kSlotRest);
         side[0] += 10;
         QVERIFY(armAt(side));
