@@ -19,10 +19,14 @@
 #include <vector>
 #include <unistd.h>
 
+#include "control_line.h"
 #include "pty.h"
 #include "sim_person.h"
 #include "sim_robot.h"
 
+using spoonful::sim::ControlLine;
+using spoonful::sim::sensorCommand;
+using spoonful::sim::splitControlLine;
 using spoonful::sim::Pty;
 using spoonful::sim::SimPerson;
 using spoonful::sim::SimRobot;
@@ -290,17 +294,15 @@ void Simulator::monitor()
 
 void Simulator::control(const std::string &raw)
 {
-    std::string line = raw;
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t'))
-        line.pop_back();
-    const size_t start = line.find_first_not_of(" \t");
-    if (start == std::string::npos)
+    ControlLine c;
+    if (!splitControlLine(raw, c))
         return;
-    line.erase(0, start);
-    const size_t space = line.find_first_of(" \t");
-    const std::string word = line.substr(0, space);
-    std::string rest = space == std::string::npos ? std::string() : line.substr(space + 1);
-    rest.erase(0, std::min(rest.size(), rest.find_first_not_of(" \t")));
+    const std::string &word = c.word;
+    const std::string &rest = c.rest;
+    const std::string sensor =
+        sensorCommand(c, robot_.zx(), [this](bool on) { robot_.zx().setConnected(on); });
+    if (!sensor.empty())
+        return reply(sensor);
 
     if (word == "person") {
         std::string error;
@@ -312,27 +314,6 @@ void Simulator::control(const std::string &raw)
         } else if (!person_->setScript(rest, error)) {
             return reply("error: " + error);
         }
-        return reply("ok");
-    }
-    if (word == "zx") {
-        if (rest == "unplug")
-            robot_.zx().setConnected(false);
-        else if (rest == "plug")
-            robot_.zx().setConnected(true);
-        else
-            return reply("error: zx wants unplug or plug");
-        return reply("ok");
-    }
-    if (word == "z") {
-        if (rest == "away") {
-            robot_.zx().setDistance(-1);
-            return reply("ok");
-        }
-        char *end = nullptr;
-        const long z = std::strtol(rest.c_str(), &end, 10);
-        if (rest.empty() || *end != '\0' || z < 0 || z > 240)
-            return reply("error: z wants a distance 0-240 or away");
-        robot_.zx().setDistance(static_cast<int>(z));
         return reply("ok");
     }
     if (!rest.empty())
@@ -349,7 +330,7 @@ void Simulator::control(const std::string &raw)
         quit_ = true;
         return reply("ok");
     }
-    reply("error: unknown command '" + word + "' (person, zx, z, reset, watchdog, quit)");
+    reply("error: unknown command '" + word + "' (person, zx, z, swipe, hover, reset, watchdog, quit)");
 }
 
 int Simulator::run(Pty *pty)

@@ -22,10 +22,15 @@
 #include <string>
 #include <vector>
 
+#include "control_line.h"
 #include "person.h"
 #include "pty.h"
 #include "sim_person.h"
 #include "uno_chip.h"
+
+using spoonful::sim::ControlLine;
+using spoonful::sim::sensorCommand;
+using spoonful::sim::splitControlLine;
 
 using avrsim::kCyclesPerMs;
 using avrsim::UnoChip;
@@ -330,50 +335,20 @@ void Harness::printFigures()
 
 void Harness::control(const std::string &raw)
 {
-    std::string line = raw;
-    while (!line.empty() && std::strchr("\r \t", line.back()))
-        line.pop_back();
-    const size_t start = line.find_first_not_of(" \t");
-    if (start == std::string::npos)
+    ControlLine c;
+    if (!splitControlLine(raw, c))
         return;
-    line.erase(0, start);
-    const size_t space = line.find_first_of(" \t");
-    const std::string word = line.substr(0, space);
-    std::string rest = space == std::string::npos ? std::string() : line.substr(space + 1);
-    rest.erase(0, std::min(rest.size(), rest.find_first_not_of(" \t")));
+    const std::string &word = c.word;
+    const std::string &rest = c.rest;
+    const std::string sensor =
+        sensorCommand(c, chip_.zx(), [this](bool on) { chip_.zx().setPlugged(on); });
+    if (!sensor.empty())
+        return reply(sensor);
 
     if (word == "person") {
         std::string error;
         if (!person_.setScript(rest, error))
             return reply("error: " + error);
-        return reply("ok");
-    }
-    if (word == "zx") {
-        if (rest == "unplug")
-            chip_.zx().setPlugged(false);
-        else if (rest == "plug")
-            chip_.zx().setPlugged(true);
-        else
-            return reply("error: zx wants unplug or plug");
-        return reply("ok");
-    }
-    if (word == "z") {
-        if (rest == "away") {
-            chip_.zx().setDistance(-1);
-            return reply("ok");
-        }
-        char *end = nullptr;
-        const long z = std::strtol(rest.c_str(), &end, 10);
-        if (rest.empty() || *end || z < 0 || z > 240)
-            return reply("error: z wants a distance 0-240 or away");
-        chip_.zx().setDistance(static_cast<int>(z));
-        return reply("ok");
-    }
-    if (word == "swipe") {
-        const uint8_t code = rest == "right" ? 1 : rest == "left" ? 2 : rest == "up" ? 3 : 0;
-        if (!code)
-            return reply("error: swipe wants right, left or up");
-        chip_.zx().swipe(code);
         return reply("ok");
     }
     if (word == "stats" && rest == "clear") {
@@ -382,10 +357,6 @@ void Harness::control(const std::string &raw)
     }
     if (!rest.empty())
         return reply("error: " + word + " takes no arguments");
-    if (word == "hover") {
-        chip_.zx().hover();
-        return reply("ok");
-    }
     if (word == "reset") {
         chip_.externalReset();
         return reply("ok");
