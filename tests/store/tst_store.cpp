@@ -64,6 +64,8 @@ public:
     bool i2cWrite(uint8_t, uint8_t, uint8_t) override { return false; }
     void watchdogKick() override { ++kicks; }
     spoonful::ResetCause resetCause() override { return spoonful::ResetCause::PowerOn; }
+    uint8_t *retained() override { return retained_; }
+    uint8_t retained_[spoonful::Hal::kRetainedBytes] = {};
 
     uint16_t storeSize() override { return size; }
     uint8_t storeRead(uint16_t address) override { return address < size ? mem[address] : 0xFF; }

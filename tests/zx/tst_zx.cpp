@@ -111,6 +111,8 @@ public:
     }
     void watchdogKick() override {}
     spoonful::ResetCause resetCause() override { return spoonful::ResetCause::PowerOn; }
+    uint8_t *retained() override { return retained_; }
+    uint8_t retained_[spoonful::Hal::kRetainedBytes] = {};
 
 private:
     uint8_t store_[64] = {};
