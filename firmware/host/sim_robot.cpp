@@ -35,9 +35,12 @@ public:
     void setServoPower(uint8_t level) override { r_.power_ = level; }
     int16_t serialRead() override
     {
-        if (r_.rxRing_.empty())
-            return -1;
-        uint8_t b = r_.rxRing_.front();
+        if (r_.rxRing_.empty()) {
+            int16_t pending = r_.rxLossPending_ ? kLostBytes : -1;
+            r_.rxLossPending_ = false;
+            return pending;
+        }
+        int16_t b = r_.rxRing_.front();
         r_.rxRing_.pop_front();
         return b;
     }
@@ -76,6 +79,7 @@ public:
     }
     void watchdogKick() override { r_.lastKick_ = r_.now_; }
     ResetCause resetCause() override { return r_.cause_; }
+    uint8_t *retained() override { return r_.retained_.data(); }
 
 private:
     SimRobot &r_;
@@ -92,6 +96,10 @@ SimRobot::SimRobot(const Options &options) : options_(options), eeprom_(1024, 0x
     zx_.setConnected(options_.zxConnected);
     for (uint8_t j = 0; j < proto::kJoints; ++j)
         physical_[j] = options_.powerOffPose[j];
+    // Power-on SRAM holds no meaning; a pattern rather than zeros, so that nothing can pass for
+    // a retained pose by luck of an all-zero check value.
+    for (size_t i = 0; i < retained_.size(); ++i)
+        retained_[i] = static_cast<uint8_t>(0x5A ^ (i * 37));
     hal_.reset(new Hal(*this));
     restart(ResetCause::PowerOn);
 }
@@ -105,12 +113,13 @@ void SimRobot::restart(ResetCause cause)
     attached_.fill(false);
     power_ = 0;
     rxRing_.clear();
+    rxLossPending_ = false;
     realtime_.clear();
     txRing_.clear();
     lastKick_ = now_;
     hangUntil_ = 0;
-    robot_.reset(new Robot(*hal_));
-    robot_->begin();
+    robot_.reset(new Robot());
+    robot_->begin(*hal_);
     ++resets_;
 }
 
@@ -166,10 +175,15 @@ void SimRobot::step()
         if (proto::isRealtime(b)) {
             if (realtime_.size() < 8)
                 realtime_.push_back(b);
-        } else if (rxRing_.size() < kRxRing) {
+        } else if (rxRing_.size() + (rxLossPending_ ? 2u : 1u) <= kRxRing) {
+            // As the Uno's receive interrupt: the mark of a loss takes a place in the ring.
+            if (rxLossPending_)
+                rxRing_.push_back(spoonful::Hal::kLostBytes);
+            rxLossPending_ = false;
             rxRing_.push_back(b);
         } else {
             ++overruns_;
+            rxLossPending_ = true;
         }
     }
     if (toRobot_.empty())

@@ -8,7 +8,8 @@
 //   pulse at a real servo's speed, scaled by the shield power (soft start);
 // - the I2C bus carries a SimZxSensor at 0x10 (or nothing, when unplugged);
 // - the EEPROM is 1024 bytes, blank or loaded from a file, written through to it;
-// - the watchdog resets the logic when it is not kicked for kWatchdogMs.
+// - the watchdog resets the logic when it is not kicked for kWatchdogMs;
+// - a few bytes of RAM survive a watchdog or external reset, as the Uno's SRAM does.
 // Tests drive it directly; spoonful-sim puts it on a pseudo-terminal.
 #ifndef SPOONFUL_HOST_SIM_ROBOT_H
 #define SPOONFUL_HOST_SIM_ROBOT_H
@@ -102,7 +103,9 @@ private:
     uint32_t now_ = 0;
     uint32_t usBudgetIn_ = 0, usBudgetOut_ = 0;
     std::deque<uint8_t> toRobot_;
-    std::deque<uint8_t> rxRing_, realtime_, txRing_;
+    std::deque<int16_t> rxRing_;   // bytes, and Hal::kLostBytes marks where bytes were lost
+    bool rxLossPending_ = false;   // lost with no room for the mark yet
+    std::deque<uint8_t> realtime_, txRing_;
     std::string sent_;
     uint16_t overruns_ = 0;
     uint32_t lastDelivered_ = 0;
@@ -121,6 +124,8 @@ private:
     uint32_t lastKick_ = 0;
     uint32_t hangUntil_ = 0;
     ResetCause cause_ = ResetCause::PowerOn;
+    // RAM that survives a watchdog or external reset; garbage at power-on (see hal.h).
+    std::array<uint8_t, spoonful::Hal::kRetainedBytes> retained_{};
     uint32_t resets_ = 0;
 };
 

@@ -25,12 +25,12 @@
 static_assert(uno::uartBaudOk(SPOONFUL_BAUD), "SPOONFUL_BAUD cannot be made within 2.5% at 16 MHz");
 
 static UnoHal hal;
-static spoonful::Robot robot(hal); // static, no heap: the whole state is in .bss
+static spoonful::Robot robot; // static, no heap, no constructor code: the whole state is in .bss
 
 void setup()
 {
     hal.begin(uno::uartUbrr(SPOONFUL_BAUD));
-    robot.begin();
+    robot.begin(hal);
 }
 
 void loop()

@@ -11,6 +11,11 @@
 
 namespace {
 constexpr uint16_t kEepromSize = 1024; // ATmega328P
+
+// Not cleared by the C runtime at start-up: SRAM keeps its content through a watchdog or an
+// external reset (only power-on leaves it undefined), so the logic finds here what it wrote
+// before the reset, behind its own check value.
+uint8_t retainedRam[spoonful::Hal::kRetainedBytes] __attribute__((section(".noinit")));
 }
 
 void UnoHal::begin(uint16_t ubrr)
@@ -63,3 +68,4 @@ void UnoHal::storeWrite(uint16_t address, uint8_t value)
 
 void UnoHal::watchdogKick() { uno::watchdogKick(); }
 spoonful::ResetCause UnoHal::resetCause() { return uno::resetCause(); }
+uint8_t *UnoHal::retained() { return retainedRam; }

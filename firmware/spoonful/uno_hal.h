@@ -38,6 +38,7 @@ public:
 
     void watchdogKick() override;
     spoonful::ResetCause resetCause() override;
+    uint8_t *retained() override;
 };
 
 #endif

@@ -9,6 +9,7 @@
 #include <avr/interrupt.h>
 #include <avr/io.h>
 
+#include "src/hal.h"
 #include "src/protocol.h"
 
 namespace uno {
@@ -29,6 +30,10 @@ volatile bool rtStopHeld;          // a STOP found the queue full; delivered aft
 volatile uint8_t txRing[kTxSize];
 volatile uint8_t txHead, txTail;   // head: the main loop, tail: the interrupt
 volatile uint16_t overruns;        // written by the interrupt only
+volatile bool rxLossPending;       // ordinary bytes were lost; the mark is not in the ring yet
+
+// The in-ring mark for "bytes were lost here": a real-time code never enters the ring.
+constexpr uint8_t kLostMark = spoonful::proto::kRtStop;
 
 } // namespace
 
@@ -48,6 +53,8 @@ ISR(USART_RX_vect)
     const uint8_t b = UDR0;
     uint16_t lost = (status & _BV(DOR0)) ? 1 : 0; // one or more bytes were lost before this one
     if (spoonful::proto::isRealtime(b)) {
+        if (status & _BV(DOR0))
+            rxLossPending = true; // what was lost may have been ordinary bytes
         if (rtStopHeld) {
             ++lost; // nothing may overtake the held STOP
         } else if (static_cast<uint8_t>(rtHead - rtTail) < kRtSize) {
@@ -60,12 +67,22 @@ ISR(USART_RX_vect)
             ++lost;
         }
     } else {
-        const uint8_t head = rxHead;
-        if (static_cast<uint8_t>(head - rxTail) < kRxSize) {
+        // A hardware overrun lost ordinary bytes just before this one (a lost real-time byte
+        // cannot be told apart: treating it as ordinary only refuses one more line).
+        bool markFirst = rxLossPending || (status & _BV(DOR0));
+        uint8_t head = rxHead;
+        const uint8_t free = static_cast<uint8_t>(kRxSize - static_cast<uint8_t>(head - rxTail));
+        if (free >= (markFirst ? 2 : 1)) {
+            if (markFirst) {
+                rxRing[head & (kRxSize - 1)] = kLostMark;
+                head = static_cast<uint8_t>(head + 1);
+            }
             rxRing[head & (kRxSize - 1)] = b;
             rxHead = static_cast<uint8_t>(head + 1);
+            rxLossPending = false;
         } else {
             ++lost;
+            rxLossPending = true; // the mark goes in ahead of the next byte that fits
         }
     }
     if (lost)
@@ -86,11 +103,19 @@ ISR(USART_UDRE_vect)
 int16_t uartRead()
 {
     const uint8_t tail = rxTail;
-    if (tail == rxHead)
-        return -1;
+    if (tail == rxHead) {
+        // Bytes lost with nothing after them yet (the end of a phrase, say): report the loss
+        // now, before a pause could end the damaged line as if it were whole.
+        const uint8_t sreg = SREG;
+        cli();
+        const bool pending = rxLossPending;
+        rxLossPending = false;
+        SREG = sreg;
+        return pending ? spoonful::Hal::kLostBytes : -1;
+    }
     const uint8_t b = rxRing[tail & (kRxSize - 1)];
     rxTail = static_cast<uint8_t>(tail + 1);
-    return b;
+    return b == kLostMark ? spoonful::Hal::kLostBytes : b;
 }
 
 uint8_t uartRealtime()

@@ -6,7 +6,9 @@
 // - Reception: real-time bytes go to an 8-byte queue, all others to a 64-byte ring.
 //   A STOP that finds the queue full is still remembered and delivered after the queued bytes;
 //   real-time bytes after it are dropped until then, so nothing can overtake it.
-//   Data overruns (DOR), a full ring and a full queue count as overruns.
+//   Data overruns (DOR), a full ring and a full queue count as overruns. A loss of ordinary
+//   bytes is also marked in the ring where it happened (a real-time code, which no ordinary
+//   byte can be, stands for it), so uartRead() reports it in its place in the stream.
 // - Transmission: a 128-byte ring drained by the data-register-empty interrupt.
 #ifndef SPOONFUL_UNO_UART_H
 #define SPOONFUL_UNO_UART_H
@@ -36,7 +38,7 @@ constexpr bool uartBaudOk(uint32_t baud)
 }
 
 void uartBegin(uint16_t ubrr);
-int16_t uartRead();           // next ordinary byte, or -1
+int16_t uartRead();           // next ordinary byte, -1, or spoonful::Hal::kLostBytes
 uint8_t uartRealtime();       // next real-time byte, or 0
 uint16_t uartTxFree();
 void uartWrite(const uint8_t *data, uint8_t length); // drops what does not fit

@@ -68,13 +68,24 @@ private slots:
         QVERIFY(h->command("*S\xc3\xb3up, por favor#").ok()); // Sóup
         QVERIFY(h->waitEvent("voice food 2 soup", 200));
     }
-    void pauseEndsALine()
+    void pauseEndsAPhraseNotACommand()
     {
-        h->send("$V");
+        h->send("soup");
         h->run(150);
         QCOMPARE(h->finalReplies(), 0);
-        h->run(200); // 200 ms of silence ended it; the reply takes ~70 ms at 9600 baud
+        h->run(200); // 200 ms of silence ended the phrase; the reply takes a few ms more
         QCOMPARE(h->finalReplies(), 1);
+        QVERIFY(h->events.contains("voice food 2 soup"));
+        h->send(QByteArray(1, char(proto::kRtStop)));
+        h->run(100);
+        // A radio gap inside a command is no end: "$presence=2" <gap> "40" sets 240, not 2.
+        int before = h->finalReplies();
+        h->send("$presence=2");
+        h->run(1000);
+        QCOMPARE(h->finalReplies(), before);
+        QVERIFY(h->command("40").ok());
+        QCOMPARE(h->sim.robot().settings().value(proto::Setting::Presence), int16_t(240));
+        QVERIFY(h->command("$presence=80").ok());
     }
     void garbageBurstDuringMove_data()
     {

@@ -173,7 +173,7 @@ private slots:
         h.send(QByteArray(1, char(proto::kRtStop)));
         h.run(500);
         QCOMPARE(h.sim.robot().state(), proto::State::Held);
-        h.send(QByteArray(1, char(proto::kRtResume)));
+        QVERIFY(h.command("$R").ok()); // a whole line: no single byte resumes
         QVERIFY(h.waitEvent("cycle 3 mouth", 20000));
         QCOMPARE(h.pulses(), h.slot(proto::kSlotMouth));
     }

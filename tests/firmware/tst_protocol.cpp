@@ -138,7 +138,8 @@ private slots:
         int count = 0;
         for (int b = 0; b < 256; ++b)
             count += proto::isRealtime(uint8_t(b));
-        QCOMPARE(count, 4);
+        QCOMPARE(count, 3); // status, stop, reset: none of them sets the arm going
+        QVERIFY(!proto::isRealtime(0x12)); // resuming takes a whole line
         for (int b = 0x20; b < 256; ++b)
             QVERIFY(!proto::isRealtime(uint8_t(b))); // text and UTF-8 never collide
         QVERIFY(!proto::isRealtime('\r') && !proto::isRealtime('\n') && !proto::isRealtime('\t'));

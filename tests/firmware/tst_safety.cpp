@@ -12,7 +12,6 @@ using spoonful::test::Reply;
 
 namespace {
 const QByteArray kStop(1, char(proto::kRtStop));
-const QByteArray kResume(1, char(proto::kRtResume));
 
 // Runs until the robot is in state s, then a little more.
 bool reach(Harness &h, proto::State s, uint32_t maxMs = 20000) { return h.waitState(s, maxMs); }
@@ -146,7 +145,7 @@ private slots:
         QVERIFY(reach(h, proto::State::AtMouth));
         h.sim.zx().setDistance(40);
         QVERIFY(reach(h, proto::State::Eating, 200));
-        QCOMPARE(h.command("$H").error(), 8);
+        QCOMPARE(h.command("$H").error(), int(proto::Error::AtSpoon));
         QCOMPARE(h.sim.robot().state(), proto::State::Eating);
     }
     void rule3_slowNearMouth()
@@ -346,11 +345,16 @@ private slots:
         QCOMPARE(h.sim.resets(), 2u);
         QVERIFY(h.events.contains("boot watchdog"));
         QCOMPARE(h.sim.robot().state(), proto::State::Starting);
-        auto rest = h.slot(proto::kSlotRest);
+        QVERIFY(h.events.contains("cycle 1 abort")); // the reset ended the cycle, and says so
+        // The SRAM kept the last commanded pose: the restart holds the arm there, no jump to
+        // rest and no move at all, and it does not carry on with the cycle on its own.
+        std::array<double, 6> before;
+        for (int j = 0; j < 6; ++j)
+            before[j] = h.sim.physical(uint8_t(j));
         QVERIFY(h.waitEvent("ready", 8000));
         for (int j = 0; j < 6; ++j)
-            QVERIFY(std::abs(h.sim.physical(uint8_t(j)) - rest[j]) < 5);
-        QCOMPARE(h.sim.robot().state(), proto::State::Idle); // it does not resume on its own
+            QVERIFY2(std::abs(h.sim.physical(uint8_t(j)) - before[j]) < 5, qPrintable(QString::number(j)));
+        QCOMPARE(h.sim.robot().state(), proto::State::Idle);
     }
 
     // Rule 8: bad EEPROM content means defaults and a reported fault, never motion to garbage.

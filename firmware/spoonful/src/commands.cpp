@@ -113,8 +113,14 @@ private:
 void Commands::execute(Robot &robot, const LineInput::Line &line, uint32_t now)
 {
     CommandRun run(robot, now);
-    if (line.error != Error::None)
+    if (line.error != Error::None) {
+        // A damaged line is never executed, but a stop word in it still stops (rule 9).
+        if (line.stopWord) {
+            robot.report_.event(Event::VoiceStop);
+            robot.stop(now);
+        }
         robot.report_.error(line.error);
+    }
     else if (line.kind == LineInput::Kind::Voice)
         run.voice(line);
     else
@@ -235,7 +241,7 @@ Error CommandRun::run(const Parsed &p)
         // EEPROM writes take 3.4 ms a byte and block: only while the arm stands still.
         if (r_.motion_.moving())
             return Error::Busy;
-        if (!storeSave(r_.hal_, r_.settings_))
+        if (!storeSave(*r_.hal_, r_.settings_))
             return Error::StoreFailed;
         r_.unsaved_ = false;
         r_.storeStatus_ = StoreStatus::Ok;
@@ -247,9 +253,9 @@ Error CommandRun::run(const Parsed &p)
         if (!editable() || r_.motion_.moving())
             return Error::Busy;
         // Check before touching the settings in RAM: a bad store must not cost the edits.
-        if (storeCheck(r_.hal_) != StoreStatus::Ok)
+        if (storeCheck(*r_.hal_) != StoreStatus::Ok)
             return Error::StoreFailed;
-        r_.storeStatus_ = storeLoad(r_.hal_, r_.settings_);
+        r_.storeStatus_ = storeLoad(*r_.hal_, r_.settings_);
         r_.unsaved_ = false;
         return r_.storeStatus_ == StoreStatus::Ok ? Error::None : Error::StoreFailed;
     }
@@ -344,8 +350,11 @@ Error CommandRun::setting(const Parsed &p)
             return Error::OutOfRange;
         for (uint8_t i = 0; i < p.value.n; ++i)
             name[i] = lower(p.value.p[i]);
-        if (!validFoodName(name, p.value.n))
+        NameProblem why = foodNameProblem(s, bowl, name, p.value.n);
+        if (why == NameProblem::BadChar)
             return Error::OutOfRange;
+        if (why != NameProblem::None)
+            return Error::BadName;
         if (!editable())
             return Error::Busy;
         for (uint8_t i = 0; i <= proto::kFoodNameMax; ++i)

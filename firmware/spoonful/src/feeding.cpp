@@ -23,12 +23,13 @@ bool FeedingCycle::moveState(State s) const
            s == State::Returning || s == State::Moving;
 }
 
-bool FeedingCycle::cycleActive() const
+bool FeedingCycle::inCycle(State s) const
 {
-    State s = state_ == State::Held ? held_ : state_;
     return s == State::Scooping || s == State::Carrying || s == State::Approaching ||
            s == State::AtMouth || s == State::Eating || s == State::Returning;
 }
+
+bool FeedingCycle::cycleActive() const { return inCycle(state_ == State::Held ? held_ : state_); }
 
 bool FeedingCycle::mayEditSettings() const
 {
@@ -41,38 +42,90 @@ void FeedingCycle::enter(State s, uint32_t now)
     since_ = now;
 }
 
-// The point on the way from lift to mouth where the slow approach begins.
-void FeedingCycle::nearPoint(int16_t out[proto::kJoints]) const
+void FeedingCycle::holdAs(State interrupted)
 {
-    const int16_t *lift = settings_->pose(proto::bowlSlot(bowl0_, proto::Lift));
-    const int16_t *mouth = settings_->pose(proto::kSlotMouth);
-    int32_t fast = 100 - settings_->value(Setting::Near);
-    for (uint8_t j = 0; j < proto::kJoints; ++j)
-        out[j] = static_cast<int16_t>(lift[j] + (static_cast<int32_t>(mouth[j] - lift[j]) * fast) / 100);
+    held_ = interrupted;
+    state_ = State::Held;
 }
 
-Error FeedingCycle::plan(uint32_t now)
+void FeedingCycle::endCycle(CycleEvent e)
+{
+    if (!cycleOpen_)
+        return;
+    cycleOpen_ = false;
+    cycleEvent(e);
+}
+
+bool FeedingCycle::atSpoon(uint32_t now) const
+{
+    if (!atFace_ && !nearMouth(*settings_, motion_->output()))
+        return false;
+    if (zx_->present(now, settings_->value(Setting::Presence)))
+        return true;
+    return seen_ && now - lastSeen_ < static_cast<uint32_t>(settings_->value(Setting::Drawback));
+}
+
+Error FeedingCycle::mayMove(uint32_t now, const int16_t *target) const
+{
+    if (atSpoon(now))
+        return Error::AtSpoon; // rule 3, whatever asks
+    if (target != nullptr && nearMouth(*settings_, target) && !zx_->ok())
+        return Error::SensorFault; // rule 4: no way to the face without the sensor
+    return Error::None;
+}
+
+bool FeedingCycle::approaching() const
+{
+    switch (state_) {
+    case State::Carrying:
+    case State::Approaching: return true;
+    case State::Moving: return goalNear_;
+    case State::Jogging: return jogNear_;
+    default: return false;
+    }
+}
+
+// The point on the way from the present output to `to` where the slow approach begins.
+void FeedingCycle::nearPoint(const int16_t *to, int16_t out[proto::kJoints]) const
+{
+    const int16_t *from = motion_->output();
+    int32_t fast = 100 - settings_->value(Setting::Near);
+    for (uint8_t j = 0; j < proto::kJoints; ++j)
+        out[j] = static_cast<int16_t>(from[j] + (static_cast<int32_t>(to[j] - from[j]) * fast) / 100);
+}
+
+Error FeedingCycle::plan()
 {
     int16_t near[proto::kJoints];
     const int16_t *target;
     uint16_t speed = static_cast<uint16_t>(settings_->value(Setting::Speed));
+    const uint16_t slow = static_cast<uint16_t>(settings_->value(Setting::Approach));
     switch (state_) {
     case State::Scooping: target = settings_->pose(proto::bowlSlot(bowl0_, phase_)); break;
-    case State::Carrying: nearPoint(near); target = near; break;
-    case State::Approaching:
-        target = settings_->pose(proto::kSlotMouth);
-        speed = static_cast<uint16_t>(settings_->value(Setting::Approach));
-        break;
+    case State::Carrying: nearPoint(settings_->pose(proto::kSlotMouth), near); target = near; break;
+    case State::Approaching: target = settings_->pose(proto::kSlotMouth); speed = slow; break;
     case State::Returning: target = settings_->pose(proto::kSlotRest); break;
-    case State::Moving: target = settings_->pose(goal_); break;
+    case State::Moving:
+        target = settings_->pose(goal_);
+        if (goalNear_) {
+            // A move to the face comes in as the cycle does: the last part slowly.
+            if (!moveNear_ && !nearMouth(*settings_, motion_->output())) {
+                nearPoint(target, near);
+                target = near;
+            } else {
+                moveNear_ = true;
+                speed = slow;
+            }
+        }
+        break;
     default: return Error::None;
     }
     if (!pathAboveTable(*settings_, motion_->output(), target)) {
-        held_ = state_;
-        enter(State::Held, now);
+        holdAs(state_);
         report_->event(Event::FaultTable);
         return Error::BelowTable;
     }
+    atFace_ = false; // the gates let this motion go: the spoon is leaving, or not yet there
     motion_->moveTo(target, speed);
     return Error::None;
 }
@@ -85,8 +138,9 @@ Error FeedingCycle::feed(uint8_t bowl0, uint32_t now)
         return Error::Busy;
     if (bowl0 >= settings_->value(Setting::Bowls))
         return Error::OutOfRange;
-    if (!zx_->ok())
-        return Error::SensorFault;
+    Error e = mayMove(now, settings_->pose(proto::kSlotMouth));
+    if (e != Error::None)
+        return e;
     // The whole cycle's path, before anything moves.
     const int16_t *from = motion_->output();
     const uint8_t order[] = {proto::bowlSlot(bowl0, proto::Approach), proto::bowlSlot(bowl0, proto::Dip),
@@ -97,13 +151,22 @@ Error FeedingCycle::feed(uint8_t bowl0, uint32_t now)
             return Error::BelowTable;
         from = settings_->pose(order[i]);
     }
-    if (cycleActive())
-        cycleEvent(CycleEvent::Abort);
+    endCycle(CycleEvent::Abort);
     bowl0_ = bowl0;
     phase_ = proto::Approach;
+    cycleOpen_ = true;
     cycleEvent(CycleEvent::Start);
     enter(State::Scooping, now);
-    return plan(now);
+    return plan();
+}
+
+void FeedingCycle::startMove(uint8_t slot, uint32_t now)
+{
+    endCycle(CycleEvent::Abort);
+    goal_ = slot;
+    goalNear_ = nearMouth(*settings_, settings_->pose(slot));
+    moveNear_ = false;
+    enter(State::Moving, now);
 }
 
 Error FeedingCycle::goTo(uint8_t slot, uint32_t now)
@@ -113,30 +176,26 @@ Error FeedingCycle::goTo(uint8_t slot, uint32_t now)
     if (state_ != State::Idle && state_ != State::Held && state_ != State::Jogging &&
         state_ != State::Moving)
         return Error::Busy;
+    Error e = mayMove(now, settings_->pose(slot));
+    if (e != Error::None)
+        return e;
     if (!pathAboveTable(*settings_, motion_->output(), settings_->pose(slot)))
         return Error::BelowTable;
-    if (cycleActive())
-        cycleEvent(CycleEvent::Abort);
-    goal_ = slot;
-    enter(State::Moving, now);
-    return plan(now);
+    startMove(slot, now);
+    return plan();
 }
 
 Error FeedingCycle::home(uint32_t now)
 {
     if (state_ == State::Starting)
         return Error::NotReady;
-    // Never pull the spoon away from a person who is still at it.
-    State s = state_ == State::Held ? held_ : state_;
-    if ((s == State::Eating || s == State::AtMouth) && zx_->present(now, settings_->value(Setting::Presence)))
-        return Error::Busy;
+    Error e = mayMove(now, settings_->pose(proto::kSlotRest));
+    if (e != Error::None)
+        return e;
     if (!pathAboveTable(*settings_, motion_->output(), settings_->pose(proto::kSlotRest)))
         return Error::BelowTable;
-    if (cycleActive())
-        cycleEvent(CycleEvent::Abort);
-    goal_ = proto::kSlotRest;
-    enter(State::Moving, now);
-    return plan(now);
+    startMove(proto::kSlotRest, now);
+    return plan();
 }
 
 Error FeedingCycle::jog(const int16_t target[proto::kJoints], uint32_t now)
@@ -145,15 +204,20 @@ Error FeedingCycle::jog(const int16_t target[proto::kJoints], uint32_t now)
         return Error::NotReady;
     if (state_ != State::Idle && state_ != State::Held && state_ != State::Jogging)
         return Error::Busy;
+    Error e = mayMove(now, target);
+    if (e != Error::None)
+        return e;
     if (!pathAboveTable(*settings_, motion_->output(), target))
         return Error::BelowTable;
-    if (cycleActive())
-        cycleEvent(CycleEvent::Abort);
+    endCycle(CycleEvent::Abort);
     for (uint8_t j = 0; j < proto::kJoints; ++j)
         jogTarget_[j] = target[j];
     lastJog_ = now;
+    jogNear_ = nearMouth(*settings_, target);
+    atFace_ = false;
     enter(State::Jogging, now);
-    motion_->track(jogTarget_, static_cast<uint16_t>(settings_->value(Setting::Speed)));
+    Setting speed = jogNear_ ? Setting::Approach : Setting::Speed; // slow near the face
+    motion_->track(jogTarget_, static_cast<uint16_t>(settings_->value(speed)));
     return Error::None;
 }
 
@@ -166,24 +230,30 @@ void FeedingCycle::stop()
         state_ = State::Idle; // nothing to come back to
         return;
     }
-    held_ = state_;
-    state_ = State::Held;
+    holdAs(state_);
 }
 
 Error FeedingCycle::resume(uint32_t now)
 {
     if (state_ != State::Held)
         return Error::NothingToResume;
-    if ((held_ == State::Carrying || held_ == State::Approaching || held_ == State::AtMouth ||
-         held_ == State::Eating) && !zx_->ok())
+    // Resuming the wait at the mouth moves nothing; resuming a motion passes both gates.
+    bool toFace = held_ == State::Carrying || held_ == State::Approaching || held_ == State::AtMouth ||
+                  held_ == State::Eating ||
+                  (held_ == State::Moving && goalNear_);
+    if (moveState(held_) && atSpoon(now))
+        return Error::AtSpoon;
+    if (toFace && !zx_->ok())
         return Error::SensorFault;
     enter(held_, now);
-    return plan(now);
+    return plan();
 }
 
 void FeedingCycle::reset()
 {
     motion_->hold();
+    if (cycleActive())
+        endCycle(CycleEvent::Abort);
     if (state_ != State::Starting)
         state_ = State::Idle;
 }
@@ -194,10 +264,8 @@ void FeedingCycle::safetyHold()
         state_ = State::Idle;
         return;
     }
-    if (state_ != State::Held && state_ != State::Starting) {
-        held_ = state_;
-        state_ = State::Held;
-    }
+    if (state_ != State::Held && state_ != State::Starting)
+        holdAs(state_);
 }
 
 void FeedingCycle::startupDone()
@@ -214,30 +282,36 @@ void FeedingCycle::arrived(uint32_t now)
     case State::Scooping:
         if (phase_ + 1 < proto::kPhases) {
             ++phase_;
-            plan(now);
+            plan();
             return;
         }
         if (!zx_->ok()) { // rule 4: no approach to the mouth without the sensor
-            held_ = State::Carrying;
-            state_ = State::Held;
+            holdAs(State::Carrying);
             return;
         }
         enter(State::Carrying, now);
-        plan(now);
+        plan();
         return;
     case State::Carrying:
         enter(State::Approaching, now);
-        plan(now);
+        plan();
         return;
     case State::Approaching:
+        atFace_ = true;
         cycleEvent(CycleEvent::Mouth);
         enter(State::AtMouth, now);
         return;
     case State::Returning:
-        cycleEvent(CycleEvent::Done);
+        endCycle(CycleEvent::Done);
         enter(State::Idle, now);
         return;
     case State::Moving:
+        if (goalNear_ && !moveNear_) {
+            moveNear_ = true; // the near point: now the slow part
+            plan();
+            return;
+        }
+        atFace_ = atFace_ || goal_ == proto::kSlotMouth;
         report_->event(Event::MoveDone);
         enter(State::Idle, now);
         return;
@@ -249,6 +323,35 @@ void FeedingCycle::arrived(uint32_t now)
 void FeedingCycle::onFrame(uint32_t now)
 {
     int16_t presence = settings_->value(Setting::Presence);
+    if (zx_->present(now, presence)) {
+        seen_ = true;
+        lastSeen_ = now;
+    }
+    if (approaching()) {
+        if (!zx_->ok()) { // rule 4 on the way in, whatever brought the arm here
+            motion_->hold();
+            if (state_ == State::Jogging)
+                enter(State::Idle, now);
+            else
+                holdAs(state_);
+            return;
+        }
+        uint16_t z = zx_->z(now);
+        int16_t mouthZ = settings_->value(Setting::MouthZ);
+        if (mouthZ > 0 && z != proto::kNoDistance && z < static_cast<uint16_t>(mouthZ)) {
+            motion_->hold(); // rule 3: the face is closer than the taught mouth
+            atFace_ = true;
+            if (inCycle(state_)) {
+                cycleEvent(CycleEvent::Close);
+                cycleEvent(CycleEvent::Eating);
+                enter(State::Eating, now);
+            } else {
+                report_->event(Event::Close);
+                enter(State::Idle, now);
+            }
+            return;
+        }
+    }
     switch (state_) {
     case State::Jogging:
         if (!motion_->moving()) {
@@ -259,29 +362,9 @@ void FeedingCycle::onFrame(uint32_t now)
             enter(State::Idle, now);
         }
         return;
-    case State::Carrying:
-    case State::Approaching: {
-        if (!zx_->ok()) {
-            motion_->hold();
-            held_ = state_;
-            state_ = State::Held;
-            return;
-        }
-        uint16_t z = zx_->z(now);
-        int16_t mouthZ = settings_->value(Setting::MouthZ);
-        if (mouthZ > 0 && z != proto::kNoDistance && z < static_cast<uint16_t>(mouthZ)) {
-            motion_->hold(); // rule 3: the face is closer than the taught mouth
-            cycleEvent(CycleEvent::Close);
-            cycleEvent(CycleEvent::Eating);
-            enter(State::Eating, now);
-            return;
-        }
-        break;
-    }
     case State::AtMouth:
         if (!zx_->ok()) {
-            held_ = state_;
-            state_ = State::Held;
+            holdAs(state_);
         } else if (zx_->present(now, presence)) {
             cycleEvent(CycleEvent::Eating);
             enter(State::Eating, now);
@@ -289,18 +372,17 @@ void FeedingCycle::onFrame(uint32_t now)
                    now - since_ >= static_cast<uint32_t>(settings_->value(Setting::Wait)) * 1000u) {
             cycleEvent(CycleEvent::Timeout);
             enter(State::Returning, now);
-            plan(now);
+            plan();
         }
         return;
     case State::Eating:
         if (!zx_->ok()) {
-            held_ = state_;
-            state_ = State::Held;
+            holdAs(state_);
         } else if (zx_->present(now, presence)) {
             since_ = now; // still there: the draw-back time starts again
         } else if (now - since_ >= static_cast<uint32_t>(settings_->value(Setting::Drawback))) {
             enter(State::Returning, now);
-            plan(now);
+            plan();
         }
         return;
     default:

@@ -12,6 +12,13 @@
 // draw-back time; on the way in it slows near the mouth and stops where it is if the face comes
 // closer than the taught mouth distance; jogging stops when jog commands stop coming; every
 // segment's path is checked against the table plane before it starts.
+//
+// Rules 3 and 4 are not the cycle's alone: every request passes the same two gates. atSpoon()
+// refuses anything that would move a spoon that is at the person's face while they are at it
+// (or drew back less than the draw-back time ago), whatever came before: a stop, a reset, a
+// restart. And any move or jog that ends in the mouth zone (kinematics.h nearMouth) is an
+// approach: it needs the sensor, goes at the approach speed near the face, and holds short when
+// the face is closer than the taught mouth.
 #ifndef SPOONFUL_FEEDING_H
 #define SPOONFUL_FEEDING_H
 
@@ -47,28 +54,48 @@ public:
     void startupDone();                        // the soft start has finished
     void onFrame(uint32_t now);                // after Motion::step(), once per frame
     void safetyHold();                         // a frame was refused (table plane)
+    // After a reset that cut cycle bowl0 short: report its end (the cycle is gone).
+    void cycleLost(uint8_t bowl0) { bowl0_ = bowl0; cycleEvent(CycleEvent::Abort); }
+
+    // Rule 3's gate: the spoon is at the face and the person is at it, or was less than the
+    // draw-back time ago. While true, nothing but stop is accepted that would move the arm.
+    bool atSpoon(uint32_t now) const;
 
 private:
-    proto::Error plan(uint32_t now);           // starts the motion of the present state
+    proto::Error plan();                       // starts the motion of the present state
+    proto::Error mayMove(uint32_t now, const int16_t *target) const; // both gates
     void enter(proto::State s, uint32_t now);
+    void holdAs(proto::State interrupted);     // Held, remembering what to resume
+    void endCycle(CycleEvent e);               // Abort or Done, once per cycle
+    void startMove(uint8_t slot, uint32_t now);
     void arrived(uint32_t now);
     void cycleEvent(CycleEvent e) { report_->event(Event::Cycle, bowl0_, static_cast<uint8_t>(e)); }
     bool moveState(proto::State s) const;
-    void nearPoint(int16_t out[proto::kJoints]) const;
+    bool inCycle(proto::State s) const;
+    bool approaching() const;                  // the motion under way ends at the face
+    void nearPoint(const int16_t *to, int16_t out[proto::kJoints]) const;
 
     Motion *motion_ = nullptr;
     ZxSensor *zx_ = nullptr;
     const Settings *settings_ = nullptr;
     Report *report_ = nullptr;
 
-    proto::State state_ = proto::State::Starting;
-    proto::State held_ = proto::State::Idle; // what Held interrupted
+    // No state at all until begin() (zero bytes, see robot.h); then Starting.
+    proto::State state_ = proto::State(0);
+    proto::State held_ = proto::State(0);    // what Held interrupted
     uint8_t bowl0_ = 0;
     uint8_t phase_ = 0;                       // bowl phase while Scooping
     uint8_t goal_ = 0;                        // slot of a Moving state
+    bool goalNear_ = false;                   // the Moving goal is in the mouth zone
+    bool moveNear_ = false;                   // a Moving approach: on its slow last part
+    bool jogNear_ = false;                    // the jog target is in the mouth zone
+    bool cycleOpen_ = false;                  // a cycle started and has not reported its end
+    bool atFace_ = false;                     // arrived at the mouth (or held short of it)
     int16_t jogTarget_[proto::kJoints] = {};
     uint32_t lastJog_ = 0;
     uint32_t since_ = 0;                      // entry into AtMouth, or last presence in Eating
+    bool seen_ = false;                       // the person has been seen (lastSeen_ valid)
+    uint32_t lastSeen_ = 0;                   // last frame the sensor saw the person
 };
 
 } // namespace spoonful

@@ -13,6 +13,7 @@
 //   so they act even when the ordinary input is backed up.
 // - serialWrite() never blocks: the logic checks serialTxFree() first.
 // - i2cRead()/i2cWrite() return false on a missing device, a NACK or a timeout, never hang.
+// - Bytes lost on reception are marked where they went missing (serialRead() == kLostBytes).
 #ifndef SPOONFUL_HAL_H
 #define SPOONFUL_HAL_H
 
@@ -35,11 +36,15 @@ public:
     virtual void setServoPower(uint8_t level) = 0;
 
     // Serial.
-    virtual int16_t serialRead() = 0;      // next ordinary byte, or -1
+    // Next ordinary byte, -1 when there is none, or kLostBytes where bytes were lost on
+    // reception (a full buffer or a hardware overrun): the mark stands in the stream at the
+    // place of the loss, so that the line it falls in, and only that one, is refused.
+    static constexpr int16_t kLostBytes = 0x100;
+    virtual int16_t serialRead() = 0;
     virtual uint8_t serialRealtime() = 0;  // next real-time byte, or 0
     virtual uint16_t serialTxFree() = 0;   // bytes serialWrite() can take now
     virtual void serialWrite(const uint8_t *data, uint8_t length) = 0;
-    virtual uint16_t serialOverruns() = 0; // bytes lost on reception since start
+    virtual uint16_t serialOverruns() = 0; // bytes lost on reception since start (a count)
 
     // I2C, register oriented (write the register number, repeated start, read).
     virtual bool i2cRead(uint8_t address, uint8_t reg, uint8_t *data, uint8_t length) = 0;
@@ -53,6 +58,12 @@ public:
     // Watchdog.
     virtual void watchdogKick() = 0;
     virtual ResetCause resetCause() = 0;
+
+    // kRetainedBytes of RAM that a reset other than power-on leaves as it was (the Uno's
+    // .noinit section; SRAM keeps its content through a watchdog or external reset). Its content
+    // is whatever the logic last wrote there, or garbage: the logic checks it before use.
+    static constexpr uint8_t kRetainedBytes = 20;
+    virtual uint8_t *retained() = 0;
 
 protected:
     ~Hal() = default;

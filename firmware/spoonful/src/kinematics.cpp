@@ -88,4 +88,19 @@ bool pathAboveTable(const Settings &s, const int16_t a[proto::kJoints],
     return true;
 }
 
+bool nearMouth(const Settings &s, const int16_t pose[proto::kJoints])
+{
+    const int16_t *mouth = s.pose(proto::kSlotMouth);
+    ArmHeights a = armHeights(s, pose);
+    ArmHeights m = armHeights(s, mouth);
+    // A box around the mouth's tip rather than a ball, in the arm's own coordinates: reach,
+    // height, and the arc the base's turn sweeps at the mouth's reach (tenths of a degree to
+    // radians: / 573). It holds the ball of kMouthZone and costs the Uno no square roots,
+    // and a fraction of the flash of the law of cosines.
+    int32_t dt = dhTenths(s, proto::Base, pose[proto::Base]) - dhTenths(s, proto::Base, mouth[proto::Base]);
+    int32_t arc = (dt < 0 ? -dt : dt) * (m.tipReach / 16) / (573 / 16 * 1); // 1/1000 in
+    int32_t dr = a.tipReach - m.tipReach, dz = a.tip - m.tip;
+    return dr < kMouthZone && -dr < kMouthZone && dz < kMouthZone && -dz < kMouthZone && arc < kMouthZone;
+}
+
 } // namespace spoonful

@@ -30,6 +30,12 @@ bool aboveTable(const Settings &s, const int16_t pose[proto::kJoints]);
 bool pathAboveTable(const Settings &s, const int16_t a[proto::kJoints],
                     const int16_t b[proto::kJoints]);
 
+// The mouth zone: the spoon tip within kMouthZone (1/1000 in) of the mouth pose's tip. A spoon
+// there is at the person's face: a move into it obeys the approach rules (sensor, slow, stop
+// short), and nothing may move it while the person is at it (docs/safety.md, rule 3).
+constexpr int32_t kMouthZone = 4000;
+bool nearMouth(const Settings &s, const int16_t pose[proto::kJoints]);
+
 } // namespace spoonful
 
 #endif

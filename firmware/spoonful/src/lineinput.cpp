@@ -1,11 +1,42 @@
 // lineinput.cpp - see lineinput.h.
 #include "lineinput.h"
 
+#include "hal.h"
+#include "voice.h"
+
 namespace spoonful {
 
-bool LineInput::push(uint8_t b, uint32_t now)
+void LineInput::letter(uint8_t b)
+{
+    if (wordLength_ < kWordMax)
+        word_[wordLength_] = static_cast<char>(b | 0x20); // ASCII letters: lower case
+    if (wordLength_ <= kWordMax)
+        ++wordLength_; // kWordMax + 1 marks a run too long to be a stop word
+}
+
+void LineInput::endWord()
+{
+    if (wordLength_ > 0 && wordLength_ <= kWordMax && voice::isStopWord(word_, wordLength_))
+        stopWord_ = true;
+    wordLength_ = 0;
+}
+
+bool LineInput::push(int16_t in, uint32_t now)
 {
     lastByte_ = now;
+    if (in == Hal::kLostBytes) {
+        // The lost bytes belong to the line under way, or to the next one if none is: its
+        // start may be what went missing. Either way that line is not executed.
+        lost_ = true;
+        endWord(); // a word cut by the loss is no word
+        return false;
+    }
+    const uint8_t b = static_cast<uint8_t>(in);
+    const bool isLetter = (b >= 'a' && b <= 'z') || (b >= 'A' && b <= 'Z');
+    if (isLetter)
+        letter(b);
+    else
+        endWord();
     if (b == '\r' || b == '\n')
         return finish();
     if (!started_) {
@@ -32,15 +63,21 @@ bool LineInput::push(uint8_t b, uint32_t now)
 
 bool LineInput::pause(uint32_t now)
 {
-    if (!started_ || ready_ || now - lastByte_ < proto::kPhrasePauseMs)
+    // Only a phone's phrase may end on silence; a command waits for its terminator - unless it
+    // is damaged already: it will be refused anyway, and ending it here keeps it from
+    // swallowing the next, whole line.
+    bool damaged = lost_ || overflow_ || badByte_;
+    if (!started_ || ready_ || (line_.kind != Kind::Voice && !damaged) ||
+        now - lastByte_ < proto::kPhrasePauseMs)
         return false;
     return finish();
 }
 
 bool LineInput::finish()
 {
+    endWord();
     if (!started_)
-        return false; // a blank line, or the LF of a CR LF pair
+        return false; // a blank line, or the LF of a CR LF pair (a loss stays for the next line)
     // Trailing blanks are not part of the line.
     while (line_.length > 0 && (line_.text[line_.length - 1] == ' ' || line_.text[line_.length - 1] == '\t'))
         --line_.length;
@@ -49,7 +86,8 @@ bool LineInput::finish()
                 : overflow_ ? proto::Error::LineTooLong
                 : badByte_  ? proto::Error::BadByte
                             : proto::Error::None;
-    started_ = starred_ = overflow_ = badByte_ = lost_ = false;
+    line_.stopWord = stopWord_;
+    started_ = starred_ = overflow_ = badByte_ = lost_ = stopWord_ = false;
     ready_ = true;
     return true;
 }
@@ -59,12 +97,14 @@ void LineInput::consume()
     ready_ = false;
     line_.length = 0;
     line_.text[0] = 0;
+    line_.stopWord = false;
 }
 
 void LineInput::reset()
 {
     consume();
-    started_ = starred_ = overflow_ = badByte_ = lost_ = false;
+    started_ = starred_ = overflow_ = badByte_ = lost_ = stopWord_ = false;
+    wordLength_ = 0;
 }
 
 } // namespace spoonful

@@ -108,6 +108,8 @@ const char *errorName(Error e)
     case Error::StoreFailed: return "store failed";
     case Error::NothingToResume: return "nothing to resume";
     case Error::Overrun: return "overrun";
+    case Error::AtSpoon: return "person at the spoon";
+    case Error::BadName: return "bad food name";
     }
     return "unknown error";
 }

@@ -30,15 +30,17 @@ constexpr uint8_t kTelemetryMaxHz = 25;
 constexpr uint8_t kTelemetryDefaultHz = 20; // what the console asks for with $T
 
 // Real-time bytes: ASCII control codes that no voice app, terminal line or UTF-8 text carries.
+// None of them starts or resumes motion: a stray byte on a noisy line may stop the arm, never
+// set it going (resuming takes a whole line, "$R" or a resume word). Any other control byte in
+// a line makes the line refused (error:5).
 enum Realtime : uint8_t {
     kRtStatus = 0x05, // ENQ: one telemetry line now, even with telemetry off
-    kRtResume = 0x12, // DC2: resume after a stop
     kRtStop = 0x18,   // CAN: stop every joint within one servo frame
     kRtReset = 0x19,  // EM: abandon cycle, jog and partial line; hold where the arm is
 };
 inline bool isRealtime(uint8_t b)
 {
-    return b == kRtStatus || b == kRtResume || b == kRtStop || b == kRtReset;
+    return b == kRtStatus || b == kRtStop || b == kRtReset;
 }
 
 // Error codes in "error:N". Their meanings are in docs/protocol.md and errorName().
@@ -58,6 +60,8 @@ enum class Error : uint8_t {
     StoreFailed = 12,   // the EEPROM did not read back what was written
     NothingToResume = 13,
     Overrun = 14,       // bytes of the line were lost on reception: it is dropped unread
+    AtSpoon = 15,       // the person is at the spoon (or drew back too recently): nothing moves
+    BadName = 16,       // a food name that is empty, has no letter, is a command word or another bowl's
 };
 #if !defined(__AVR__)
 const char *errorName(Error e); // a short English name, for logs and the console

@@ -2,6 +2,7 @@
 #include "report.h"
 #include "platform.h"
 #include "settings.h"
+#include "zx.h"
 
 namespace spoonful {
 
@@ -135,10 +136,13 @@ void Report::formatEvent(const Settings &s, Event e, uint8_t a, uint8_t b)
         add(kNames[a < 5 ? a : 0]);
         break;
     }
-    case Event::Zx:
-        add(a == 0 ? SF_STR("zx ok") : a == 2 ? SF_STR("zx fault model")
-            : a == 3 ? SF_STR("zx fault data") : SF_STR("zx fault none"));
+    case Event::Zx: {
+        using F = ZxSensor::Fault;
+        F f = static_cast<F>(a);
+        add(f == F::None ? SF_STR("zx ok") : f == F::WrongModel ? SF_STR("zx fault model")
+            : f == F::BadData ? SF_STR("zx fault data") : SF_STR("zx fault none"));
         break;
+    }
     case Event::VoiceFood:
         add(SF_STR("voice food "));
         addInt(a + 1);
@@ -170,6 +174,7 @@ void Report::formatEvent(const Settings &s, Event e, uint8_t a, uint8_t b)
     case Event::Reset: add(SF_STR("reset")); break;
     case Event::JogTimeout: add(SF_STR("jog timeout")); break;
     case Event::FaultTable: add(SF_STR("fault table")); break;
+    case Event::Close: add(SF_STR("close")); break;
     case Event::Gesture: {
         static const char kNames[][6] SF_FLASH = {"none", "right", "left", "up", "hover"};
         add(SF_STR("gesture "));

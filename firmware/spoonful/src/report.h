@@ -19,7 +19,7 @@ enum class Event : uint8_t {
     Boot,        // a = ResetCause
     Ready,
     Store,       // a = StoreStatus
-    Zx,          // a = ZxSensor::Fault (0 = ok)
+    Zx,          // a = ZxSensor::Fault
     VoiceFood,   // a = bowl index
     VoiceStop,
     VoiceResume,
@@ -34,6 +34,7 @@ enum class Event : uint8_t {
     JogTimeout,
     FaultTable,
     Gesture,     // a = ZxSensor::Gesture
+    Close,       // a move or jog to the mouth held short: the face is closer than the mouth
 };
 
 enum class CycleEvent : uint8_t { Start, Mouth, Eating, Close, Timeout, Done, Abort };
@@ -69,11 +70,11 @@ private:
     void formatEvent(const Settings &s, Event e, uint8_t a, uint8_t b);
 
     Hal *hal_ = nullptr;
-    char buf_[proto::kReplyMax];
+    char buf_[proto::kReplyMax] = {};
     uint8_t len_ = 0;
     struct Queued { Event e; uint8_t a, b; };
     static constexpr uint8_t kQueue = 8;
-    Queued queue_[kQueue];
+    Queued queue_[kQueue] = {};
     uint8_t head_ = 0, count_ = 0, lost_ = 0;
 };
 

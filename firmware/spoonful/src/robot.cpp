@@ -12,66 +12,114 @@ const uint16_t kRampMs = 4000;
 const uint16_t kSettleMs = 500;
 }
 
-Robot::Robot(Hal &hal) : hal_(hal) {}
-
-void Robot::begin()
+void Robot::begin(Hal &hal)
 {
-    uint32_t now = hal_.millis();
-    report_.begin(hal_);
+    hal_ = &hal;
+    uint32_t now = hal_->millis();
+    report_.begin(*hal_);
     // A reset can cut a line in half on the wire: end it, so the boot event stands alone.
     const uint8_t newline = '\n';
-    if (hal_.serialTxFree() > 0)
-        hal_.serialWrite(&newline, 1);
-    report_.event(Event::Boot, static_cast<uint8_t>(hal_.resetCause()));
-    storeStatus_ = storeLoad(hal_, settings_);
+    if (hal_->serialTxFree() > 0)
+        hal_->serialWrite(&newline, 1);
+    report_.event(Event::Boot, static_cast<uint8_t>(hal_->resetCause()));
+    storeStatus_ = storeLoad(*hal_, settings_);
     report_.event(Event::Store, static_cast<uint8_t>(storeStatus_));
     unsaved_ = false;
-    zx_.begin(hal_, now);
+    zx_.begin(*hal_, now);
     zx_.takeFaultChange();
     report_.event(Event::Zx, static_cast<uint8_t>(zx_.fault()));
-    // Rule 7: the only pose ever commanded at power-up is rest, and only with the power low.
-    motion_.begin(settings_.pose(proto::kSlotRest));
+    // Rule 7: after power-up the only pose commanded is rest, and only with the power low.
+    // A watchdog or external reset leaves the SRAM intact: the arm is then held where it was
+    // last sent, if that pose is still sound (rule 3 then decides when it may leave the face).
+    Retained kept;
+    bool resume = hal_->resetCause() != ResetCause::PowerOn && retainedRead(kept);
+    motion_.begin(resume ? kept.pose : settings_.pose(proto::kSlotRest));
     feeding_.begin(motion_, zx_, settings_, report_);
-    hal_.setServoPower(0);
+    if (resume && kept.cycle)
+        feeding_.cycleLost(kept.bowl); // the reset ended it
+    hal_->setServoPower(0);
     for (uint8_t j = 0; j < proto::kJoints; ++j)
-        hal_.setServo(j, motion_.output()[j]);
+        hal_->setServo(j, motion_.output()[j]);
     startedAt_ = now;
-    lastFrame_ = hal_.servoFrame();
-    overruns_ = hal_.serialOverruns();
+    lastFrame_ = hal_->servoFrame();
     telemetryHz_ = 0;
+    retainedWrite();
+}
+
+// The retained block: magic, the cycle under way (bit 7) and its bowl, the pose, a check value.
+namespace {
+const uint8_t kRetainedMagic = 0xA7;
+const uint8_t kRetainedLength = 2 + 2 * proto::kJoints;
+static_assert(kRetainedLength + 2 <= Hal::kRetainedBytes, "the retained block fits");
+
+uint16_t retainedCheck(const uint8_t *p)
+{
+    // Two running sums (Fletcher's idea, modulo 256 to spare the Uno a division each frame):
+    // they catch swapped and zeroed bytes alike.
+    uint8_t a = 0x5A, b = 0xC3;
+    for (uint8_t i = 0; i < kRetainedLength; ++i) {
+        a = static_cast<uint8_t>(a + p[i]);
+        b = static_cast<uint8_t>(b + a);
+    }
+    return static_cast<uint16_t>((b << 8) | a);
+}
+} // namespace
+
+bool Robot::retainedRead(Retained &out)
+{
+    const uint8_t *p = hal_->retained();
+    uint16_t check = static_cast<uint16_t>(p[kRetainedLength] | (p[kRetainedLength + 1] << 8));
+    if (p[0] != kRetainedMagic || check != retainedCheck(p))
+        return false;
+    out.cycle = (p[1] & 0x80) != 0;
+    out.bowl = static_cast<uint8_t>(p[1] & 0x03);
+    // Byte for byte in the machine's own order: the same chip reads what it wrote.
+    uint8_t *to = reinterpret_cast<uint8_t *>(out.pose);
+    for (uint8_t i = 0; i < 2 * proto::kJoints; ++i)
+        to[i] = p[2 + i];
+    // The settings come from the EEPROM again: the pose must be sound under them too.
+    return validPose(out.pose) && aboveTable(settings_, out.pose);
+}
+
+void Robot::retainedWrite()
+{
+    uint8_t *p = hal_->retained();
+    p[0] = kRetainedMagic;
+    p[1] = static_cast<uint8_t>((feeding_.cycleActive() ? 0x80 : 0) | (feeding_.bowl() & 0x03));
+    const uint8_t *from = reinterpret_cast<const uint8_t *>(motion_.output());
+    for (uint8_t i = 0; i < 2 * proto::kJoints; ++i)
+        p[2 + i] = from[i];
+    uint16_t check = retainedCheck(p);
+    p[kRetainedLength] = static_cast<uint8_t>(check & 0xFF);
+    p[kRetainedLength + 1] = static_cast<uint8_t>(check >> 8);
 }
 
 void Robot::poll()
 {
-    uint32_t now = hal_.millis();
-    hal_.watchdogKick();
-    for (uint8_t b; (b = hal_.serialRealtime()) != 0;)
+    uint32_t now = hal_->millis();
+    hal_->watchdogKick();
+    for (uint8_t b; (b = hal_->serialRealtime()) != 0;)
         realtime(b, now);
-    // Rule 1 holds for a client that floods us too: a line that lost bytes on reception is
-    // answered error:14 and never executed, whatever the remaining bytes spell.
-    uint16_t overruns = hal_.serialOverruns();
-    if (overruns != overruns_) {
-        overruns_ = overruns;
-        input_.lost();
-    }
-    // Ordinary bytes wait in the HAL while a finished line waits for room to reply.
+    // Ordinary bytes wait in the HAL while a finished line waits for room to reply. Rule 1
+    // holds for a client that floods us too: the HAL marks where bytes were lost, and the line
+    // the mark falls in is answered error:14 and never executed, whatever its bytes spell.
     while (!input_.ready()) {
-        int16_t c = hal_.serialRead();
+        int16_t c = hal_->serialRead();
         if (c < 0)
             break;
-        input_.push(static_cast<uint8_t>(c), now);
+        input_.push(c, now);
     }
     input_.pause(now);
     if (input_.ready() && report_.canReply()) {
         Commands::execute(*this, input_.line(), now);
         input_.consume();
     }
-    uint16_t frame = hal_.servoFrame();
+    uint16_t frame = hal_->servoFrame();
     if (frame != lastFrame_) {
         lastFrame_ = frame;
         onFrame(now);
     }
-    zx_.poll(hal_, now);
+    zx_.poll(*hal_, now);
     if (zx_.takeFaultChange())
         report_.event(Event::Zx, static_cast<uint8_t>(zx_.fault()));
     ZxSensor::Gesture g = zx_.takeGesture();
@@ -87,15 +135,13 @@ void Robot::realtime(uint8_t b, uint32_t now)
     case proto::kRtStop:
         stop(now);
         break;
-    case proto::kRtResume:
-        if (feeding_.resume(now) == proto::Error::None)
-            report_.event(Event::Resume);
-        break;
     case proto::kRtStatus:
         statusRequested_ = true;
         break;
     case proto::kRtReset:
+        catchUpFrame(now);
         feeding_.reset();
+        rewriteServos();
         input_.reset();
         report_.event(Event::Reset);
         break;
@@ -104,19 +150,31 @@ void Robot::realtime(uint8_t b, uint32_t now)
     }
 }
 
-void Robot::stop(uint32_t now)
+// A frame may have begun since the last look: step it first, so that "what is on the wire"
+// is really what the servos are getting now.
+void Robot::catchUpFrame(uint32_t now)
 {
-    // A frame may have begun since the last look: step it first, so that "what is on the wire"
-    // below is really what the servos are getting now.
-    uint16_t frame = hal_.servoFrame();
+    uint16_t frame = hal_->servoFrame();
     if (frame != lastFrame_) {
         lastFrame_ = frame;
         onFrame(now);
     }
-    feeding_.stop();
-    // Rewrite what is on the wire now, so the step planned for the next frame never shows.
+}
+
+// After a hold: rewrite what is on the wire now, so the step planned for the next frame never
+// shows.
+void Robot::rewriteServos()
+{
     for (uint8_t j = 0; j < proto::kJoints; ++j)
-        hal_.setServo(j, motion_.output()[j]);
+        hal_->setServo(j, motion_.output()[j]);
+    retainedWrite();
+}
+
+void Robot::stop(uint32_t now)
+{
+    catchUpFrame(now);
+    feeding_.stop();
+    rewriteServos();
     report_.event(Event::Stop);
 }
 
@@ -124,7 +182,7 @@ void Robot::onFrame(uint32_t now)
 {
     if (feeding_.state() == proto::State::Starting) {
         uint32_t t = now - startedAt_;
-        hal_.setServoPower(t >= kRampMs ? 255 : static_cast<uint8_t>(t * 255u / kRampMs));
+        hal_->setServoPower(t >= kRampMs ? 255 : static_cast<uint8_t>(t * 255u / kRampMs));
         if (t >= kRampMs + kSettleMs)
             feeding_.startupDone();
     }
@@ -136,7 +194,8 @@ void Robot::onFrame(uint32_t now)
     }
     feeding_.onFrame(now);
     for (uint8_t j = 0; j < proto::kJoints; ++j)
-        hal_.setServo(j, motion_.output()[j]);
+        hal_->setServo(j, motion_.output()[j]);
+    retainedWrite();
 }
 
 uint8_t Robot::statusFlags(uint32_t now) const

@@ -20,10 +20,12 @@
 
 namespace spoonful {
 
+// Every member starts as zero bytes, with constant initializers only: the sketch's static Robot is
+// then constant-initialized into .bss and costs the Uno no start-up code (it cost 460 bytes of
+// flash as a constructor of zero stores). begin() gives everything its real first value.
 class Robot {
 public:
-    explicit Robot(Hal &hal);
-    void begin();
+    void begin(Hal &hal);
     void poll();
 
     // Observers for the host build (simulator, tests). The wire protocol is the interface.
@@ -40,12 +42,21 @@ private:
     friend class CommandRun;
     void realtime(uint8_t b, uint32_t now);
     void stop(uint32_t now);
+    void catchUpFrame(uint32_t now);
+    void rewriteServos();
     void onFrame(uint32_t now);
     void sendTelemetry(uint32_t now);
     uint8_t statusFlags(uint32_t now) const;
+    struct Retained {
+        bool cycle;
+        uint8_t bowl;
+        int16_t pose[proto::kJoints];
+    };
+    bool retainedRead(Retained &out);
+    void retainedWrite();
 
-    Hal &hal_;
-    Settings settings_;
+    Hal *hal_ = nullptr;
+    Settings settings_ = {};
     StoreStatus storeStatus_ = StoreStatus::Ok;
     bool unsaved_ = false;
     ZxSensor zx_;
@@ -58,7 +69,6 @@ private:
     uint32_t lastTelemetry_ = 0;
     uint32_t startedAt_ = 0;
     bool statusRequested_ = false;
-    uint16_t overruns_ = 0;
 };
 
 } // namespace spoonful

@@ -8,6 +8,7 @@
 
 #include "arm.h"
 #include "platform.h"
+#include "voice.h"
 
 namespace spoonful {
 
@@ -120,6 +121,34 @@ bool validFoodName(const char *text, uint8_t length)
     return true;
 }
 
+NameProblem foodNameProblem(const Settings &s, uint8_t bowl0, const char *name, uint8_t length)
+{
+    if (length == 0)
+        return NameProblem::Empty;
+    if (length > proto::kFoodNameMax)
+        return NameProblem::TooLong;
+    if (!validFoodName(name, length))
+        return NameProblem::BadChar;
+    // Read the name as the matcher reads a phrase: if it hears "stop" or "resume" in it, so
+    // would it in every order of that food; if it hears no word at all (only spaces and
+    // hyphens), nobody can order it.
+    voice::Kind heard = voice::match(name, length, nullptr, 0).kind;
+    if (heard == voice::Kind::Empty)
+        return NameProblem::NoLetter;
+    if (heard == voice::Kind::Stop || heard == voice::Kind::Resume)
+        return NameProblem::CommandWord;
+    for (uint8_t b = 0; b < kMaxBowls; ++b) {
+        if (b == bowl0)
+            continue;
+        uint8_t i = 0;
+        while (i < length && s.foods[b][i] == name[i])
+            ++i;
+        if (i == length && s.foods[b][i] == 0)
+            return NameProblem::Duplicate;
+    }
+    return NameProblem::None;
+}
+
 bool validSettings(const Settings &s)
 {
     for (uint8_t slot = 0; slot < proto::kSlots; ++slot)
@@ -132,8 +161,8 @@ bool validSettings(const Settings &s)
         uint8_t length = 0;
         while (length <= proto::kFoodNameMax && s.foods[b][length] != 0)
             ++length;
-        if (length > proto::kFoodNameMax || !validFoodName(s.foods[b], length))
-            return false; // no NUL inside the array, or a character a name may not hold
+        if (length > proto::kFoodNameMax || foodNameProblem(s, b, s.foods[b], length) != NameProblem::None)
+            return false; // no NUL inside the array, or a name that voice could not order
     }
     return true;
 }

@@ -26,6 +26,16 @@ void loadDefaults(Settings &s);
 bool validPose(const int16_t pose[proto::kJoints]);
 bool validValue(proto::Setting s, int32_t value);
 bool validFoodName(const char *text, uint8_t length); // 0-11 chars of a-z, space, '-'
+
+// Why a name (lower case, as stored) cannot be bowl0's food, beside the other bowls' names in
+// s. A bowl's name is how the person orders it, so it must be one that voice can order: not
+// empty, holding a letter, with no word that the matcher reads as a command ("stop", "halt",
+// "resume", "continue" and their near misses) and no other bowl's name. The wire ($foodN=,
+// error:16), the EEPROM check and the console all use this one rule; the console also keeps
+// the stop and resume words of its other languages out of names (core/foodnames.h).
+enum class NameProblem : uint8_t { None, Empty, TooLong, BadChar, NoLetter, CommandWord, Duplicate };
+NameProblem foodNameProblem(const Settings &s, uint8_t bowl0, const char *name, uint8_t length);
+
 bool validSettings(const Settings &s);                // every field of the struct
 
 } // namespace spoonful

@@ -4,6 +4,7 @@
 // produced and parsed byte by byte, field by field: no buffer (the Uno's SRAM is 2 KB) and no
 // dependence on how a compiler pads the Settings struct (the host and the AVR differ).
 #include "store.h"
+#include "kinematics.h"
 
 namespace spoonful {
 
@@ -153,6 +154,16 @@ void readPayload(Hal &hal, Settings &s)
             s.foods[b][c] = static_cast<char>(hal.storeRead(a));
 }
 
+// Valid fields can still disagree: a table plane above a taught pose would make the robot
+// refuse every move, even the one to rest, and the very setting that would mend it.
+bool posesAboveTable(const Settings &s)
+{
+    for (uint8_t slot = 0; slot < kSlots; ++slot)
+        if (!aboveTable(s, s.pose(slot)))
+            return false;
+    return true;
+}
+
 } // namespace
 
 StoreStatus storeLoad(Hal &hal, Settings &s)
@@ -162,7 +173,7 @@ StoreStatus storeLoad(Hal &hal, Settings &s)
     StoreStatus status = checkImage(hal);
     if (status == StoreStatus::Ok) {
         readPayload(hal, s);
-        if (!validSettings(s))
+        if (!validSettings(s) || !posesAboveTable(s))
             status = StoreStatus::BadContent;
     }
     if (status != StoreStatus::Ok)
@@ -173,7 +184,7 @@ StoreStatus storeLoad(Hal &hal, Settings &s)
 bool storeSave(Hal &hal, const Settings &s)
 {
     // Settings that would load as BadContent are not worth a write: keep what is stored.
-    if (hal.storeSize() < kTotalBytes || !validSettings(s))
+    if (hal.storeSize() < kTotalBytes || !validSettings(s) || !posesAboveTable(s))
         return false;
     uint16_t crc = payloadCrc(s);
     if (storeHolds(hal, s, crc))

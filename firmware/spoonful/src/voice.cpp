@@ -138,6 +138,8 @@ uint8_t distance(const char *a, uint8_t na, const char *b, uint8_t nb, uint8_t b
     const uint8_t over = static_cast<uint8_t>(bound + 1);
     if (nb > kMaxName || (na > nb ? na - nb : nb - na) > bound)
         return over;
+    if (na == 0 || nb == 0)
+        return static_cast<uint8_t>(na + nb); // all insertions; within bound, checked above
     uint8_t rows[2][kMaxName + 1];
     uint8_t *prev = rows[0]; // row i - 1
     uint8_t *row = rows[1];  // row i - 2, becoming row i (row 1 reads garbage here, but only
@@ -277,6 +279,12 @@ uint8_t scoreFood(const char *phrase, uint8_t length, const uint8_t *lengths, ui
 }
 
 } // namespace
+
+bool isStopWord(const char *word, uint8_t n)
+{
+    char scratch[kMaxName];
+    return n <= kMaxWord && isStop(word, n, scratch);
+}
 
 Match match(const char *phrase, uint8_t length, const char *const *foods, uint8_t count)
 {

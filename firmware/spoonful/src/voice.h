@@ -32,6 +32,10 @@ constexpr uint8_t kMaxPhrase = 63;
 // foods: count names, lower case ASCII; empty names are skipped (a bowl not in use).
 Match match(const char *phrase, uint8_t length, const char *const *foods, uint8_t count);
 
+// Is this word (lower-case ASCII, n letters) a stop word ("stop" within one edit, "halt",
+// "stopp")? The matcher's own test, for the words of damaged lines (lineinput.h).
+bool isStopWord(const char *word, uint8_t n);
+
 } // namespace voice
 } // namespace spoonful
 

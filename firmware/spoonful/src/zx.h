@@ -15,7 +15,9 @@ namespace spoonful {
 
 class ZxSensor {
 public:
-    enum class Fault : uint8_t { None = 0, NoAnswer, WrongModel, BadData };
+    // NoAnswer is zero: a sensor that has not answered yet, or never been probed, is absent
+    // (the Robot starts as zero bytes, robot.h).
+    enum class Fault : uint8_t { NoAnswer = 0, None, WrongModel, BadData };
     enum class Gesture : uint8_t { None = 0, Right, Left, Up, Hover };
 
     static constexpr uint8_t kAddress = 0x10;
