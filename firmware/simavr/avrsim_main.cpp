@@ -70,11 +70,13 @@ const char kUsage[] =
     "stdin takes control commands, one a line, each answered on stderr by \"ok\" or\n"
     "\"error: ...\" (servos and stats first print one line of data):\n"
     "  person SCRIPT | zx unplug|plug | z N|away | swipe right|left|up | hover\n"
-    "  reset              press the reset button (EXTRF)\n"
+    "  reset              press the reset button (EXTRF); SRAM is kept, as on the chip\n"
+    "  power              switch the board off and on (PORF): SRAM undefined, EEPROM kept\n"
     "  watchdog           withhold the main loop's watchdog kicks until the watchdog resets\n"
     "                     the chip (the firmware's 1 s timeout, interrupt and reset run as on\n"
     "                     the chip)\n"
-    "  servos             the decoded servo angles, pulse widths and soft-start state\n"
+    "  servos             the decoded servo angles, pulse widths, soft-start state, the time\n"
+    "                     and the time of the last confirmed pulse change (simulated s)\n"
     "  stats              the figures so far (stack, main loop, overruns, stops, ...)\n"
     "  stats clear        start the maxima afresh (longest pass, kick gap, stop latencies)\n"
     "  quit               stop (as SIGTERM or SIGINT do)\n"
@@ -284,7 +286,8 @@ std::string Harness::statsLine()
         "loop_max_cycles=%llu loop_max_at=%.6f loop_max_noeeprom_cycles=%llu kick_gap_max_cycles=%llu "
         "rx_frames=%llu rx_overruns=%llu rx_lost_receiver_off=%llu fw_overruns=%d tx_bytes=%llu stops=%llu "
         "stop_taken_max_cycles=%llu stop_settle_max_cycles=%llu resets_watchdog=%llu resets_external=%llu "
-        "eeprom_writes=%llu longest_pulse_us=%u chip_baud=%.0f host_baud=%.0f zx_transactions=%llu",
+        "eeprom_writes=%llu longest_pulse_us=%u chip_baud=%.0f host_baud=%.0f zx_transactions=%llu "
+        "power_ons=%llu sram_mended=%llu",
         f.cycles / 16e6, static_cast<unsigned long long>(f.cycles), f.flash, f.sram, f.stackFreePainted,
         f.stackFreeSp, static_cast<unsigned long long>(f.loopPasses),
         static_cast<unsigned long long>(f.loopMax), f.loopMaxAt / 16e6,
@@ -295,7 +298,8 @@ std::string Harness::statsLine()
         static_cast<unsigned long long>(f.stopTakenMax), static_cast<unsigned long long>(f.stopSettleMax),
         static_cast<unsigned long long>(f.resetsWatchdog), static_cast<unsigned long long>(f.resetsExternal),
         static_cast<unsigned long long>(f.eepromWrites), f.longestPulseUs, chip_.line().chipBaud(),
-        chip_.line().hostBaud(), static_cast<unsigned long long>(chip_.zx().transactions()));
+        chip_.line().hostBaud(), static_cast<unsigned long long>(chip_.zx().transactions()),
+        static_cast<unsigned long long>(f.powerOns), static_cast<unsigned long long>(f.sramMended));
     return t;
 }
 
@@ -328,9 +332,11 @@ void Harness::printFigures()
         "within %llu cycles (%.3f ms)\n",
         static_cast<unsigned long long>(f.stops), static_cast<unsigned long long>(f.stopTakenMax),
         ms(f.stopTakenMax), static_cast<unsigned long long>(f.stopSettleMax), ms(f.stopSettleMax));
-    std::fprintf(stderr, "avrsim:   resets: %llu watchdog, %llu external; longest servo pulse %u us\n",
+    std::fprintf(stderr,
+                 "avrsim:   resets: %llu watchdog, %llu external, %llu power cycles; longest servo pulse %u us\n",
                  static_cast<unsigned long long>(f.resetsWatchdog),
-                 static_cast<unsigned long long>(f.resetsExternal), f.longestPulseUs);
+                 static_cast<unsigned long long>(f.resetsExternal), static_cast<unsigned long long>(f.powerOns),
+                 f.longestPulseUs);
 }
 
 void Harness::control(const std::string &raw)
@@ -361,12 +367,20 @@ void Harness::control(const std::string &raw)
         chip_.externalReset();
         return reply("ok");
     }
+    if (word == "power") {
+        chip_.powerCycle();
+        return reply("ok");
+    }
     if (word == "watchdog") {
         chip_.withholdKicks();
         return reply("ok");
     }
     if (word == "servos") {
-        reply("servos " + servosLine());
+        // The times let a test ask whether any pin changed after a moment it noted.
+        char times[80];
+        std::snprintf(times, sizeof times, " t=%.6f last-change=%.6f", chip_.cycle() / 16e6,
+                      chip_.servos().lastMotion() / 16e6);
+        reply("servos " + servosLine() + times);
         return reply("ok");
     }
     if (word == "stats") {
@@ -381,7 +395,7 @@ void Harness::control(const std::string &raw)
     for (char ch : word)
         shown += (ch >= 0x20 && ch < 0x7F) ? ch : '?';
     reply("error: unknown command '" + shown +
-          "' (person, zx, z, swipe, hover, reset, watchdog, servos, stats, quit)");
+          "' (person, zx, z, swipe, hover, reset, power, watchdog, servos, stats, quit)");
 }
 
 void Harness::readStdin()

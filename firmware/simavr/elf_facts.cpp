@@ -76,8 +76,11 @@ bool readElfFacts(const std::string &path, ElfFacts &facts, std::string &error)
                 data = static_cast<uint32_t>(sh.sh_size);
             else if (!std::strcmp(name, ".bss"))
                 bss = static_cast<uint32_t>(sh.sh_size);
-            else if (!std::strcmp(name, ".noinit"))
+            else if (!std::strcmp(name, ".noinit")) {
                 noinit = static_cast<uint32_t>(sh.sh_size);
+                facts.noinitStart = static_cast<uint16_t>(sh.sh_addr - kDataSpace);
+                facts.noinitBytes = static_cast<uint16_t>(sh.sh_size);
+            }
         }
         if (sh.sh_type != SHT_SYMTAB)
             continue;

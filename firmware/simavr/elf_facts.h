@@ -16,6 +16,7 @@ struct ElfFacts {
     uint32_t flashBytes = 0; // .text + .data: what avr-size and the IDE call program storage
     uint32_t sramBytes = 0;  // .data + .bss + .noinit: static SRAM
     uint16_t staticEnd = 0;  // first SRAM address past .noinit (_end): the stack's floor
+    uint16_t noinitStart = 0, noinitBytes = 0; // .noinit: what a reset must leave as it was
     uint32_t kickEntry = 0;  // byte address of UnoHal::watchdogKick()
     uint16_t rtTail = 0;     // SRAM address of uno_uart's real-time queue tail (main loop's index)
     uint16_t overruns = 0;   // SRAM address of uno_uart's 16-bit overrun counter

@@ -12,7 +12,7 @@ namespace avrsim {
 
 namespace {
 
-constexpr uint16_t kRamEnd = 0x8FF;
+constexpr uint16_t kRamStart = 0x100, kRamEnd = 0x8FF; // ATmega328P: 2 KB of SRAM
 constexpr uint8_t kPaint = 0xA5;
 constexpr uint32_t kWdtVector = 6 * 4;           // WDT_vect, byte address (4-byte vectors)
 constexpr uint64_t kEepromWriteCycles = 3400 * 16; // 3.4 ms (datasheet: 3.3 ms typical)
@@ -157,12 +157,58 @@ bool UnoChip::load(const Options &options, std::string &error)
         }
     }
 
-    // Paint the stack area: the C runtime clears .bss and copies .data, all below _end.
-    if (facts_.staticEnd && facts_.staticEnd < kRamEnd)
-        std::memset(avr_->data + facts_.staticEnd, kPaint, kRamEnd + 1 - facts_.staticEnd);
+    powerOnSram();
     mendAfterReset();
     avr_->data[reg::MCUSR] = options.optiboot ? 0 : kPorf; // a power-on reset
     return true;
+}
+
+void UnoChip::powerOnSram()
+{
+    // Power-on leaves the SRAM undefined: a pattern, new at each power-on, where simavr has
+    // zeros, so that .noinit holds garbage the firmware must recognise as such.
+    uint32_t x = powerPattern_;
+    for (uint16_t a = kRamStart; a <= kRamEnd; ++a) {
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        avr_->data[a] = static_cast<uint8_t>(x >> 24);
+    }
+    powerPattern_ = x;
+    // Paint the stack area: the C runtime clears .bss and copies .data, all below _end.
+    if (facts_.staticEnd && facts_.staticEnd < kRamEnd)
+        std::memset(avr_->data + facts_.staticEnd, kPaint, kRamEnd + 1 - facts_.staticEnd);
+}
+
+void UnoChip::keepSram(const std::vector<uint8_t> &before)
+{
+    // A watchdog or external reset leaves the SRAM as it was: put back whatever simavr's
+    // reset changed (simavr 1.6 changes nothing; the count says so in "stats").
+    uint64_t changed = 0;
+    for (uint16_t a = kRamStart; a <= kRamEnd; ++a) {
+        const uint8_t was = before[a - kRamStart];
+        if (avr_->data[a] != was) {
+            avr_->data[a] = was;
+            ++changed;
+        }
+    }
+    sramMended_ += changed;
+}
+
+void UnoChip::powerCycle()
+{
+    const uint64_t at = avr_->cycle;
+    // The deepest stack point so far, before the new paint hides it.
+    const int free = stackFreePainted();
+    if (free >= 0 && (stackFreeBefore_ < 0 || free < stackFreeBefore_))
+        stackFreeBefore_ = free;
+    avr_reset(avr_);
+    powerOnSram();
+    avr_->data[reg::MCUSR] = kPorf;
+    afterReset(ResetKind::PowerOn);
+    withhold_ = false;
+    wdtInterruptAt_ = 0;
+    say("power cycle t=%.6f (SRAM undefined, PORF)", seconds(at));
 }
 
 void UnoChip::mendAfterReset()
@@ -182,8 +228,10 @@ void UnoChip::afterReset(ResetKind kind)
     mendAfterReset();
     if (kind == ResetKind::Watchdog)
         ++resetsWatchdog_;
-    else
+    else if (kind == ResetKind::External)
         ++resetsExternal_;
+    else
+        ++powerOns_;
     if (options_.optiboot)
         avr_->data[reg::MCUSR] = 0; // the bootloader reads and clears the flags
 }
@@ -201,7 +249,9 @@ inline void UnoChip::step()
         const uint64_t at = avr_->cycle;
         const bool high = servos_.anyHigh();
         const uint64_t rises = servos_.rises() - risesAtInterrupt_;
+        const std::vector<uint8_t> sram(avr_->data + kRamStart, avr_->data + kRamEnd + 1);
         avr_run(avr_);
+        keepSram(sram);
         afterReset(ResetKind::Watchdog);
         withhold_ = false;
         if (wdtInterruptAt_)
@@ -296,7 +346,9 @@ void UnoChip::withholdKicks()
 void UnoChip::externalReset()
 {
     const uint64_t at = avr_->cycle;
+    const std::vector<uint8_t> sram(avr_->data + kRamStart, avr_->data + kRamEnd + 1);
     avr_reset(avr_);
+    keepSram(sram);
     avr_->data[reg::MCUSR] = kExtrf;
     afterReset(ResetKind::External);
     withhold_ = false;
@@ -438,6 +490,8 @@ UnoChip::Figures UnoChip::figures() const
     f.flash = facts_.flashBytes;
     f.sram = facts_.sramBytes;
     f.stackFreePainted = stackFreePainted();
+    if (stackFreeBefore_ >= 0 && (f.stackFreePainted < 0 || stackFreeBefore_ < f.stackFreePainted))
+        f.stackFreePainted = stackFreeBefore_;
     if (facts_.staticEnd && minSp_ != 0xFFFF)
         f.stackFreeSp = minSp_ + 1 - facts_.staticEnd; // SP points below the deepest used byte
     f.loopPasses = loopPasses_;
@@ -456,6 +510,8 @@ UnoChip::Figures UnoChip::figures() const
     f.stopSettleMax = stopSettleMax_;
     f.resetsWatchdog = resetsWatchdog_;
     f.resetsExternal = resetsExternal_;
+    f.powerOns = powerOns_;
+    f.sramMended = sramMended_;
     f.eepromWrites = eepromWrites_;
     f.longestPulseUs = servos_.longestPulseUs();
     return f;

@@ -12,8 +12,14 @@
 //   firmware's "reset in 16 ms" after its watchdog interrupt came a whole second later.
 // What is not mended: TWI bytes take about 9 us instead of 90 us at 100 kHz; the watchdog's
 // oscillator is exact (the chip's is 128 kHz +/-10%); no bootloader runs (--optiboot only
-// clears MCUSR as it does). simavr already keeps SRAM across a reset, as the chip does, which
-// the firmware's .noinit watchdog marker relies on.
+// clears MCUSR as it does).
+// SRAM: a watchdog or external reset leaves it as it was (the datasheet's reset sources act on
+// the I/O registers and the CPU; only power-on leaves the SRAM undefined), and the firmware
+// keeps its watchdog marker and last commanded pose in .noinit on that. simavr 1.6's
+// avr_reset() clears only registers and I/O; the harness still copies the whole SRAM across
+// every reset it lets happen and puts back any byte simavr changed (counted), so a later
+// simavr cannot fake a lost pose. Power-on (the start, and "power") fills the SRAM with a
+// pseudo-random pattern instead of simavr's zeros: .noinit then holds garbage, as on the chip.
 //
 // Measured (or, for the watchdog, forced) without any change to the firmware:
 // - free stack: SRAM between _end and RAMEND is painted before the first instruction; the
@@ -61,7 +67,8 @@ public:
         uint64_t rxFrames = 0, rxOverruns = 0, rxLostOff = 0, txBytes = 0;
         int fwOverruns = -1; // the firmware's own count (uno_uart's overruns variable)
         uint64_t stops = 0, stopTakenMax = 0, stopSettleMax = 0; // cycles after the STOP byte
-        uint64_t resetsWatchdog = 0, resetsExternal = 0;
+        uint64_t resetsWatchdog = 0, resetsExternal = 0, powerOns = 0;
+        uint64_t sramMended = 0; // bytes simavr changed in a reset and the harness put back
         uint64_t eepromWrites = 0;
         uint32_t longestPulseUs = 0;
     };
@@ -82,6 +89,7 @@ public:
     ZxSlave &zx() { return zx_; }
 
     void externalReset();
+    void powerCycle(); // power off and on: SRAM undefined, MCUSR = PORF, EEPROM kept
     void withholdKicks(); // until the watchdog resets the chip (or 3 s have passed)
     bool withholding() const { return withhold_; }
     bool saveEeprom(std::string &error);
@@ -93,7 +101,7 @@ public:
     std::function<void(const std::string &)> note;
 
 private:
-    enum class ResetKind { Watchdog, External };
+    enum class ResetKind { Watchdog, External, PowerOn };
     struct Stop {
         uint64_t at = 0;         // stop bit sampled
         uint64_t taken = 0;      // the main loop took it (0: not yet)
@@ -101,6 +109,8 @@ private:
     };
     void step();
     void mendAfterReset();
+    void powerOnSram();
+    void keepSram(const std::vector<uint8_t> &before);
     void afterReset(ResetKind kind);
     void onKick();
     void onWatchdogInterrupt();
@@ -137,7 +147,11 @@ private:
     uint64_t lastWdr_ = 0, kickGapMax_ = 0;
     uint64_t wdtInterruptAt_ = 0;
     uint64_t risesAtInterrupt_ = 0;
-    uint64_t resetsWatchdog_ = 0, resetsExternal_ = 0;
+    uint64_t resetsWatchdog_ = 0, resetsExternal_ = 0, powerOns_ = 0;
+
+    // SRAM across resets.
+    uint64_t sramMended_ = 0;
+    uint32_t powerPattern_ = 0x2545F491u; // the next power-on's pattern (xorshift state)
 
     // Main loop.
     uint32_t loopSite_ = 0;
@@ -146,6 +160,7 @@ private:
 
     // Stack.
     uint16_t minSp_ = 0xFFFF;
+    int stackFreeBefore_ = -1; // the deepest point before the last power-on repainted
 
     // Stops.
     uint8_t rtTail_ = 0;

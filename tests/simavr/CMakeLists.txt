@@ -2,7 +2,8 @@
 # simavr and the tests talk to it through a real QSerialPort on its pseudo-terminal. Without
 # simavr or the AVR toolchain the tests are still registered, and fail saying what to install;
 # with SPOONFUL_AVR=OFF (no Uno image wanted) there are none, as for firmware/avr.
-set(_avrsim_tests tst_avrsim_link tst_avrsim_cycle tst_avrsim_faults tst_avrsim_burst)
+set(_avrsim_tests tst_avrsim_link tst_avrsim_cycle tst_avrsim_faults tst_avrsim_burst
+  tst_avrsim_safety_guard tst_avrsim_safety_mouth tst_avrsim_safety_input)
 
 if(NOT SPOONFUL_AVR)
   return()

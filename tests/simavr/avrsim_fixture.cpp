@@ -21,6 +21,14 @@ QString poseText(const Pose &p)
     return parts.join(' ');
 }
 
+QByteArray poseArgs(const Pose &p)
+{
+    QByteArray out;
+    for (int v : p)
+        out += ' ' + QByteArray::number(v / 10.0, 'f', 1);
+    return out;
+}
+
 int maxDifference(const Pose &a, const Pose &b)
 {
     int m = 0;
@@ -80,6 +88,8 @@ bool AvrSimFixture::start(QString &why, const QStringList &extra, qint32 baud)
     QObject::connect(c, &RobotClient::lineReceived, c, [this](const QByteArray &line) {
         if (line.startsWith("error:"))
             ++errors_[line.mid(6).toInt()];
+        if (!line.startsWith('<'))
+            lines_.append(line);
     });
     QObject::connect(c, &RobotClient::lost, c, [this](const QString &) { ++lost_; });
     connection_->connectTo(std::make_unique<spoonful::SerialLink>(sim.ptyPath(), baud));
@@ -171,6 +181,42 @@ QByteArray AvrSimFixture::takeStates()
 }
 
 int AvrSimFixture::errorLinesSeen(int code) const { return errors_.value(code); }
+
+int AvrSimFixture::waitLine(const QByteArray &text, int timeoutMs, int from)
+{
+    int found = -1;
+    waitUntil(
+        [&] {
+            for (int i = from; i < lines_.size(); ++i)
+                if (lines_[i] == text) {
+                    found = i;
+                    return true;
+                }
+            return false;
+        },
+        timeoutMs, &sim);
+    return found;
+}
+
+bool AvrSimFixture::writeRaw(const QByteArray &bytes)
+{
+    return connection_ && connection_->link() && connection_->link()->write(bytes) == bytes.size();
+}
+
+double AvrSimFixture::settle(int timeoutMs)
+{
+    Servos s;
+    if (!waitUntil(
+            [&] {
+                s = servos();
+                return s.valid && s.still;
+            },
+            timeoutMs, &sim))
+        return -1;
+    return s.t;
+}
+
+Pose AvrSimFixture::pose(uint8_t slot) const { return poseOf(client()->state().poses[slot]); }
 
 Pose AvrSimFixture::servoPose()
 {

@@ -35,6 +35,7 @@ constexpr int kPinTolerance = 4;
 
 using Pose = std::array<int, spoonful::proto::kJoints>; // tenths
 QString poseText(const Pose &p);
+QByteArray poseArgs(const Pose &p); // " 90.0 157.0 21.0 7.0 90.0 73.0", as $JP and $P take it
 int maxDifference(const Pose &a, const Pose &b);
 Pose poseOf(const int16_t *p);
 
@@ -79,11 +80,23 @@ public:
     // Telemetry states seen since the last call, one letter per run of equal states.
     QByteArray takeStates();
     int errorLinesSeen(int code) const; // "error:N" lines received in total
+    // Every line received (events with their brackets, telemetry left out), in order.
+    const QVector<QByteArray> &lines() const { return lines_; }
+    int lineCount() const { return lines_.size(); }
+    // The index of the first line from `from` on that equals text (or -1 after the time).
+    int waitLine(const QByteArray &text, int timeoutMs, int from = 0);
+    // Bytes straight onto the wire, past the client's request queue (its replies still reach
+    // lines(); the client ignores replies it did not ask for).
+    bool writeRaw(const QByteArray &bytes);
     int lostCount() const { return lost_; }
 
     // The servo angles the harness decodes from the pins (fails the caller's check if invalid).
     Servos servos() { return sim.servos(); }
     Pose servoPose();
+    Pose pose(uint8_t slot) const; // a taught pose, as the client read it from the robot
+    // Waits until the pins have held still for 100 ms (simulated); returns the simulated time
+    // then, to compare with a later Servos::lastChange (-1 if they never settled).
+    double settle(int timeoutMs = kReplyMs);
 
     AvrSimProcess sim;
 
@@ -95,6 +108,7 @@ private:
     QVector<Event> events_;
     QByteArray states_;
     QMap<int, int> errors_;
+    QVector<QByteArray> lines_;
     int lost_ = 0;
 };
 

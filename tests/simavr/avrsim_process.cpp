@@ -140,6 +140,10 @@ Servos AvrSimProcess::servos()
             s.duty = word.mid(5).toDouble();
         } else if (word.startsWith("still=")) {
             s.still = word.mid(6) == "yes";
+        } else if (word.startsWith("t=")) {
+            s.t = word.mid(2).toDouble();
+        } else if (word.startsWith("last-change=")) {
+            s.lastChange = word.mid(12).toDouble();
         }
     }
     s.valid = true;

@@ -25,6 +25,8 @@ struct Servos {
     QByteArray power;            // off, ramp, full
     double duty = 0;
     bool still = false;
+    double t = -1;          // simulated seconds when the harness answered
+    double lastChange = -1; // simulated seconds of the last confirmed pulse change on any pin
     bool valid = false;
 };
 
