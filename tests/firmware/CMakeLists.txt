@@ -4,3 +4,4 @@ spoonful_add_test(NAME tst_commands SOURCES tst_commands.cpp harness.h LIBS spoo
 spoonful_add_test(NAME tst_safety SOURCES tst_safety.cpp harness.h LIBS spoonful_host)
 spoonful_add_test(NAME tst_cycle SOURCES tst_cycle.cpp harness.h LIBS spoonful_host)
 spoonful_add_test(NAME tst_badinput SOURCES tst_badinput.cpp harness.h LIBS spoonful_host)
+spoonful_add_test(NAME tst_paths SOURCES tst_paths.cpp harness.h LIBS spoonful_host)

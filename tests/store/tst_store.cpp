@@ -196,6 +196,8 @@ private slots:
     void everyCorruptByteGivesDefaults();
     void checksumGoodButContentBad_data();
     void checksumGoodButContentBad();
+    void checksumGoodButNameUnorderable_data();
+    void checksumGoodButNameUnorderable();
     void writeOrderIsAsDocumented();
     void tornWriteNeverLoadsAMix_data();
     void tornWriteNeverLoadsAMix();
@@ -495,6 +497,37 @@ void TstStore::checksumGoodButContentBad_data()
     QTest::newRow("food upper case") << -(kFoods + 0) << int('R');
     QTest::newRow("food leading space") << -(kFoods + 12) << int(' ');
     QTest::newRow("food no NUL") << -(kFoods + 3 * 12 + 11) << int('x');
+    // Valid fields that disagree: a table plane above the poses (an allowed value) would leave
+    // the robot refusing every move, even the setting that would mend it.
+    QTest::newRow("table 200") << kValues + static_cast<int>(Setting::Table) * 2 << 200;
+}
+
+void TstStore::checksumGoodButNameUnorderable_data()
+{
+    QTest::addColumn<int>("bowl");
+    QTest::addColumn<QByteArray>("name");
+    QTest::newRow("stop") << 0 << QByteArray("stop");
+    QTest::newRow("resume") << 1 << QByteArray("resume");
+    QTest::newRow("no letter") << 2 << QByteArray("--");
+    QTest::newRow("empty") << 0 << QByteArray("");
+    QTest::newRow("another bowl's") << 1 << QByteArray("yyyyyyyyyyy");
+}
+
+void TstStore::checksumGoodButNameUnorderable()
+{
+    QFETCH(int, bowl);
+    QFETCH(QByteArray, name);
+    TestStore hal;
+    Settings saved = other();
+    std::memset(saved.foods[3], 'y', proto::kFoodNameMax);
+    saved.foods[3][proto::kFoodNameMax] = 0;
+    QVERIFY(spoonful::storeSave(hal, saved));
+    for (int c = 0; c < 12; ++c)
+        hal.mem[kFoods + bowl * 12 + c] = c < name.size() ? uint8_t(name[c]) : 0;
+    resealCrc(hal.mem);
+    Settings s = saved;
+    QCOMPARE(spoonful::storeLoad(hal, s), StoreStatus::BadContent);
+    QVERIFY(same(s, defaults()));
 }
 
 void TstStore::checksumGoodButContentBad()

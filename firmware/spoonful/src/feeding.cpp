@@ -134,6 +134,8 @@ Error FeedingCycle::feed(uint8_t bowl0, uint32_t now)
 {
     if (state_ == State::Starting)
         return Error::NotReady;
+    if (atSpoon(now))
+        return Error::AtSpoon; // the truest reason first, whatever the state
     if (state_ != State::Idle && state_ != State::Held)
         return Error::Busy;
     if (bowl0 >= settings_->value(Setting::Bowls))
@@ -173,6 +175,8 @@ Error FeedingCycle::goTo(uint8_t slot, uint32_t now)
 {
     if (state_ == State::Starting)
         return Error::NotReady;
+    if (atSpoon(now))
+        return Error::AtSpoon;
     if (state_ != State::Idle && state_ != State::Held && state_ != State::Jogging &&
         state_ != State::Moving)
         return Error::Busy;
@@ -202,6 +206,8 @@ Error FeedingCycle::jog(const int16_t target[proto::kJoints], uint32_t now)
 {
     if (state_ == State::Starting)
         return Error::NotReady;
+    if (atSpoon(now))
+        return Error::AtSpoon;
     if (state_ != State::Idle && state_ != State::Held && state_ != State::Jogging)
         return Error::Busy;
     Error e = mayMove(now, target);
