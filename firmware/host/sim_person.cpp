@@ -75,12 +75,16 @@ bool parseSeconds(const std::string &text, uint32_t &ms)
     return true;
 }
 
+// The same blanks as words() splits at (std::isspace: \v and \f too), so that a step that is
+// not empty here always has a first word.
+const char *const kBlanks = " \t\n\v\f\r";
+
 std::string trimmed(const std::string &text)
 {
-    size_t a = text.find_first_not_of(" \t\r\n");
+    size_t a = text.find_first_not_of(kBlanks);
     if (a == std::string::npos)
         return std::string();
-    size_t b = text.find_last_not_of(" \t\r\n");
+    size_t b = text.find_last_not_of(kBlanks);
     return text.substr(a, b - a + 1);
 }
 
@@ -167,12 +171,13 @@ bool SimPerson::parse(const std::string &script, std::vector<Step> &steps, std::
             end = script.size();
         const std::string text = trimmed(script.substr(from, end - from));
         from = end + 1;
-        if (text.empty())
+        const std::vector<std::string> w = words(text);
+        if (w.empty())
             continue; // "a; ; b" and a trailing ';' are harmless
         ++number;
         Step step{};
         std::string why;
-        if (!parseStep(words(text), step, why)) {
+        if (!parseStep(w, step, why)) {
             error = "step " + std::to_string(number) + " \"" + text + "\": " + why;
             return false;
         }

@@ -46,6 +46,11 @@ void TestSimPerson::parsesScripts_data()
                                 << true << QString();
     QTest::newRow("empty") << "" << false << "no steps";
     QTest::newRow("only separators") << " ; ;" << false << "no steps";
+    // Steps of nothing but other blanks (vertical tab, form feed) are empty steps too: they once
+    // read the first word of an empty word list.
+    QTest::newRow("only a vertical tab") << "\v" << false << "no steps";
+    QTest::newRow("form feed and vertical tab steps") << "z 5;\f; \v\f ;away" << true << QString();
+    QTest::newRow("blanks around a word") << "\vz 5\f" << true << QString();
     QTest::newRow("unknown") << "away; jump 3" << false << "step 2 \"jump 3\"";
     QTest::newRow("z missing") << "z" << false << "step 1";
     QTest::newRow("z too far") << "away; z 241" << false << "step 2";
