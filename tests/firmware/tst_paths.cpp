@@ -258,6 +258,23 @@ private slots:
         h.run(200);
         QCOMPARE(h.replies.last(), QString("error:%1").arg(error));
     }
+    void stopAfterACommandThatLostItsEnd()
+    {
+        // A console that died mid-line leaves "$G b1" waiting for its LF; a phone's bare "stop"
+        // (no terminator) must still stop, not join the command for ever.
+        Harness h;
+        QVERIFY(h.boot());
+        QVERIFY(h.command("$G b1.approach").ok());
+        h.run(200);
+        h.send("$G b1");
+        h.run(400);
+        h.send("stop");
+        QVERIFY(h.waitEvent("stop", 1000));
+        QCOMPARE(h.sim.robot().state(), proto::State::Held);
+        h.run(100);
+        QCOMPARE(h.replies.last(), QString("error:14"));
+        QVERIFY(h.command("$V").ok());
+    }
     void refusedLineWithoutStopChangesNothing()
     {
         Harness h;

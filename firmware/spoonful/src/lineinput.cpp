@@ -66,10 +66,19 @@ bool LineInput::pause(uint32_t now)
     // Only a phone's phrase may end on silence; a command waits for its terminator - unless it
     // is damaged already: it will be refused anyway, and ending it here keeps it from
     // swallowing the next, whole line.
-    bool damaged = lost_ || overflow_ || badByte_;
-    if (!started_ || ready_ || (line_.kind != Kind::Voice && !damaged) ||
-        now - lastByte_ < proto::kPhrasePauseMs)
+    if (!started_ || ready_ || now - lastByte_ < proto::kPhrasePauseMs)
         return false;
+    endWord(); // silence ends a word too
+    if (line_.kind == Kind::Command && !(lost_ || overflow_ || badByte_)) {
+        // A command that went quiet and then heard a stop word has lost its terminator: what
+        // follows the gap is someone else's phrase (a phone's bare "stop"). It must not wait.
+        if (!(gapped_ && stopWord_)) {
+            gapped_ = true;
+            lastByte_ = now; // one gap per pause, not one per poll
+            return false;
+        }
+        lost_ = true;
+    }
     return finish();
 }
 
@@ -87,7 +96,7 @@ bool LineInput::finish()
                 : badByte_  ? proto::Error::BadByte
                             : proto::Error::None;
     line_.stopWord = stopWord_;
-    started_ = starred_ = overflow_ = badByte_ = lost_ = stopWord_ = false;
+    started_ = starred_ = overflow_ = badByte_ = lost_ = stopWord_ = gapped_ = false;
     ready_ = true;
     return true;
 }
@@ -103,7 +112,7 @@ void LineInput::consume()
 void LineInput::reset()
 {
     consume();
-    started_ = starred_ = overflow_ = badByte_ = lost_ = stopWord_ = false;
+    started_ = starred_ = overflow_ = badByte_ = lost_ = stopWord_ = gapped_ = false;
     wordLength_ = 0;
 }
 

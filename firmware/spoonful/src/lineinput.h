@@ -4,7 +4,9 @@
 // voice text only - after proto::kPhrasePauseMs of silence (apps that send no terminator at
 // all). A '$' command needs its CR or LF: a radio gap inside "$presence=240" must not turn it
 // into "$presence=2" (a damaged one, which will be refused anyway, does end on the pause, so
-// that it cannot swallow the next line). Leading whitespace and blank lines are dropped.
+// that it cannot swallow the next line; and so does one that heard a stop word after a gap:
+// it lost its terminator, and the stop is a phone's). Leading whitespace and blank lines are
+// dropped.
 // A line that is too long, holds a NUL or control byte (or any non-ASCII byte in a '$'
 // command), or lost bytes on reception (Hal::kLostBytes in the stream) is consumed to its end
 // and handed on with its error, so it gets exactly one reply and is never executed. Every line
@@ -55,6 +57,7 @@ private:
     char word_[kWordMax] = {}; // the run of letters being received, lower case
     uint8_t wordLength_ = 0;
     bool stopWord_ = false;
+    bool gapped_ = false;  // a command line went quiet for a pause at least once
     uint32_t lastByte_ = 0;
 };
 
