@@ -413,9 +413,9 @@ void TestSimProtocol::stopDuringCarryHoldsAndResumes()
     qInfo("stop: %d telemetry line(s) between the byte and its event, first line after it %c",
           int(before.size()), held.first()->state());
 
-    // RESUME carries on from there to the mouth, not from the bowl.
+    // $R (a whole line: no single byte resumes) carries on from there to the mouth, not from the bowl.
     mark = c.size();
-    c.send(QByteArray(1, char(proto::kRtResume)));
+    c.send("$R\n");
     QVERIFY(c.waitForEvent("[resume]", mark, kReplyMs));
     QVERIFY(c.waitForEvent("[cycle 1 mouth]", mark, kCycleMs));
     QByteArray runs = stateRuns(c.telemetry(c.indexOfEvent("[resume]", mark)));
