@@ -1,0 +1,97 @@
+# libFuzzer targets for the robot's parsers, the whole robot on its host seam, and the console's
+# decoders (issue 8, "Fuzzing and sanitizers, in CI"). A project of its own, so that the fuzz
+# build (clang, -fsanitize=fuzzer) never mixes with the main build's compiler or flags:
+#   cmake -S fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14
+# fuzz/run.sh configures, builds and runs every target for a bounded time (CI does that).
+cmake_minimum_required(VERSION 3.22)
+project(SpoonfulFuzz LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "libFuzzer needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+endif()
+
+set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
+set(FW_SRC ${ROOT}/firmware/spoonful/src)
+set(HOST_SRC ${ROOT}/firmware/host)
+set(CORE_SRC ${ROOT}/core)
+
+# Everything is instrumented for coverage and checked by ASan and UBSan; the first undefined
+# behaviour is a crash, as a failed invariant is.
+set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+add_compile_options(${SANITIZE} -fsanitize=fuzzer-no-link)
+add_link_options(${SANITIZE})
+
+# The firmware logic, the very sources the sketch compiles (portable C++14, no Arduino.h).
+add_library(fw STATIC
+  ${FW_SRC}/protocol.cpp
+  ${FW_SRC}/settings.cpp
+  ${FW_SRC}/store.cpp
+  ${FW_SRC}/zx.cpp
+  ${FW_SRC}/voice.cpp
+  ${FW_SRC}/kinematics.cpp
+  ${FW_SRC}/motion.cpp
+  ${FW_SRC}/lineinput.cpp
+  ${FW_SRC}/report.cpp
+  ${FW_SRC}/feeding.cpp
+  ${FW_SRC}/commands.cpp
+  ${FW_SRC}/robot.cpp
+)
+target_include_directories(fw PUBLIC ${FW_SRC})
+set_target_properties(fw PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS OFF)
+
+# The simulated Uno, arm, ZX sensor and person (firmware/host).
+add_library(host STATIC ${HOST_SRC}/sim_robot.cpp ${HOST_SRC}/sim_zx.cpp ${HOST_SRC}/sim_person.cpp)
+target_include_directories(host PUBLIC ${HOST_SRC})
+target_link_libraries(host PUBLIC fw)
+
+# The safety invariants, checked every simulated millisecond by the robot targets.
+add_library(watch STATIC safety_watch.cpp)
+target_link_libraries(watch PUBLIC host)
+
+function(fuzz_target name)
+  add_executable(${name} ${name}.cpp)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN})
+endfunction()
+
+fuzz_target(fuzz_lineinput fw)
+fuzz_target(fuzz_voice fw)
+fuzz_target(fuzz_store fw)
+fuzz_target(fuzz_commands watch)
+fuzz_target(fuzz_robot watch)
+
+# The console's decoders and the profile loader: core/ on Qt Core (and Eigen for the console
+# model's kinematics). Only the files they need: no serial port, no Bluetooth.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_library(core STATIC
+  ${CORE_SRC}/link.h
+  ${CORE_SRC}/linesplitter.cpp
+  ${CORE_SRC}/robotclient.h ${CORE_SRC}/robotclient.cpp
+  ${CORE_SRC}/connection.h ${CORE_SRC}/connection.cpp
+  ${CORE_SRC}/reconnector.h ${CORE_SRC}/reconnector.cpp
+  ${CORE_SRC}/consolemodel.h ${CORE_SRC}/consolemodel.cpp
+  ${CORE_SRC}/robotwords.cpp
+  ${CORE_SRC}/foodnames.cpp
+  ${CORE_SRC}/kinematics.cpp
+  ${CORE_SRC}/profile.cpp
+  ${CORE_SRC}/profilestore.h ${CORE_SRC}/profilestore.cpp
+)
+set_target_properties(core PROPERTIES AUTOMOC ON)
+# core/ first: its kinematics.h is the console's, not the firmware's of the same name.
+target_include_directories(core PUBLIC ${CORE_SRC} ${FW_SRC})
+target_link_libraries(core PUBLIC Qt6::Core Eigen3::Eigen fw)
+
+fuzz_target(fuzz_telemetry core)
+fuzz_target(fuzz_profile core)
+
+# Writes the seed EEPROM image of corpus/fuzz_store (run by hand: see run.sh's header).
+add_executable(make_store_seed make_store_seed.cpp)
+target_include_directories(make_store_seed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(make_store_seed PRIVATE fw)
