@@ -16,4 +16,5 @@ install(TARGETS spoonful-sim RUNTIME DESTINATION bin)
 # Figures of the firmware on the simulated robot (docs/figures.md); run by CTest too.
 add_executable(spoonful-bench bench_main.cpp)
 target_link_libraries(spoonful-bench PRIVATE spoonful_host)
-add_test(NAME bench_firmware COMMAND spoonful-bench 100)
+add_test(NAME bench_firmware COMMAND ${SPOONFUL_TEST_LAUNCHER} $<TARGET_FILE:spoonful-bench> 100)
+spoonful_sanitized_test(bench_firmware)

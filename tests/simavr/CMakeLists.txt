@@ -28,5 +28,10 @@ foreach(name ${_avrsim_tests})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "SPOONFUL_AVRSIM=$<TARGET_FILE:spoonful-avrsim>")
   set_property(TEST ${name} APPEND PROPERTY LABELS "simavr")
+  # libsimavr leaves its allocations alive at exit; every other check stays on.
+  if(SPOONFUL_SANITIZE)
+    set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT_MODIFICATION
+      "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endif()
   add_dependencies(${name} spoonful-avrsim)
 endforeach()
