@@ -22,6 +22,8 @@ add_library(spoonful_core STATIC
   profile.h profile.cpp
   profilestore.h profilestore.cpp
   consolemodel.h consolemodel.cpp
+  foodnames.h foodnames.cpp
+  robotwords.h robotwords.cpp
 )
 set_target_properties(spoonful_core PROPERTIES AUTOMOC ON)
 target_include_directories(spoonful_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${FW_SRC})

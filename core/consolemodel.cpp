@@ -3,10 +3,12 @@
 
 #include <QSettings>
 
+#include <algorithm>
 #include <cmath>
 
 #include "connection.h"
 #include "robotclient.h"
+#include "robotwords.h"
 
 namespace spoonful {
 
@@ -133,40 +135,6 @@ JogResult jogSideways(const ServoPose &current, const ServoPose &mouth, double i
     return jogCartesian(current, left * inches, pitch, cal, tableInches);
 }
 
-// --- Food names ----------------------------------------------------------------------------
-
-FoodNameCheck checkFoodName(const QString &text)
-{
-    FoodNameCheck c;
-    c.name = text.toLower();
-    const QByteArray bytes = c.name.toLatin1();
-    for (int i = 0; i < c.name.size(); ++i) {
-        const QChar ch = c.name.at(i);
-        const char one = bytes.at(i);
-        // The firmware's own rule decides which characters a name may hold.
-        if (ch.unicode() > 0x7F || (ch != QLatin1Char(' ') && !validFoodName(&one, 1))) {
-            c.reason = QStringLiteral("\"%1\" cannot be in a food name (a-z, space and - only)").arg(ch);
-            return c;
-        }
-    }
-    if (c.name.size() > proto::kFoodNameMax) {
-        c.reason = QStringLiteral("a food name has at most %1 characters").arg(proto::kFoodNameMax);
-        return c;
-    }
-    if (c.name.startsWith(QLatin1Char(' '))) {
-        c.reason = QStringLiteral("a food name cannot start with a space");
-        return c;
-    }
-    if (validFoodName(bytes.constData(), uint8_t(bytes.size()))) {
-        c.verdict = FoodNameCheck::Verdict::Acceptable;
-        return c;
-    }
-    // Only a trailing space is left: more letters may follow.
-    c.verdict = FoodNameCheck::Verdict::Intermediate;
-    c.reason = QStringLiteral("a food name cannot end with a space");
-    return c;
-}
-
 // --- Voice ---------------------------------------------------------------------------------
 
 QByteArray voicePhrase(const QString &text)
@@ -241,7 +209,13 @@ RobotEvent describeEvent(const QString &text)
     } else if (first == QLatin1String("fault")) {
         e.kind = RobotEvent::Kind::Fault;
         e.what = w.value(1);
+    } else if (first == QLatin1String("close")) {
+        e.kind = RobotEvent::Kind::Close;
+    } else if (first == QLatin1String("boot")) {
+        e.kind = RobotEvent::Kind::Boot;
+        e.what = w.value(1);
     }
+    e.words = eventWords(text);
     return e;
 }
 
@@ -429,13 +403,32 @@ QString ConsoleModel::setFood(uint8_t bowl0, const QString &name)
         return QStringLiteral("no profile is open");
     if (bowl0 >= proto::kMaxBowls)
         return QStringLiteral("there is no such bowl");
-    const FoodNameCheck c = checkFoodName(name);
+    const FoodNameCheck c = checkFoodName(name, bowl0, profile_.foods);
     if (c.verdict != FoodNameCheck::Verdict::Acceptable)
-        return QStringLiteral("food %1: %2").arg(bowl0 + 1).arg(c.reason);
+        return tr("Food %1: %2").arg(bowl0 + 1).arg(c.reason);
     if (profile_.foods[bowl0] == c.name)
         return QString();
     Profile p = profile_;
     p.foods[bowl0] = c.name;
+    return saveProfile(p);
+}
+
+QString ConsoleModel::setFoods(const FoodNames &names)
+{
+    if (!open_)
+        return QStringLiteral("no profile is open");
+    FoodNames wanted;
+    for (int b = 0; b < proto::kMaxBowls; ++b)
+        wanted[b] = checkFoodName(names[b]).name;
+    for (uint8_t b = 0; b < proto::kMaxBowls; ++b) {
+        const FoodNameCheck c = checkFoodName(names[b], b, wanted);
+        if (c.verdict != FoodNameCheck::Verdict::Acceptable)
+            return tr("Food %1: %2").arg(b + 1).arg(c.reason);
+    }
+    if (profile_.foods == wanted)
+        return QString();
+    Profile p = profile_;
+    p.foods = wanted;
     return saveProfile(p);
 }
 
@@ -504,12 +497,16 @@ namespace {
 
 struct UploadStep {
     enum class Kind { Value, Food, Pose } kind;
-    int index; // setting, bowl or slot
+    int index;            // setting, bowl or slot
+    QByteArray name = {}; // Food: the name to send
+    bool temporary = false; // Food: a stand-in while bowls trade names (not counted as a change)
     QString what() const
     {
         switch (kind) {
         case Kind::Value: return QStringLiteral("setting ") + settingName(settingAt(index));
-        case Kind::Food: return QStringLiteral("food %1").arg(index + 1);
+        case Kind::Food:
+            return temporary ? QStringLiteral("food %1 (a stand-in name while bowls trade names)").arg(index + 1)
+                             : QStringLiteral("food %1").arg(index + 1);
         case Kind::Pose: return QStringLiteral("pose ") + slotName(uint8_t(index));
         }
         return QString();
@@ -525,9 +522,9 @@ QVector<UploadStep> changes(const Profile &target, const Profile &robot)
     for (int i = 0; i < proto::kNumericSettings; ++i)
         if (!movesTheTable(settingAt(i)) && target.values[i] != robot.values[i])
             steps.push_back({UploadStep::Kind::Value, i});
-    for (int b = 0; b < proto::kMaxBowls; ++b)
-        if (target.foods[b] != robot.foods[b])
-            steps.push_back({UploadStep::Kind::Food, b});
+    // Renamed in an order the robot takes, by a stand-in name where names trade places.
+    for (const FoodRename &r : foodRenames(robot.foods, target.foods))
+        steps.push_back({UploadStep::Kind::Food, r.bowl0, r.name, r.temporary});
     for (int slot = 0; slot < proto::kSlots; ++slot)
         if (target.poses[slot] != robot.poses[slot])
             steps.push_back({UploadStep::Kind::Pose, slot});
@@ -563,11 +560,18 @@ void ConsoleModel::upload(Done done)
     const std::optional<Settings> target = profile_.toSettings();
     if (!target)
         return fail(QStringLiteral("the profile is not valid: ") + profile_.problems().join(QStringLiteral("; ")));
+    // The robot would refuse such a name (error:16) half-way through: say why before anything goes.
+    for (uint8_t b = 0; b < proto::kMaxBowls; ++b) {
+        const FoodNameCheck name = checkFoodName(profile_.foods[b], b, profile_.foods);
+        if (name.verdict != FoodNameCheck::Verdict::Acceptable || name.name != profile_.foods[b])
+            return fail(tr("Food %1: %2").arg(b + 1).arg(name.reason.isEmpty() ? profile_.foods[b] : name.reason));
+    }
 
     auto run = std::make_shared<UploadRun>();
     run->target = *target;
     run->pending = changes(profile_, Profile::fromSettings(client()->state()));
-    run->total = run->pending.size();
+    run->total = int(std::count_if(run->pending.begin(), run->pending.end(),
+                                   [](const UploadStep &s) { return !s.temporary; }));
     run->done = std::move(done);
     uploading_ = true;
     emit uploadProgress(0, run->total);
@@ -611,7 +615,9 @@ void ConsoleModel::uploadNext(const std::shared_ptr<UploadRun> &run)
     auto reply = [self, run, step](const RobotResult &r) {
         if (!self)
             return;
-        if (r.ok) {
+        if (r.ok && step.temporary) {
+            run->progressed = true;
+        } else if (r.ok) {
             ++run->sent;
             run->progressed = true;
             emit self->uploadProgress(run->sent, run->total);
@@ -622,9 +628,9 @@ void ConsoleModel::uploadNext(const std::shared_ptr<UploadRun> &run)
                                    .arg(step.what(), r.message());
         } else {
             return self->uploadFinish(run, false,
-                                      QStringLiteral("upload stopped at %1: %2; what was sent before it is in "
-                                                     "the robot's working memory, not saved")
-                                          .arg(step.what(), r.message()));
+                                      QStringLiteral("upload stopped at %1: %2 (%3); what was sent before it is "
+                                                     "in the robot's working memory, not saved")
+                                          .arg(step.what(), r.message(), resultWords(r)));
         }
         self->uploadNext(run);
     };
@@ -632,11 +638,9 @@ void ConsoleModel::uploadNext(const std::shared_ptr<UploadRun> &run)
     case UploadStep::Kind::Value:
         c->setSetting(settingAt(step.index), run->target.values[step.index], reply);
         break;
-    case UploadStep::Kind::Food: {
-        const char *name = run->target.foods[step.index];
-        c->setFood(uint8_t(step.index), QString::fromLatin1(name, int(qstrnlen(name, proto::kFoodNameMax + 1))), reply);
+    case UploadStep::Kind::Food:
+        c->setFood(uint8_t(step.index), QString::fromLatin1(step.name), reply);
         break;
-    }
     case UploadStep::Kind::Pose:
         c->setPose(uint8_t(step.index), run->target.poses[step.index], reply);
         break;
@@ -699,7 +703,30 @@ void ConsoleModel::teach(uint8_t slot, Done done)
     });
 }
 
+struct ConsoleModel::FoodRun {
+    QVector<FoodRename> steps;
+    FoodNames wanted;
+    Done done;
+};
+
 void ConsoleModel::sendFood(uint8_t bowl0, const QString &name, Done done)
+{
+    if (bowl0 >= proto::kMaxBowls) {
+        if (done)
+            done(false, QStringLiteral("there is no such bowl"));
+        return;
+    }
+    if (!robotReady()) {
+        if (done)
+            done(false, QStringLiteral("no robot is connected"));
+        return;
+    }
+    FoodNames names = foodNamesOf(client()->state());
+    names[bowl0] = name;
+    sendFoods(names, std::move(done));
+}
+
+void ConsoleModel::sendFoods(const FoodNames &names, Done done)
 {
     auto fail = [&done](const QString &why) {
         if (done)
@@ -707,27 +734,56 @@ void ConsoleModel::sendFood(uint8_t bowl0, const QString &name, Done done)
     };
     if (!robotReady())
         return fail(QStringLiteral("no robot is connected"));
-    if (bowl0 >= proto::kMaxBowls)
-        return fail(QStringLiteral("there is no such bowl"));
-    const FoodNameCheck check = checkFoodName(name);
-    if (check.verdict != FoodNameCheck::Verdict::Acceptable)
-        return fail(QStringLiteral("food %1: %2").arg(bowl0 + 1).arg(check.reason));
+    FoodNames wanted;
+    for (int b = 0; b < proto::kMaxBowls; ++b)
+        wanted[b] = checkFoodName(names[b]).name;
+    for (uint8_t b = 0; b < proto::kMaxBowls; ++b) {
+        const FoodNameCheck check = checkFoodName(names[b], b, wanted);
+        if (check.verdict != FoodNameCheck::Verdict::Acceptable)
+            return fail(tr("Food %1: %2").arg(b + 1).arg(check.reason));
+    }
+    auto run = std::make_shared<FoodRun>();
+    run->steps = foodRenames(foodNamesOf(client()->state()), wanted);
+    run->wanted = wanted;
+    run->done = std::move(done);
+    foodNext(run);
+}
+
+// One rename after another, each after the robot's ok: a refusal stops the rest.
+void ConsoleModel::foodNext(const std::shared_ptr<FoodRun> &run)
+{
+    auto report = [&run](bool ok, const QString &message) {
+        if (run->done)
+            run->done(ok, message);
+    };
+    RobotClient *c = client();
+    if (!c)
+        return report(false, QStringLiteral("the connection is gone"));
+    if (run->steps.isEmpty()) {
+        QString warning;
+        ensureProfile();
+        if (open_ && profile_.foods != run->wanted) {
+            Profile p = profile_;
+            p.foods = run->wanted;
+            warning = saveProfile(p);
+        }
+        return report(true, warning);
+    }
+    const FoodRename step = run->steps.takeFirst();
     QPointer<ConsoleModel> self(this);
-    const QString lower = check.name;
-    client()->setFood(bowl0, lower, [self, bowl0, lower, done](const RobotResult &r) {
-        if (!r.ok) {
-            if (done)
-                done(false, QStringLiteral("food %1: the robot refused: %2").arg(bowl0 + 1).arg(r.message()));
+    c->setFood(step.bowl0, QString::fromLatin1(step.name), [self, run, step](const RobotResult &r) {
+        if (!self) {
+            if (run->done)
+                run->done(false, QStringLiteral("the connection is gone"));
             return;
         }
-        QString warning;
-        if (self) {
-            self->ensureProfile();
-            if (self->open_)
-                warning = self->setFood(bowl0, lower);
-        }
-        if (done)
-            done(true, warning);
+        if (r.ok)
+            return self->foodNext(run);
+        if (run->done)
+            run->done(false, step.temporary
+                                 ? tr("Food %1: the robot refused a stand-in name on the way to the new names: %2")
+                                       .arg(step.bowl0 + 1).arg(resultWords(r))
+                                 : tr("Food %1: the robot refused: %2").arg(step.bowl0 + 1).arg(resultWords(r)));
     });
 }
 

@@ -18,6 +18,7 @@
 #include <functional>
 #include <memory>
 
+#include "foodnames.h"
 #include "kinematics.h"
 #include "profile.h"
 #include "profilestore.h"
@@ -57,17 +58,7 @@ JogResult jogSideways(const ServoPose &current, const ServoPose &mouth, double i
                       const Calibration &cal = Calibration::defaults(),
                       double tableInches = kNoTable);
 
-// --- Food names ----------------------------------------------------------------------------
-
-struct FoodNameCheck {
-    enum class Verdict { Acceptable, Intermediate, Invalid };
-    Verdict verdict = Verdict::Invalid;
-    QString name;   // lower-cased, as the robot stores it
-    QString reason; // why it is not (yet) acceptable, for people
-};
-// The firmware's rule (validFoodName: 0-11 of a-z, space, '-', no space at either end), upper
-// case folded to lower as the robot does. A trailing space while typing is Intermediate.
-FoodNameCheck checkFoodName(const QString &text);
+// --- Food names: foodnames.h (checkFoodName, foodRenames) ------------------------------------
 
 // --- Voice ---------------------------------------------------------------------------------
 
@@ -86,14 +77,19 @@ VoicePreview previewVoice(const QString &text, const Settings &robot);
 // --- Events --------------------------------------------------------------------------------
 
 struct RobotEvent {
-    enum class Kind { Voice, Cycle, Move, Stop, Resume, Reset, Jog, Fault, Other };
+    // Close: a move or jog towards the mouth held short because the face was closer than the
+    // taught mouth (the arm is Idle there). Boot: the robot restarted ("power", "watchdog",
+    // "reset"); a cycle it cut short follows as "cycle N abort".
+    enum class Kind { Voice, Cycle, Move, Stop, Resume, Reset, Jog, Fault, Close, Boot, Other };
     Kind kind = Kind::Other;
     int bowl = 0;  // 1-based, for Cycle events
     QString what;  // the word after the bowl or the kind: "start", "done", "food", "timeout" ...
+    QString words; // in words for people (robotwords.h eventWords), or empty
 };
 // What an event line ("cycle 2 start", without the brackets) is about.
 RobotEvent describeEvent(const QString &text);
-// A cycle that is over: done, abort or timeout (the arm goes back or holds).
+// A cycle that is over: done or abort (after a new order, a move, a stop and a new command, a
+// reset or a restart). Every "cycle N start" is followed by exactly one of them.
 bool endsCycle(const RobotEvent &e);
 
 // --- The model -----------------------------------------------------------------------------
@@ -138,9 +134,13 @@ public:
     QString describeProfile(const QString &name, const QString &person, const QString &setting,
                             const QString &notes);
     // Edits of the open profile, each checked with the firmware's rules and saved at once;
-    // an error and no change when refused.
+    // an error and no change when refused. A food name is checked against the profile's
+    // other names.
     QString setValue(proto::Setting s, int value);
     QString setFood(uint8_t bowl0, const QString &name);
+    // All four names at once, each checked against the other three (so two bowls may trade
+    // names in one edit).
+    QString setFoods(const FoodNames &names);
     QString setPose(uint8_t slot, const Profile::Pose &pose);
     ProfileStore::Result importFile(const QString &path); // imports and opens
     QString exportTo(const QString &path) const;          // the open profile
@@ -160,7 +160,14 @@ public:
     // pose too (and mouthz when the slot is the mouth).
     void teach(uint8_t slot, Done done);
     // Sends a food name to the robot; on its ok the open profile takes it too.
+    // Food names are checked first with the firmware's rule against the other bowls' names
+    // (checkFoodName); a name the robot would refuse is refused here with the reason, and
+    // nothing is sent.
     void sendFood(uint8_t bowl0, const QString &name, Done done);
+    // All four names at once, renamed in an order the robot takes (foodRenames: a swap goes by
+    // a temporary name, said nothing of unless it fails). On success the open profile takes
+    // the robot's four names.
+    void sendFoods(const FoodNames &names, Done done);
 
 signals:
     void profileChanged();    // another profile, or a field of it
@@ -170,6 +177,8 @@ signals:
 
 private:
     struct UploadRun;
+    struct FoodRun;
+    void foodNext(const std::shared_ptr<FoodRun> &run);
     void uploadNext(const std::shared_ptr<UploadRun> &run);
     void uploadFinish(const std::shared_ptr<UploadRun> &run, bool ok, const QString &message);
     QString saveProfile(const Profile &p);

@@ -212,7 +212,10 @@ bool RobotClient::absorb(const QByteArray &data)
     return true;
 }
 
-void RobotClient::send(const QByteArray &line, Callback done)
+void RobotClient::send(const QByteArray &line, Callback done) { enqueue(line, std::move(done), false); }
+void RobotClient::sendNext(const QByteArray &line, Callback done) { enqueue(line, std::move(done), true); }
+
+void RobotClient::enqueue(const QByteArray &line, Callback done, bool first)
 {
     Request r{line, std::move(done), line == "$W" ? kSaveTimeoutMs : requestMs_};
     // Nothing goes to a robot whose protocol we do not speak: it might move.
@@ -224,7 +227,10 @@ void RobotClient::send(const QByteArray &line, Callback done)
         }
         return;
     }
-    queue_.enqueue(std::move(r));
+    if (first)
+        queue_.prepend(std::move(r));
+    else
+        queue_.enqueue(std::move(r));
     pump();
 }
 
@@ -341,13 +347,7 @@ void RobotClient::stop()
     }
 }
 
-void RobotClient::resumeNow()
-{
-    if (link_ && link_->state() == Link::State::Open) {
-        link_->write(QByteArray(1, char(proto::kRtResume)));
-        emit lineSent(QByteArrayLiteral("<RESUME>"));
-    }
-}
+void RobotClient::resumeNow(Callback done) { sendNext("$R", std::move(done)); }
 
 void RobotClient::jog(int joint, double deltaDegrees, Callback done)
 {

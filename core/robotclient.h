@@ -4,8 +4,10 @@
 // telemetry and reads the robot's whole state (every setting, food name and pose slot): the
 // robot is the source of truth, and state() mirrors it. Requests go out one line at a time,
 // each answered by exactly one ok/error before the next is sent (so the Uno's 64-byte receive
-// buffer never overflows), each with a timeout. Stop and resume are real-time bytes and jump
-// the queue. A robot that stops sending telemetry for a second is treated as lost.
+// buffer never overflows), each with a timeout. Stop is a real-time byte and jumps the queue;
+// resume is a line ("$R": nothing that sets the arm going is a single byte, which line noise
+// could forge) that goes next, ahead of what is queued. A robot that stops sending telemetry
+// for a second is treated as lost.
 #ifndef SPOONFUL_CORE_ROBOTCLIENT_H
 #define SPOONFUL_CORE_ROBOTCLIENT_H
 
@@ -57,9 +59,14 @@ public:
 
     // Any command line (without newline). Voice text too.
     void send(const QByteArray &line, Callback done = {});
-    // Real-time bytes: sent at once, ahead of anything queued.
+    // The same, ahead of everything queued (after the request in flight).
+    void sendNext(const QByteArray &line, Callback done = {});
+    // The STOP byte: sent at once, ahead of anything queued or in flight.
     void stop();
-    void resumeNow();
+    // "$R": carries on a held cycle or move. It goes as soon as the request in flight is
+    // answered, ahead of the queue; the robot may refuse it (error:13 nothing held, error:15
+    // the person is at the spoon).
+    void resumeNow(Callback done = {});
 
     // Conveniences that keep state() in step with the robot after each "ok".
     void jog(int joint, double deltaDegrees, Callback done = {});
@@ -99,6 +106,7 @@ private:
     void handshake();
     void onBytes(const QByteArray &bytes);
     void onDown(const QString &why);
+    void enqueue(const QByteArray &line, Callback done, bool first);
     void pump();
     void finish(RobotResult r);
     void dropAll();

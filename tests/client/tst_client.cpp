@@ -1,6 +1,6 @@
 // tst_client.cpp - RobotClient over a real serial line: spoonful-sim on a pseudo-terminal, opened
-// with SerialLink (QSerialPort). Handshake, every call, a full cycle, link loss and reconnect,
-// an incompatible firmware, and the recorder.
+// with SerialLink (QSerialPort). Handshake, every call, a full cycle with stop and resume ("$R"),
+// link loss and reconnect, an incompatible firmware, and the recorder.
 #include <QtTest>
 #include <QSignalSpy>
 #include <sys/resource.h>
@@ -10,6 +10,7 @@
 #include "recorder.h"
 #include "robotclient.h"
 #include "robotwait.h"
+#include "robotwords.h"
 #include "seriallink.h"
 #include "sim_process.h"
 #include "simlink.h"
@@ -153,7 +154,16 @@ private slots:
         QTest::qWait(300);
         for (int j = 0; j < 6; ++j)
             QCOMPARE(c().telemetry().joints[j], held.joints[j]);
-        c().resumeNow();
+        // Resume is a whole line, "$R", answered like any other; no byte of it could be forged
+        // by line noise (0x12 is no longer a real-time byte).
+        QStringList sent;
+        const auto watch = connect(&c(), &RobotClient::lineSent, this,
+                                   [&](const QByteArray &l) { sent << QString::fromLatin1(l); });
+        const RobotResult resumed = wait(c(), [&](auto cb) { c().resumeNow(cb); });
+        disconnect(watch);
+        QVERIFY2(resumed.ok, qPrintable(resumed.message()));
+        QCOMPARE(sent, QStringList{"$R"});
+        QVERIFY(QTest::qWaitFor([&] { return c().telemetry().state != proto::State::Held; }, 2000));
         auto seen = [&](const QString &e) {
             for (const auto &args : events)
                 if (args.at(0).toString() == e)
@@ -162,6 +172,11 @@ private slots:
         };
         QVERIFY(QTest::qWaitFor([&] { return seen("cycle 1 done"); }, 30000)); // the sim's person eats
         QVERIFY(seen("cycle 1 start") && seen("cycle 1 mouth") && seen("cycle 1 eating") && seen("stop"));
+        QVERIFY(seen("resume"));
+        // Nothing held any more: the robot says so, and the console has it in words.
+        const RobotResult again = wait(c(), [&](auto cb) { c().resumeNow(cb); });
+        QCOMPARE(again.error, int(proto::Error::NothingToResume));
+        QCOMPARE(resultWords(again), QStringLiteral("There is nothing to resume"));
     }
     void connectingDoesNotDisturbACycle()
     {

@@ -13,6 +13,7 @@
 #include "consolemodel.h"
 #include "robotclient.h"
 #include "robotwait.h"
+#include "robotwords.h"
 #include "simlink.h"
 
 using namespace spoonful;
@@ -180,15 +181,115 @@ private slots:
         QCOMPARE(checkFoodName("Soup").name, QStringLiteral("soup"));
         QCOMPARE(checkFoodName("pea soup").verdict, V::Acceptable);
         QCOMPARE(checkFoodName("ice-cream").verdict, V::Acceptable);
-        QCOMPARE(checkFoodName("").verdict, V::Acceptable); // a bowl without a name
+        QCOMPARE(checkFoodName("Purée").name, QStringLiteral("puree")); // accents folded
+        QCOMPARE(checkFoodName("Purée").verdict, V::Acceptable);
         QCOMPARE(checkFoodName("pea ").verdict, V::Intermediate);
         QCOMPARE(checkFoodName(" pea").verdict, V::Invalid);
         QCOMPARE(checkFoodName("rice!").verdict, V::Invalid);
         QVERIFY(checkFoodName("rice!").reason.contains("\"!\""));
         QCOMPARE(checkFoodName("rice2").verdict, V::Invalid);
-        QCOMPARE(checkFoodName("sopa é").verdict, V::Invalid);
         QCOMPARE(checkFoodName("abcdefghijk").verdict, V::Acceptable); // 11
         QCOMPARE(checkFoodName("abcdefghijkl").verdict, V::Invalid);   // 12
+
+        // Names voice could not order: the firmware's rule (foodNameProblem), with the reason.
+        const FoodNames names{QStringLiteral("rice"), QStringLiteral("soup"), QStringLiteral("yogurt"),
+                              QStringLiteral("bread")};
+        struct Case {
+            const char *text;
+            NameProblem problem;
+            const char *reason;
+        };
+        const Case cases[] = {
+            {"", NameProblem::Empty, "needs a name"},
+            {"--", NameProblem::NoLetter, "at least one letter"},
+            {"stop", NameProblem::CommandWord, "\"stop\" is heard as a command"},
+            {"Halt", NameProblem::CommandWord, "\"halt\""},
+            {"resume", NameProblem::CommandWord, "\"resume\""},
+            {"rice stop", NameProblem::CommandWord, "\"stop\""},
+            {"continue", NameProblem::CommandWord, "\"continue\""},
+            {"Soup", NameProblem::Duplicate, "Bowl 2 has this name already"},
+        };
+        for (const Case &k : cases) {
+            const FoodNameCheck c = checkFoodName(k.text, 0, names);
+            QVERIFY2(c.verdict == V::Intermediate, k.text);
+            QVERIFY2(c.problem == k.problem, k.text);
+            QVERIFY2(c.reason.contains(k.reason), qPrintable(c.reason));
+            // The console's verdict is the firmware's own.
+            Settings s = defaults();
+            const QByteArray n = c.name.toLatin1();
+            QVERIFY2(foodNameProblem(s, 0, n.constData(), uint8_t(n.size())) == k.problem, k.text);
+        }
+        QCOMPARE(checkFoodName("Soup", 0, names).otherBowl, 2);
+        QCOMPARE(checkFoodName("soup", 1, names).verdict, V::Acceptable); // its own name
+        QCOMPARE(checkFoodName("porridge", 0, names).verdict, V::Acceptable);
+    }
+
+    // Every rename in the order foodRenames gives is one the robot takes at that moment, and
+    // the last leaves the wanted names.
+    void renamingSeveralBowls()
+    {
+        auto play = [](const FoodNames &from, const FoodNames &to, const QVector<FoodRename> &steps) {
+            Settings s = defaults();
+            for (int b = 0; b < proto::kMaxBowls; ++b) {
+                std::memset(s.foods[b], 0, sizeof s.foods[b]);
+                qstrncpy(s.foods[b], from[b].toLatin1().constData(), sizeof s.foods[b]);
+            }
+            for (const FoodRename &r : steps) {
+                if (foodNameProblem(s, r.bowl0, r.name.constData(), uint8_t(r.name.size())) != NameProblem::None)
+                    return false;
+                std::memset(s.foods[r.bowl0], 0, sizeof s.foods[r.bowl0]);
+                qstrncpy(s.foods[r.bowl0], r.name.constData(), sizeof s.foods[r.bowl0]);
+            }
+            return foodNamesOf(s) == to;
+        };
+        const FoodNames start{QStringLiteral("rice"), QStringLiteral("soup"), QStringLiteral("yogurt"),
+                              QStringLiteral("bread")};
+        FoodNames swap = start;
+        std::swap(swap[0], swap[1]);
+        QVector<FoodRename> steps = foodRenames(start, swap);
+        QCOMPARE(steps.size(), 3); // one stand-in, then the two names
+        QVERIFY(steps.first().temporary);
+        QCOMPARE(steps.first().bowl0, uint8_t(0));
+        QVERIFY(play(start, swap, steps));
+
+        const FoodNames rotated{QStringLiteral("bread"), QStringLiteral("rice"), QStringLiteral("soup"),
+                                QStringLiteral("yogurt")};
+        steps = foodRenames(start, rotated);
+        QCOMPARE(steps.size(), 5);
+        QVERIFY(play(start, rotated, steps));
+
+        // A chain needs no stand-in: bowl 2 goes first.
+        const FoodNames chain{QStringLiteral("soup"), QStringLiteral("jam"), QStringLiteral("yogurt"),
+                              QStringLiteral("bread")};
+        steps = foodRenames(start, chain);
+        QCOMPARE(steps.size(), 2);
+        QCOMPARE(steps.first().bowl0, uint8_t(1));
+        QVERIFY(std::none_of(steps.begin(), steps.end(), [](const FoodRename &r) { return r.temporary; }));
+        QVERIFY(play(start, chain, steps));
+        QVERIFY(foodRenames(start, start).isEmpty());
+
+        // A stand-in never takes a name that is wanted.
+        const FoodNames wantsTheStandIn{QStringLiteral("soup"), QStringLiteral("rice"), QStringLiteral("renaming a"),
+                                        QStringLiteral("bread")};
+        steps = foodRenames(start, wantsTheStandIn);
+        QVERIFY(play(start, wantsTheStandIn, steps));
+    }
+
+    void refusalsAndEventsInWords()
+    {
+        QVERIFY(errorWords(15).contains("The person is at the spoon"));
+        QVERIFY(errorWords(16).startsWith("That name cannot be a food"));
+        QVERIFY(errorWords(13).contains("nothing to resume"));
+        QVERIFY(errorWords(99).contains("99"));
+        RobotResult r;
+        r.error = 15;
+        QCOMPARE(resultWords(r), errorWords(15));
+        QCOMPARE(r.message(), QStringLiteral("error 15: person at the spoon")); // the short form stays
+        r.ok = true;
+        QVERIFY(resultWords(r).isEmpty());
+        r = RobotResult();
+        r.timedOut = true;
+        QVERIFY(resultWords(r).contains("did not answer"));
     }
 
     void voicePreview()
@@ -231,6 +332,23 @@ private slots:
         QCOMPARE(describeEvent("jog timeout").kind, RobotEvent::Kind::Jog);
         QCOMPARE(describeEvent("cycle 9 start").kind, RobotEvent::Kind::Other);
         QCOMPARE(describeEvent("").kind, RobotEvent::Kind::Other);
+        // A move or jog held short of the face; a restart; a cycle it cut short.
+        e = describeEvent("close");
+        QCOMPARE(e.kind, RobotEvent::Kind::Close);
+        QVERIFY2(e.words.contains("closer than the taught mouth"), qPrintable(e.words));
+        e = describeEvent("cycle 2 close");
+        QCOMPARE(e.kind, RobotEvent::Kind::Cycle);
+        QVERIFY(!endsCycle(e));
+        QVERIFY(e.words.startsWith("Bowl 2") && e.words.contains("closer"));
+        e = describeEvent("boot watchdog");
+        QCOMPARE(e.kind, RobotEvent::Kind::Boot);
+        QCOMPARE(e.what, QStringLiteral("watchdog"));
+        QVERIFY(e.words.contains("restarted"));
+        e = describeEvent("cycle 3 abort");
+        QVERIFY(endsCycle(e));
+        QVERIFY(e.words.contains("abandoned"));
+        QVERIFY(describeEvent("reset").words.contains("reset"));
+        QVERIFY(describeEvent("cycle 1 start").words.isEmpty()); // nothing to tell people
     }
 
     void profilesUploadAndTheRobot()
@@ -360,6 +478,90 @@ private slots:
         o = waitModel([&](auto done) { m->sendFood(2, "jelly2", done); });
         QVERIFY(!o.ok);
         QCOMPARE(QByteArray(c().state().foods[2]), QByteArray("jelly"));
+    }
+
+    // A name the robot would refuse is refused by the console, with the reason, before anything
+    // is sent; the robot itself refuses the same names (error:16).
+    void foodNamesTheRobotWouldRefuse()
+    {
+        QTemporaryDir store;
+        conn_.reset(new Connection);
+        ConsoleModel *m = ConsoleModel::of(conn_.get());
+        m->setStoreDirectory(store.path());
+        QVERIFY(connectSim(QString()));
+        QVERIFY(m->ensureProfile().isEmpty());
+        QStringList sent;
+        const auto watch = connect(&c(), &RobotClient::lineSent, this,
+                                   [&](const QByteArray &l) { sent << QString::fromLatin1(l); });
+        const QList<QPair<QString, QString>> bad{
+            {"stop", "heard as a command"}, {"Resume", "heard as a command"}, {"", "needs a name"},
+            {"- -", "at least one letter"}, {"Soup", "Bowl 2 has this name already"}};
+        for (const auto &[name, reason] : bad) {
+            const Outcome o = waitModel([&](auto done) { m->sendFood(0, name, done); });
+            QVERIFY(o.done && !o.ok);
+            QVERIFY2(o.message.startsWith("Food 1: ") && o.message.contains(reason), qPrintable(o.message));
+            QVERIFY2(m->setFood(0, name).contains(reason), qPrintable(name)); // nor in the profile
+        }
+        QTest::qWait(100);
+        QVERIFY2(sent.filter("$food").isEmpty(), qPrintable(sent.join(' ')));
+        QCOMPARE(QByteArray(c().state().foods[0]), QByteArray("rice"));
+        QCOMPARE(m->profile().foods[0], QStringLiteral("rice"));
+        disconnect(watch);
+
+        // Past the console's check, straight to the robot: the same names, refused the same way.
+        for (const char *name : {"stop", "resume", "", "- -", "soup"}) {
+            const RobotResult r = test::wait([&](auto cb) { c().setFood(0, QString::fromLatin1(name), cb); });
+            QVERIFY2(!r.ok && r.error == int(proto::Error::BadName), qPrintable(QStringLiteral("%1: %2").arg(name, r.message())));
+            QVERIFY(resultWords(r).startsWith("That name cannot be a food"));
+        }
+        QCOMPARE(QByteArray(c().state().foods[0]), QByteArray("rice"));
+    }
+
+    // Bowls 1 and 2 trade names: in the profile in one edit, then uploaded by way of a stand-in
+    // name that the user hears nothing of; then back through the Teach path (sendFoods).
+    void swappedNamesUpload()
+    {
+        QTemporaryDir store;
+        conn_.reset(new Connection);
+        ConsoleModel *m = ConsoleModel::of(conn_.get());
+        m->setStoreDirectory(store.path());
+        QVERIFY(connectSim(QString()));
+        QVERIFY(m->ensureProfile().isEmpty());
+        FoodNames swapped = m->profile().foods;
+        std::swap(swapped[0], swapped[1]);
+        QVERIFY(m->setFood(0, "soup").contains("Bowl 2 has this name already")); // one at a time clashes
+        QCOMPARE(m->setFoods(swapped), QString());
+        QCOMPARE(m->differences().size(), 2);
+
+        QStringList sent;
+        const auto watch = connect(&c(), &RobotClient::lineSent, this,
+                                   [&](const QByteArray &l) { sent << QString::fromLatin1(l); });
+        QSignalSpy progress(m, &ConsoleModel::uploadProgress);
+        const Outcome up = waitModel([&](auto done) { m->upload(done); });
+        disconnect(watch);
+        QVERIFY2(up.done && up.ok, qPrintable(up.message));
+        QCOMPARE(up.message, QStringLiteral("2 change(s) sent and saved on the robot"));
+        QCOMPARE(progress.last().at(0).toInt(), 2);
+        QCOMPARE(progress.last().at(1).toInt(), 2);
+        QCOMPARE(sent.filter("$food").size(), 3); // the stand-in, then the two names
+        QCOMPARE(QByteArray(c().state().foods[0]), QByteArray("soup"));
+        QCOMPARE(QByteArray(c().state().foods[1]), QByteArray("rice"));
+        QVERIFY(test::wait([&](auto cb) { c().resync(cb); }).ok); // the robot's own word
+        QCOMPARE(QByteArray(c().state().foods[0]), QByteArray("soup"));
+        QCOMPARE(QByteArray(c().state().foods[1]), QByteArray("rice"));
+        QVERIFY(m->differences().isEmpty());
+
+        // Back again, three bowls in a ring, as the Teach panel sends them.
+        const FoodNames ring{QStringLiteral("yogurt"), QStringLiteral("soup"), QStringLiteral("rice"),
+                             QStringLiteral("bread")};
+        const Outcome back = waitModel([&](auto done) { m->sendFoods(ring, done); });
+        QVERIFY2(back.ok, qPrintable(back.message));
+        QCOMPARE(foodNamesOf(c().state()), ring);
+        QCOMPARE(m->profile().foods, ring);
+        // Names that clash are not taken into the profile.
+        const QString clash = m->setFoods(FoodNames{"jam", "jam", "rice", "bread"});
+        QVERIFY2(clash.startsWith("Food 1: Bowl 2 has this name already"), qPrintable(clash));
+        QCOMPARE(m->profile().foods, ring);
     }
 
     void libraryRoundTripAndDamagedFiles()

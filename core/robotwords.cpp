@@ -1,0 +1,114 @@
+// robotwords.cpp - see robotwords.h. The meanings follow docs/protocol.md.
+#include "robotwords.h"
+
+#include <QCoreApplication>
+#include <QStringList>
+
+#include "protocol.h"
+#include "robotclient.h"
+
+namespace spoonful {
+
+QString errorWords(int code)
+{
+    using proto::Error;
+    switch (Error(code)) {
+    case Error::None:
+        return QCoreApplication::translate("spoonful::RobotWords", "No error");
+    case Error::UnknownCommand:
+        return QCoreApplication::translate("spoonful::RobotWords", "The robot does not know that command or setting");
+    case Error::Malformed:
+        return QCoreApplication::translate("spoonful::RobotWords", "The command was not written as the robot expects");
+    case Error::OutOfRange:
+        return QCoreApplication::translate("spoonful::RobotWords",
+                                           "A value is outside what the robot allows (joint limits included)");
+    case Error::LineTooLong:
+        return QCoreApplication::translate("spoonful::RobotWords", "The line was too long for the robot");
+    case Error::BadByte:
+        return QCoreApplication::translate("spoonful::RobotWords",
+                                           "The line held a character the robot does not take");
+    case Error::NoMatch:
+        return QCoreApplication::translate("spoonful::RobotWords", "The robot understood no food and no command");
+    case Error::Ambiguous:
+        return QCoreApplication::translate("spoonful::RobotWords",
+                                           "The words name two foods equally well: the robot moves nothing");
+    case Error::Busy:
+        return QCoreApplication::translate("spoonful::RobotWords",
+                                           "The arm is busy with a cycle or a move: stop it first");
+    case Error::SensorFault:
+        return QCoreApplication::translate("spoonful::RobotWords",
+                                           "The face sensor is not working: the arm does not go to the mouth");
+    case Error::NotReady:
+        return QCoreApplication::translate("spoonful::RobotWords", "The robot is still starting up");
+    case Error::BelowTable:
+        return QCoreApplication::translate("spoonful::RobotWords", "The spoon would go below the table");
+    case Error::StoreFailed:
+        return QCoreApplication::translate("spoonful::RobotWords",
+                                           "The robot's memory did not keep what was written");
+    case Error::NothingToResume:
+        return QCoreApplication::translate("spoonful::RobotWords", "There is nothing to resume");
+    case Error::Overrun:
+        return QCoreApplication::translate("spoonful::RobotWords",
+                                           "Part of the line was lost on the way: the robot ignored it");
+    case Error::AtSpoon:
+        return QCoreApplication::translate("spoonful::RobotWords",
+                                           "The person is at the spoon: the arm waits until they have drawn back");
+    case Error::BadName:
+        return QCoreApplication::translate("spoonful::RobotWords",
+                                           "That name cannot be a food: it must hold a letter, be no command word "
+                                           "such as \"stop\" or \"resume\", and differ from the other bowls' names");
+    }
+    return QCoreApplication::translate("spoonful::RobotWords", "The robot answered error %1, which this console "
+                                                               "does not know")
+        .arg(code);
+}
+
+QString resultWords(const RobotResult &r)
+{
+    if (r.ok)
+        return QString();
+    if (r.dropped)
+        return QCoreApplication::translate("spoonful::RobotWords", "The robot went away before it answered");
+    if (r.timedOut)
+        return QCoreApplication::translate("spoonful::RobotWords", "The robot did not answer in time");
+    return errorWords(r.error);
+}
+
+QString eventWords(const QString &event)
+{
+    const QStringList w = event.split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    const QString first = w.value(0);
+    if (first == QLatin1String("close"))
+        return QCoreApplication::translate("spoonful::RobotWords", "The arm stopped short of the mouth: the face is closer than the taught mouth");
+    if (first == QLatin1String("stop"))
+        return QCoreApplication::translate("spoonful::RobotWords", "The arm stopped");
+    if (first == QLatin1String("resume"))
+        return QCoreApplication::translate("spoonful::RobotWords", "The arm carries on");
+    if (first == QLatin1String("reset"))
+        return QCoreApplication::translate("spoonful::RobotWords", "The robot was reset: it holds where it is");
+    if (first == QLatin1String("fault") && w.value(1) == QLatin1String("table"))
+        return QCoreApplication::translate("spoonful::RobotWords", "The arm stopped: the spoon would have gone below the table");
+    if (first == QLatin1String("jog") && w.value(1) == QLatin1String("timeout"))
+        return QCoreApplication::translate("spoonful::RobotWords", "Jogging stopped: the jog commands stopped coming");
+    if (first == QLatin1String("boot")) {
+        if (w.value(1) == QLatin1String("watchdog"))
+            return QCoreApplication::translate("spoonful::RobotWords", "The robot restarted after a fault: the arm holds where it was");
+        if (w.value(1) == QLatin1String("reset"))
+            return QCoreApplication::translate("spoonful::RobotWords", "The robot restarted: the arm holds where it was");
+        return QCoreApplication::translate("spoonful::RobotWords", "The robot was switched on");
+    }
+    if (first == QLatin1String("cycle") && w.size() >= 3) {
+        const QString bowl = w.value(1);
+        const QString what = w.value(2);
+        if (what == QLatin1String("close"))
+            return QCoreApplication::translate("spoonful::RobotWords", "Bowl %1: the face is closer than the taught mouth, so the spoon stopped there")
+                .arg(bowl);
+        if (what == QLatin1String("abort"))
+            return QCoreApplication::translate("spoonful::RobotWords", "Bowl %1: the spoonful was abandoned").arg(bowl);
+        if (what == QLatin1String("timeout"))
+            return QCoreApplication::translate("spoonful::RobotWords", "Bowl %1: nobody came to the spoon in time; the arm goes back").arg(bowl);
+    }
+    return QString();
+}
+
+} // namespace spoonful
