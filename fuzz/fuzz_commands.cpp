@@ -20,7 +20,7 @@ namespace proto = spoonful::proto;
 
 namespace {
 
-const size_t kMaxLines = 24;
+const size_t kMaxLines = 64;
 
 // How many lines the robot makes of these bytes and the newline after them (lineinput.h).
 unsigned linesIn(const std::string &bytes)
