@@ -287,7 +287,7 @@ std::string Harness::statsLine()
         "rx_frames=%llu rx_overruns=%llu rx_lost_receiver_off=%llu fw_overruns=%d tx_bytes=%llu stops=%llu "
         "stop_taken_max_cycles=%llu stop_settle_max_cycles=%llu resets_watchdog=%llu resets_external=%llu "
         "eeprom_writes=%llu longest_pulse_us=%u chip_baud=%.0f host_baud=%.0f zx_transactions=%llu "
-        "power_ons=%llu sram_mended=%llu",
+        "power_ons=%llu sram_mended=%llu pulses_cut_by_reset=%llu",
         f.cycles / 16e6, static_cast<unsigned long long>(f.cycles), f.flash, f.sram, f.stackFreePainted,
         f.stackFreeSp, static_cast<unsigned long long>(f.loopPasses),
         static_cast<unsigned long long>(f.loopMax), f.loopMaxAt / 16e6,
@@ -299,7 +299,8 @@ std::string Harness::statsLine()
         static_cast<unsigned long long>(f.resetsWatchdog), static_cast<unsigned long long>(f.resetsExternal),
         static_cast<unsigned long long>(f.eepromWrites), f.longestPulseUs, chip_.line().chipBaud(),
         chip_.line().hostBaud(), static_cast<unsigned long long>(chip_.zx().transactions()),
-        static_cast<unsigned long long>(f.powerOns), static_cast<unsigned long long>(f.sramMended));
+        static_cast<unsigned long long>(f.powerOns), static_cast<unsigned long long>(f.sramMended),
+        static_cast<unsigned long long>(f.pulsesCut));
     return t;
 }
 

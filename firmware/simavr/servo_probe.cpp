@@ -75,6 +75,11 @@ void ServoProbe::edge(Pin &p, bool high, uint64_t now)
         powerHigh_ += w;
         return;
     }
+    if (p.cutByReset) {
+        p.cutByReset = false;
+        ++cut_;
+        return;
+    }
     if (w > longest_)
         longest_ = w;
     if (p.awaitingFirst) {
@@ -144,8 +149,10 @@ void ServoProbe::markReset(uint64_t cycle)
 {
     resetAt_ = cycle;
     awaitingFirst_ = kJoints;
-    for (int i = 0; i < kJoints; ++i)
+    for (int i = 0; i < kJoints; ++i) {
         pins_[i].awaitingFirst = true;
+        pins_[i].cutByReset = pins_[i].high;
+    }
 }
 
 bool ServoProbe::anyHigh() const

@@ -43,6 +43,7 @@ public:
     // Confirmed pulse-width changes: the latest rise of a change's first pulse in [from, to), or 0.
     uint64_t lastChangeIn(uint64_t from, uint64_t to) const;
     uint64_t rises() const { return rises_; }         // servo pulses started, all pins
+    uint64_t pulsesCut() const { return cut_; }       // pulses a reset ended early (see markReset)
     uint32_t longestPulseUs() const { return static_cast<uint32_t>(longest_ / 16); }
     bool anyHigh() const;
 
@@ -50,6 +51,9 @@ public:
     std::function<void(Power, uint64_t)> onPower;
     // After markReset(), called once every servo pin has given its first pulse, with those
     // pulses' angles in tenths (single pulses: interrupt jitter of up to 6 us included).
+    // A pulse under way at the reset is cut short by it (the pin goes low with the port): a
+    // real servo sees that short pulse, but it is no pulse the firmware meant, so it is counted
+    // apart and neither taken as a first pulse nor as a change of width.
     void markReset(uint64_t cycle);
     std::function<void(const int *tenths, uint64_t resetAt, uint64_t lastFirstRise)> onFirstPulses;
 
@@ -67,6 +71,7 @@ private:
         uint32_t candidateWidth = 0;
         uint64_t candidateRise = 0;
         bool awaitingFirst = false; // since markReset()
+        bool cutByReset = false;    // high at markReset(): its fall ends a cut pulse
         uint32_t firstWidth = 0;
         uint64_t firstRise = 0;
     };
@@ -80,6 +85,7 @@ private:
     uint64_t resetAt_ = 0;
     int awaitingFirst_ = 0;
     uint64_t rises_ = 0;
+    uint64_t cut_ = 0;
     uint64_t longest_ = 0;
     // Soft start: cumulative high time of D12, sampled each millisecond over 20 ms.
     uint64_t powerHigh_ = 0;

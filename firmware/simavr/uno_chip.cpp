@@ -202,13 +202,14 @@ void UnoChip::powerCycle()
     const int free = stackFreePainted();
     if (free >= 0 && (stackFreeBefore_ < 0 || free < stackFreeBefore_))
         stackFreeBefore_ = free;
+    const bool high = servos_.anyHigh();
     avr_reset(avr_);
     powerOnSram();
     avr_->data[reg::MCUSR] = kPorf;
     afterReset(ResetKind::PowerOn);
     withhold_ = false;
     wdtInterruptAt_ = 0;
-    say("power cycle t=%.6f (SRAM undefined, PORF)", seconds(at));
+    say("power cycle t=%.6f pin-high-at-reset=%s (SRAM undefined, PORF)", seconds(at), high ? "yes" : "no");
 }
 
 void UnoChip::mendAfterReset()
@@ -346,13 +347,14 @@ void UnoChip::withholdKicks()
 void UnoChip::externalReset()
 {
     const uint64_t at = avr_->cycle;
+    const bool high = servos_.anyHigh();
     const std::vector<uint8_t> sram(avr_->data + kRamStart, avr_->data + kRamEnd + 1);
     avr_reset(avr_);
     keepSram(sram);
     avr_->data[reg::MCUSR] = kExtrf;
     afterReset(ResetKind::External);
     withhold_ = false;
-    say("reset external t=%.6f", seconds(at));
+    say("reset external t=%.6f pin-high-at-reset=%s", seconds(at), high ? "yes" : "no");
 }
 
 void UnoChip::onEecr(void *owner, avr_t *avr, uint16_t, uint8_t value)
@@ -512,6 +514,7 @@ UnoChip::Figures UnoChip::figures() const
     f.resetsExternal = resetsExternal_;
     f.powerOns = powerOns_;
     f.sramMended = sramMended_;
+    f.pulsesCut = servos_.pulsesCut();
     f.eepromWrites = eepromWrites_;
     f.longestPulseUs = servos_.longestPulseUs();
     return f;

@@ -69,6 +69,7 @@ public:
         uint64_t stops = 0, stopTakenMax = 0, stopSettleMax = 0; // cycles after the STOP byte
         uint64_t resetsWatchdog = 0, resetsExternal = 0, powerOns = 0;
         uint64_t sramMended = 0; // bytes simavr changed in a reset and the harness put back
+        uint64_t pulsesCut = 0;  // servo pulses a reset ended early
         uint64_t eepromWrites = 0;
         uint32_t longestPulseUs = 0;
     };

@@ -203,6 +203,12 @@ bool AvrSimFixture::writeRaw(const QByteArray &bytes)
     return connection_ && connection_->link() && connection_->link()->write(bytes) == bytes.size();
 }
 
+bool AvrSimFixture::waitSimulated(double seconds, int timeoutMs)
+{
+    const double until = simulatedTime() + seconds;
+    return waitUntil([&] { return simulatedTime() >= until; }, timeoutMs, &sim);
+}
+
 double AvrSimFixture::settle(int timeoutMs)
 {
     Servos s;

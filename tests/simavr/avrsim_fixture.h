@@ -97,6 +97,10 @@ public:
     // Waits until the pins have held still for 100 ms (simulated); returns the simulated time
     // then, to compare with a later Servos::lastChange (-1 if they never settled).
     double settle(int timeoutMs = kReplyMs);
+    // The harness's simulated time (s), and a wait for that much of it to pass: the harness's
+    // speed against the wall clock depends on the machine's load.
+    double simulatedTime() { return servos().t; }
+    bool waitSimulated(double seconds, int timeoutMs = kCycleMs);
 
     AvrSimProcess sim;
 

@@ -27,8 +27,9 @@ void eatingAndStaying(AvrSimFixture &f)
 }
 
 // Every request that would move the arm, each refused with error:15 while no pin changes.
-// Resuming is one of them while a cycle is held; with none held there is nothing to resume.
-void everyMoveRefused(AvrSimFixture &f, const char *after, bool cycleHeld = true)
+// Resuming a cycle held while the person eats moves nothing (the cycle goes on waiting for them
+// to draw back): it may be taken; with no cycle held there is nothing to resume (error:13).
+void everyMoveRefused(AvrSimFixture &f, const char *after)
 {
     const double t0 = f.settle();
     QVERIFY2(t0 >= 0, "the pins do not hold still");
@@ -40,24 +41,32 @@ void everyMoveRefused(AvrSimFixture &f, const char *after, bool cycleHeld = true
     for (const QByteArray &line : lines) {
         const spoonful::RobotResult r = f.send(line);
         const bool resume = line == "$R" || line == "resume";
-        if (resume && !cycleHeld && !r.ok && r.error == int(proto::Error::NothingToResume))
+        if (resume && !r.ok && r.error == int(proto::Error::NothingToResume))
             continue;
+        if (resume && r.ok) {
+            QVERIFY2(f.waitState('E', kReplyMs), qPrintable(QString("%1: \"%2\" resumed into state %3")
+                                                                .arg(after, line).arg(f.state())));
+            continue;
+        }
         QVERIFY2(!r.ok && r.error == int(proto::Error::AtSpoon),
                  qPrintable(QString("%1: \"%2\" answered %3").arg(after, line, r.ok ? "ok" : r.message())));
     }
-    QTest::qWait(300); // about 2 simulated seconds: a move would have begun
+    QVERIFY(f.waitSimulated(2.0)); // a move would have begun
     const Servos s = f.servos();
     QVERIFY2(s.valid && s.lastChange < t0,
              qPrintable(QString("%1: a pin changed at t=%2 s (held since %3 s)").arg(after).arg(s.lastChange).arg(t0)));
     QVERIFY2(maxDifference(s.joints, held) <= kPinTolerance, qPrintable(poseText(s.joints)));
 }
 
-// Once the person has gone, and the draw-back time has passed, the arm may leave again.
+// Once the person has gone, and the draw-back time has passed, the arm may leave again (a
+// cycle resumed into Eating would leave by itself: stop it first, a new move starts afresh).
 void leavesOnceThePersonHasGone(AvrSimFixture &f)
 {
+    QVERIFY(f.send("$X").ok);
     QCOMPARE(f.sim.control("z away"), QByteArray("ok"));
     QVERIFY(waitUntil([&] { return !(f.client()->telemetry().flags & proto::kFlagPresent); }, kReplyMs, &f.sim));
-    QTest::qWait(800); // about 5 simulated seconds, more than $drawback (1.5 s)
+    const int drawback = f.client()->state().values[int(proto::Setting::Drawback)]; // ms
+    QVERIFY(f.waitSimulated(drawback / 1000.0 + 0.5));
     const int from = f.eventCount();
     const spoonful::RobotResult r = f.send("$G rest");
     QVERIFY2(r.ok, qPrintable("with nobody there: " + r.message()));
@@ -131,7 +140,7 @@ void TestAvrSimSafetyGuard::atTheSpoonAfterReset()
     QVERIFY(f_.writeRaw(QByteArray(1, char(proto::kRtReset))));
     QVERIFY2(f_.waitEvent("reset", kReplyMs, from) >= 0, "no [reset]");
     QVERIFY(f_.waitState('I', kReplyMs));
-    everyMoveRefused(f_, "after RESET", false);
+    everyMoveRefused(f_, "after RESET");
     if (QTest::currentTestFailed())
         return;
     QCOMPARE(count(f_, "cycle 1 abort", from), 1);
@@ -152,7 +161,7 @@ void TestAvrSimSafetyGuard::resetInACycleEndsItOnce()
     QVERIFY2(f_.waitEvent("reset", kReplyMs, from) >= 0, "no [reset]");
     QVERIFY2(f_.waitEvent("cycle 1 abort", kReplyMs, from) >= 0, "the cycle's end was never reported");
     QVERIFY(f_.waitState('I', kReplyMs));
-    QTest::qWait(500);
+    QVERIFY(f_.waitSimulated(2.0));
     QCOMPARE(count(f_, "cycle 1 start", from), 1);
     QCOMPARE(count(f_, "cycle 1 abort", from), 1);
     QCOMPARE(count(f_, "cycle 1 done", from), 0);
@@ -163,7 +172,7 @@ void TestAvrSimSafetyGuard::resetInACycleEndsItOnce()
     QVERIFY(f_.waitEvent("cycle 1 start", kReplyMs, again) >= 0);
     QVERIFY(f_.writeRaw(QByteArray(1, char(proto::kRtReset))));
     QVERIFY(f_.waitEvent("cycle 1 abort", kReplyMs, again) >= 0);
-    QTest::qWait(300);
+    QVERIFY(f_.waitSimulated(1.0));
     QCOMPARE(count(f_, "cycle 1 abort", again), 1);
     QCOMPARE(f_.finish(), QString());
 }
@@ -190,7 +199,7 @@ void TestAvrSimSafetyGuard::resumeByteResumesNothing()
     lines = f_.lineCount();
     QVERIFY(f_.writeRaw("$R\x12\n"));
     QVERIFY2(f_.waitLine("error:5", kReplyMs, lines) >= 0, "\"$R 0x12\" was not refused");
-    QTest::qWait(300);
+    QVERIFY(f_.waitSimulated(1.0));
     QCOMPARE(f_.state(), 'H');
     Servos s = f_.servos();
     QVERIFY2(s.lastChange < t0, qPrintable(QString("a pin changed at t=%1 s").arg(s.lastChange)));

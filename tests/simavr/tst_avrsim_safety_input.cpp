@@ -58,7 +58,7 @@ void staysHeld(AvrSimFixture &f, const QString &what)
 {
     const double t0 = f.settle();
     QVERIFY2(t0 >= 0, qPrintable(what + ": the arm does not stop"));
-    QTest::qWait(300);
+    QVERIFY(f.waitSimulated(1.0));
     const Servos s = f.servos();
     QVERIFY2(s.lastChange < t0, qPrintable(what + QString(": a pin changed at t=%1 s").arg(s.lastChange)));
 }
@@ -92,6 +92,23 @@ public:
     uint8_t *retained() { return scratch; }
 };
 
+// Layout v1 (docs/eeprom.md): the payload after a 7-byte header, the values after the poses.
+constexpr int kPayloadAt = 7;
+constexpr int kPayloadBytes = 298;
+constexpr int kValuesAt = kPayloadAt + proto::kSlots * proto::kJoints * 2;
+
+// CRC-16/CCITT-FALSE, as docs/eeprom.md gives it.
+uint16_t crc16(const uint8_t *data, int n)
+{
+    uint16_t crc = 0xFFFF;
+    for (int i = 0; i < n; ++i) {
+        crc = uint16_t(crc ^ (data[i] << 8));
+        for (int b = 0; b < 8; ++b)
+            crc = uint16_t(crc & 0x8000 ? (crc << 1) ^ 0x1021 : crc << 1);
+    }
+    return crc;
+}
+
 // A flood of "$P <slot>" lines right behind the first $W of a blank EEPROM.
 void floodBehindASave(qint32 baud, const QStringList &args, int count)
 {
@@ -119,7 +136,7 @@ void floodBehindASave(qint32 baud, const QStringList &args, int count)
     QVERIFY(f_.writeRaw(bytes));
     const int frames = before.value("rx_frames").toInt() + bytes.size();
     QVERIFY(waitUntil([&] { return f_.sim.stats().value("rx_frames").toInt() >= frames; }, kCycleMs, &f_.sim));
-    QTest::qWait(500); // the replies to the last lines
+    QVERIFY(f_.waitSimulated(1.0)); // the replies to the last lines
     const QMap<QByteArray, QByteArray> after = f_.sim.stats();
     const int lost = after.value("fw_overruns").toInt() - before.value("fw_overruns").toInt();
 
@@ -184,6 +201,7 @@ private slots:
     void floodAt115200() { floodBehindASave(115200, {"--baud", "115200"}, 1400); }
     void commandLineWaitsForItsEnd();
     void badFoodNamesRefused();
+    void foreignCommandWordsAreNoFoodNames();
     void eepromWithTheTableAboveRest();
 };
 
@@ -209,10 +227,12 @@ void TestAvrSimSafetyInput::stopWordInARefusedLine()
         const int from = f_.lineCount();
         QVERIFY(f_.writeRaw(c.line));
         const QByteArray error = "error:" + QByteArray::number(c.error);
+        // The events a line causes follow its reply (docs/protocol.md).
         QVERIFY2(f_.waitLine(error, kReplyMs, from) >= 0, qPrintable(what + ": no " + error));
+        QVERIFY2(f_.waitLine("[stop]", kReplyMs, from) >= 0, qPrintable(what + ": no [stop]"));
         const int voiceStop = indexOf(f_, "[voice stop]", from), stop = indexOf(f_, "[stop]", from);
         const int refused = indexOf(f_, error, from);
-        QVERIFY2(voiceStop >= 0 && stop > voiceStop && refused > stop,
+        QVERIFY2(voiceStop > refused && stop > voiceStop,
                  qPrintable(what + QString(": [voice stop] at %1, [stop] at %2, %3 at %4")
                                        .arg(voiceStop).arg(stop).arg(QString(error)).arg(refused)));
         QVERIFY(f_.waitState('H', kReplyMs));
@@ -247,7 +267,7 @@ void TestAvrSimSafetyInput::lostBytesRefuseOnlyTheirLine()
     const int lost = f_.sim.stats().value("fw_overruns").toInt() - st0.value("fw_overruns").toInt();
     QVERIFY(f_.writeRaw("\n$P b2.lift\n"));
     QVERIFY(waitUntil([&] { return finalReplies(f_, from) >= 4; }, kReplyMs, &f_.sim));
-    QTest::qWait(300);
+    QVERIFY(f_.waitSimulated(1.0));
     const QList<QByteArray> replies = repliesFrom(f_, from);
     qInfo("lost %d bytes; replies: %s", lost, replies.join(" | ").constData());
     QCOMPARE(lost, 16);
@@ -277,7 +297,7 @@ void TestAvrSimSafetyInput::commandLineWaitsForItsEnd()
     const int voice = f_.lineCount();
     QVERIFY(f_.writeRaw("good morning"));
     QVERIFY2(f_.waitLine("error:6", kReplyMs, voice) >= 0, "the phrase did not end on the pause");
-    QVERIFY(indexOf(f_, "[voice none]", voice) >= 0);
+    QVERIFY(f_.waitLine("[voice none]", kReplyMs, voice) >= 0);
     QCOMPARE(f_.finish(), QString());
 }
 
@@ -288,8 +308,8 @@ void TestAvrSimSafetyInput::badFoodNamesRefused()
     const QByteArray food1 = f_.send("$food1").data, food2 = f_.send("$food2").data;
     QVERIFY(food1.startsWith("$food1=") && food2.startsWith("$food2="));
     const QByteArray name1 = food1.mid(7);
-    const QList<QByteArray> bad = {"$food1=stop",  "$food1=resume", "$food1=",      "$food1=--",
-                                   "$food1=halt",  "$food1=stopp",  "$food1=para",  "$food1=arrete",
+    const QList<QByteArray> bad = {"$food1=stop",      "$food1=resume", "$food1=",  "$food1=--",
+                                   "$food1=halt",      "$food1=stopp",  "$food1=stip", "$food1=continue",
                                    "$food1=rice stop", "$food2=" + name1, "$food2=" + name1.toUpper()};
     for (const QByteArray &line : bad) {
         const spoonful::RobotResult r = f_.send(line);
@@ -307,15 +327,41 @@ void TestAvrSimSafetyInput::badFoodNamesRefused()
     QCOMPARE(f_.finish(), QString());
 }
 
+void TestAvrSimSafetyInput::foreignCommandWordsAreNoFoodNames()
+{
+    // The console speaks Spanish and French: their stop and resume words are reserved too.
+    AvrSimFixture f_;
+    START_AVRSIM({"--no-person"});
+    const QByteArray food1 = f_.send("$food1").data;
+    for (const QByteArray &word : {"alto", "para", "basta", "sigue", "arrete", "reprendre", "continuer"}) {
+        const spoonful::RobotResult r = f_.send("$food1=" + word);
+        QVERIFY2(!r.ok && r.error == int(proto::Error::BadName),
+                 qPrintable("\"" + word + "\" answered " + (r.ok ? QString("ok") : r.message())));
+    }
+    QCOMPARE(f_.send("$food1").data, food1);
+    QCOMPARE(f_.finish(), QString());
+}
+
 void TestAvrSimSafetyInput::eepromWithTheTableAboveRest()
 {
-    // The image: the factory settings with table=200 (an allowed value, above the rest pose's
-    // spoon), saved with a good checksum by the firmware's own store code.
+    // The image: the factory settings saved by the firmware's own store code, then the table
+    // plane set to 200 (an allowed value, above the rest pose's spoon) and the CRC made good
+    // again, as a buggy build or a flipped cell with a lucky CRC would leave it (the store
+    // refuses to save such settings itself).
     ImageHal hal;
     spoonful::Settings s;
     spoonful::loadDefaults(s);
-    s.values[int(Setting::Table)] = 200;
     QVERIFY(spoonful::storeSave(hal, s));
+    const int table = kValuesAt + 2 * int(Setting::Table);
+    QCOMPARE(int(int16_t(hal.mem[table] | hal.mem[table + 1] << 8)), 0);
+    hal.mem[table] = 200;
+    hal.mem[table + 1] = 0;
+    const uint16_t crc = crc16(hal.mem.data() + kPayloadAt, kPayloadBytes);
+    hal.mem[5] = uint8_t(crc);
+    hal.mem[6] = uint8_t(crc >> 8);
+    QCOMPARE(int(spoonful::storeCheck(hal)), int(spoonful::StoreStatus::Ok)); // header and CRC good
+    spoonful::Settings loaded;
+    QCOMPARE(int(spoonful::storeLoad(hal, loaded)), int(spoonful::StoreStatus::BadContent));
     QTemporaryDir dir;
     const QString path = dir.filePath("table200.eeprom");
     QFile file(path);
@@ -332,6 +378,7 @@ void TestAvrSimSafetyInput::eepromWithTheTableAboveRest()
     QCOMPARE(f_.sim.control("reset"), QByteArray("ok"));
     QVERIFY2(f_.waitEvent("boot reset", kReadyMs, from) >= 0, "no [boot reset]");
     QVERIFY2(f_.waitEvent("store content", kReadyMs, from) >= 0, "no [store content]");
+    QVERIFY2(f_.waitEvent("ready", kReadyMs, from) >= 0, "the soft start never ended");
     QVERIFY(f_.waitReady(kReadyMs));
     QVERIFY(f_.waitState('I', kReadyMs));
     // With the factory settings the robot moves and takes settings again.

@@ -3,7 +3,7 @@
 // - $G mouth and a jog into the mouth zone are refused without the ZX sensor (error:9);
 // - $G mouth slows to $approach for the last part of the way, and a face closer than $mouthz
 //   holds the arm short of the mouth ([close], Idle);
-// - a watchdog reset with the person at the spoon restarts holding the mouth pose (no pulse
+// - a watchdog or external reset with the person at the spoon restarts holding the mouth pose (no pulse
 //   change across the reset and the soft start) and the arm stays there while the person does;
 //   a power cycle, which leaves SRAM undefined, starts at rest as before.
 #include <QtTest>
@@ -50,7 +50,11 @@ private slots:
     void noWayToTheMouthWithoutTheSensor();
     void approachIsSlowNearTheMouth();
     void closerFaceHoldsTheArmShort();
-    void watchdogResetAtTheMouthHoldsThePose();
+    void watchdogResetAtTheMouthHoldsThePose() { restartAtTheMouth(true); }
+    void externalResetAtTheMouthHoldsThePose() { restartAtTheMouth(false); }
+
+private:
+    void restartAtTheMouth(bool watchdog);
 };
 
 void TestAvrSimSafetyMouth::noWayToTheMouthWithoutTheSensor()
@@ -68,7 +72,7 @@ void TestAvrSimSafetyMouth::noWayToTheMouthWithoutTheSensor()
         QVERIFY2(!r.ok && r.error == int(proto::Error::SensorFault),
                  qPrintable("\"" + line + "\" answered " + (r.ok ? QString("ok") : r.message())));
     }
-    QTest::qWait(300);
+    QVERIFY(f_.waitSimulated(2.0));
     const Servos s = f_.servos();
     QVERIFY2(s.lastChange < t0, qPrintable(QString("a pin changed at t=%1 s").arg(s.lastChange)));
     QCOMPARE(f_.state(), 'I');
@@ -104,12 +108,13 @@ void TestAvrSimSafetyMouth::approachIsSlowNearTheMouth()
     QVERIFY(f_.settle() >= 0);
     QVERIFY2(maxDifference(f_.servoPose(), mouth) <= kPinTolerance, qPrintable(poseText(f_.servoPose())));
 
-    // The fastest joint's speed over spans of at least 0.15 simulated s, by how much of the
-    // way was left at the span's start (the pins lag the commanded pose by up to two frames).
+    // The fastest joint's speed over spans of at least 0.3 simulated s (15 servo frames, so the
+    // frame steps and the pins' lag of up to two frames cost little), by how much of the way
+    // was left at the span's start.
     double fastNear = 0, fastFar = 0;
     int nearSpans = 0;
     for (int i = 0, j = 0; i < samples.size(); ++i) {
-        while (j < samples.size() && samples[j].t - samples[i].t < 0.15)
+        while (j < samples.size() && samples[j].t - samples[i].t < 0.3)
             ++j;
         if (j == samples.size())
             break;
@@ -137,29 +142,56 @@ void TestAvrSimSafetyMouth::closerFaceHoldsTheArmShort()
     START_AVRSIM({"--no-person"});
     const int mouthz = f_.client()->state().values[int(Setting::MouthZ)];
     const Pose mouth = f_.pose(proto::kSlotMouth);
-    // The face is already closer than where the mouth was taught.
-    QCOMPARE(f_.sim.control("z " + QByteArray::number(mouthz - 10)), QByteArray("ok"));
+    const Pose rest = f_.pose(proto::kSlotRest);
+    const QByteArray closer = "z " + QByteArray::number(mouthz - 10);
+
+    // 1. The face is already closer than where the mouth was taught.
+    QCOMPARE(f_.sim.control(closer), QByteArray("ok"));
     QVERIFY(waitUntil([&] { return f_.client()->telemetry().z == uint16_t(mouthz - 10); }, kReplyMs, &f_.sim));
-    const int from = f_.eventCount();
+    int from = f_.eventCount();
     spoonful::RobotResult r = f_.send("$G mouth");
-    if (r.ok) {
-        QVERIFY2(f_.waitEvent("close", kCycleMs, from) >= 0, "no [close]");
-        QVERIFY(f_.waitState('I', kReplyMs));
-    } else {
-        // Refusing before it sets off holds the arm short too (at rest).
-        QVERIFY2(r.error == int(proto::Error::AtSpoon), qPrintable(r.message()));
-    }
+    QVERIFY2(r.ok, qPrintable(r.message()));
+    QVERIFY2(f_.waitEvent("close", kCycleMs, from) >= 0, "no [close]");
+    QVERIFY(f_.waitState('I', kReplyMs));
     QVERIFY(f_.settle() >= 0);
-    const Pose held = f_.servoPose();
+    Pose held = f_.servoPose();
     QVERIFY2(maxDifference(held, mouth) > 30, qPrintable("at the mouth anyway: " + poseText(held)));
     for (int i = from; i < f_.eventCount(); ++i)
         QVERIFY2(f_.events()[i].text != "move done", "the move ran to its end");
-    qInfo("face at z=%d (mouthz %d): held at %s, %.1f degrees short of the mouth", mouthz - 10, mouthz,
+    qInfo("face at z=%d (mouthz %d) from the start: held at %s, %.1f degrees short of the mouth", mouthz - 10,
+          mouthz, qPrintable(poseText(held)), maxDifference(held, mouth) / 10.0);
+
+    // 2. The face comes closer while the spoon is on its last part of the way in.
+    QCOMPARE(f_.sim.control("z away"), QByteArray("ok"));
+    QVERIFY(waitUntil([&] { return f_.client()->telemetry().z == proto::kNoDistance; }, kReplyMs, &f_.sim));
+    // The face was at the spoon: nothing moves until it has been away for the draw-back time.
+    QVERIFY(f_.waitSimulated(f_.client()->state().values[int(Setting::Drawback)] / 1000.0 + 0.5));
+    r = f_.send("$G rest");
+    QVERIFY2(r.ok, qPrintable(r.message()));
+    QVERIFY(f_.settle(kCycleMs) >= 0 && f_.waitState('I', kReplyMs));
+    QVERIFY2(maxDifference(f_.servoPose(), rest) <= kPinTolerance, qPrintable(poseText(f_.servoPose())));
+    const double way = maxDifference(rest, mouth);
+    from = f_.eventCount();
+    r = f_.send("$G mouth");
+    QVERIFY2(r.ok, qPrintable(r.message()));
+    QVERIFY2(waitUntil([&] { return maxDifference(f_.servoPose(), mouth) < 0.2 * way; }, kCycleMs, &f_.sim),
+             "never near the mouth");
+    QCOMPARE(f_.sim.control(closer), QByteArray("ok"));
+    QVERIFY2(f_.waitEvent("close", kCycleMs, from) >= 0, "no [close] on the way in");
+    QVERIFY(f_.waitState('I', kReplyMs));
+    QVERIFY(f_.settle() >= 0);
+    held = f_.servoPose();
+    QVERIFY2(maxDifference(held, mouth) > 5, qPrintable("at the mouth anyway: " + poseText(held)));
+    for (int i = from; i < f_.eventCount(); ++i)
+        QVERIFY2(f_.events()[i].text != "move done", "the move ran to its end");
+    qInfo("face at z=%d on the way in: held at %s, %.1f degrees short of the mouth", mouthz - 10,
           qPrintable(poseText(held)), maxDifference(held, mouth) / 10.0);
     QCOMPARE(f_.finish(), QString());
 }
 
-void TestAvrSimSafetyMouth::watchdogResetAtTheMouthHoldsThePose()
+// A reset that leaves SRAM as it was (the watchdog, or the reset button: EXTRF) while the
+// person is at the spoon.
+void TestAvrSimSafetyMouth::restartAtTheMouth(bool watchdog)
 {
     AvrSimFixture f_;
     START_AVRSIM({"--person", "away; until-mouth; wait 0.6; glide 40 0.4"});
@@ -175,22 +207,23 @@ void TestAvrSimSafetyMouth::watchdogResetAtTheMouthHoldsThePose()
 
     const int notes = f_.sim.noteCount();
     from = f_.eventCount();
-    QCOMPARE(f_.sim.control("watchdog"), QByteArray("ok"));
+    QCOMPARE(f_.sim.control(watchdog ? "watchdog" : "reset"), QByteArray("ok"));
     int at = -1;
-    QVERIFY2(!f_.sim.waitForNote("reset watchdog", kReadyMs, notes, &at).isEmpty(), "no watchdog reset");
+    QVERIFY2(!f_.sim.waitForNote(watchdog ? "reset watchdog" : "reset external", kReadyMs, notes, &at).isEmpty(),
+             "no reset");
     const QByteArray first = f_.sim.waitForNote("first pulses after reset", kReplyMs, at);
     QVERIFY2(!first.isEmpty(), "no servo pulses after the reset");
     qInfo("%s", first.constData());
     // Single pulses carry interrupt jitter (up to about 6 us): 8 tenths.
     QVERIFY2(maxDifference(notePose(first), mouth) <= 8, first.constData());
     QVERIFY(!f_.sim.waitForNote("power full", kReadyMs, at).isEmpty());
-    QVERIFY2(f_.waitEvent("boot watchdog", kReadyMs, from) >= 0, "no [boot watchdog]");
+    QVERIFY2(f_.waitEvent(watchdog ? "boot watchdog" : "boot reset", kReadyMs, from) >= 0, "no [boot ...]");
     QVERIFY2(f_.waitEvent("cycle 1 abort", kReadyMs, from) >= 0, "the cut-short cycle's end was not reported");
     QVERIFY(f_.waitReady(kReadyMs));
     QVERIFY(f_.waitState('I', kReadyMs));
 
     // Across the reset and the soft start no pin changed, and the arm stays while the person does.
-    QTest::qWait(1500); // about 9 simulated seconds
+    QVERIFY(f_.waitSimulated(8.0));
     r = f_.send("$G rest");
     QVERIFY2(!r.ok && r.error == int(proto::Error::AtSpoon), qPrintable("$G rest: " + (r.ok ? QString("ok") : r.message())));
     const Servos s = f_.servos();
@@ -198,7 +231,7 @@ void TestAvrSimSafetyMouth::watchdogResetAtTheMouthHoldsThePose()
     QVERIFY2(maxDifference(s.joints, mouth) <= kPinTolerance, qPrintable(poseText(s.joints)));
     QCOMPARE(f_.state(), 'I');
     const QMap<QByteArray, QByteArray> st = f_.sim.stats();
-    QCOMPARE(st.value("resets_watchdog").toInt(), 1);
+    QCOMPARE(st.value(watchdog ? "resets_watchdog" : "resets_external").toInt(), 1);
     QCOMPARE(st.value("sram_mended").toInt(), 0); // simavr 1.6 keeps SRAM itself
 
     // A power cycle leaves SRAM undefined: the robot starts at rest, as it always did.
