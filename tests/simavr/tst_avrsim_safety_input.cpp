@@ -12,6 +12,7 @@
 #include <QFile>
 #include <QtTest>
 
+#include <algorithm>
 #include <vector>
 
 #include "avrsim_fixture.h"
@@ -197,6 +198,7 @@ class TestAvrSimSafetyInput : public QObject {
 private slots:
     void stopWordInARefusedLine();
     void lostBytesRefuseOnlyTheirLine();
+    void lostBytesWithAStopWordStop();
     void floodAt9600() { floodBehindASave(9600, {}, 150); }
     void floodAt115200() { floodBehindASave(115200, {"--baud", "115200"}, 1400); }
     void commandLineWaitsForItsEnd();
@@ -274,6 +276,26 @@ void TestAvrSimSafetyInput::lostBytesRefuseOnlyTheirLine()
     const QList<QByteArray> want = {"ok", mouth.data, "ok", "error:14", lift.data, "ok"};
     QCOMPARE(replies, want);
     QVERIFY(!f_.lines().mid(from).contains(dip.data));
+    QCOMPARE(f_.finish(), QString());
+}
+
+void TestAvrSimSafetyInput::lostBytesWithAStopWordStop()
+{
+    AvrSimFixture f_;
+    START_AVRSIM({"--no-person"});
+    // As above, with a phone phrase holding "stop" where the damaged line was: 80 bytes after
+    // "$W\n", the last 16 lost during the save.
+    const QByteArray before = "$V" + QByteArray(38, ' ') + '\n';
+    const QByteArray damaged = "*please stop the spoon" + QByteArray(17, ' ');
+    QCOMPARE(before.size() + damaged.size(), 80);
+    const int from = f_.lineCount();
+    QVERIFY(f_.writeRaw("$W\n" + before + damaged));
+    QVERIFY2(f_.waitLine("error:14", kCycleMs, from) >= 0, "the damaged phrase was not refused");
+    QVERIFY2(f_.waitLine("[stop]", kReplyMs, from) >= 0, "a stop word in a line that lost bytes did not stop");
+    QVERIFY(indexOf(f_, "[voice stop]", from) >= 0);
+    const QVector<QByteArray> after = f_.lines().mid(from);
+    QCOMPARE(std::count_if(after.begin(), after.end(), [](const QByteArray &l) { return l.startsWith("$V "); }),
+             1L); // the line before it was executed
     QCOMPARE(f_.finish(), QString());
 }
 
