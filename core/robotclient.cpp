@@ -332,6 +332,11 @@ void RobotClient::onDown(const QString &why)
 
 void RobotClient::checkSilence()
 {
+    // A check that comes late means this process did not run (a loaded machine, a long
+    // repaint): the robot's lines may be waiting unread. Silence counts only while we listen.
+    const qint64 sinceCheck = sinceCheck_.isValid() ? sinceCheck_.restart() : (sinceCheck_.start(), 0);
+    if (sinceCheck > 4 * silenceTimer_.interval())
+        return;
     // The Uno sends nothing while it writes its EEPROM (up to about a second for a first $W).
     if (inFlight_ && current_.line == "$W")
         return;

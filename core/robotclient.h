@@ -131,6 +131,7 @@ private:
     QTimer requestTimer_;
     QTimer silenceTimer_;
     QElapsedTimer sinceTelemetry_;
+    QElapsedTimer sinceCheck_; // the last checkSilence(): a late one means this process stalled
     static constexpr int kHandshakeTries = 4;
     int handshakeTries_ = 0;
     int silenceMs_ = 800; // 16 telemetry lines missed; checked every 50 ms: noticed within 0.85 s
