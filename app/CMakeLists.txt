@@ -20,6 +20,7 @@ set(APP_SOURCES
   voicepanel.h voicepanel.cpp
   jogrepeater.h jogrepeater.cpp
   slowtry.h slowtry.cpp
+  foodnamevalidator.h
 )
 # Everything but main.cpp goes into a library, so GUI tests drive the very widgets the app shows.
 list(FILTER APP_SOURCES EXCLUDE REGEX "main\\.cpp$")
@@ -29,7 +30,8 @@ target_include_directories(spoonful_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spoonful_app PUBLIC spoonful_core Qt6::Widgets Qt6::Charts)
 
 # Spanish and French, embedded under :/i18n as spoonful_<lang>.qm. lupdate reads the app's
-# sources and core's link messages, which the Connect view shows as they are.
+# sources and core's messages that the views show as they are: the links', the robot's
+# refusals and events in words, food-name rules and the model's food messages.
 # `cmake --build B --target update_translations` refreshes the .ts files.
 qt_add_translations(spoonful_app
   TS_FILES
@@ -41,6 +43,9 @@ qt_add_translations(spoonful_app
     ${CMAKE_SOURCE_DIR}/core/bluetoothlink.cpp
     ${CMAKE_SOURCE_DIR}/core/bluetoothbackend.cpp
     ${CMAKE_SOURCE_DIR}/core/simlink.cpp
+    ${CMAKE_SOURCE_DIR}/core/robotwords.cpp
+    ${CMAKE_SOURCE_DIR}/core/foodnames.cpp
+    ${CMAKE_SOURCE_DIR}/core/consolemodel.cpp
   LUPDATE_OPTIONS -no-obsolete)
 
 add_executable(spoonful-console main.cpp)

@@ -1,7 +1,10 @@
 // jogrepeater.cpp - see jogrepeater.h.
 #include "jogrepeater.h"
 
+#include <algorithm>
+
 #include "robotclient.h"
+#include "robotwords.h"
 
 namespace spoonful::ui {
 
@@ -9,6 +12,31 @@ JogRepeater::JogRepeater(RobotClient *client, QObject *parent) : QObject(parent)
 {
     timer_.setTimerType(Qt::PreciseTimer);
     connect(&timer_, &QTimer::timeout, this, &JogRepeater::tick);
+    if (client_)
+        connect(client_, &RobotClient::lineSent, this, [this](const QByteArray &line) {
+            if (line == "<STOP>") { // RobotClient::stop(), from the Stop bar or anywhere
+                joint_ = 0;
+                target_ = repeated_ = following_ = false;
+                pending_ = false;
+                timer_.stop();
+            }
+        });
+}
+
+void JogRepeater::follow(const Pose &target)
+{
+    release();
+    if (!ready())
+        return;
+    pose_ = target;
+    following_ = true;
+    sawJogging_ = false;
+    followClock_.start();
+    if (inFlight_)
+        pending_ = true;
+    else
+        sendTarget();
+    timer_.start(kRepeatMs);
 }
 
 bool JogRepeater::ready() const
@@ -50,7 +78,7 @@ void JogRepeater::release()
 {
     const bool stepRepeated = joint_ && !target_ && repeated_;
     joint_ = 0;
-    target_ = repeated_ = false;
+    target_ = repeated_ = following_ = false;
     timer_.stop();
     if (stepRepeated && ready() && client_->telemetry().state == proto::State::Jogging)
         client_->stop();
@@ -59,6 +87,26 @@ void JogRepeater::release()
 void JogRepeater::tick()
 {
     timer_.setInterval(kRepeatMs);
+    if (following_) {
+        if (!ready() || followClock_.elapsed() > kFollowMs) {
+            release();
+            return;
+        }
+        const proto::Telemetry &t = client_->telemetry();
+        const bool there = std::equal(pose_.begin(), pose_.end(), t.joints);
+        if (t.state == proto::State::Jogging)
+            sawJogging_ = true;
+        // Arrived, or the jog ended on the robot's side ([close], [jog timeout], a fault): no
+        // more lines. Until the first telemetry shows the jog, it is on its way.
+        if (there || (sawJogging_ && t.state != proto::State::Jogging) ||
+            (!sawJogging_ && followClock_.elapsed() > 1000)) {
+            release();
+            return;
+        }
+        if (!inFlight_)
+            sendTarget();
+        return;
+    }
     if (!joint_ || !ready()) {
         release();
         return;
@@ -85,7 +133,7 @@ void JogRepeater::sendStep()
         self->inFlight_ = false;
         if (!r.ok) {
             self->release();
-            emit self->refused(joint, r.error, r.message());
+            emit self->refused(joint, r.error, resultWords(r));
         }
         if (self->pending_)
             self->sendTarget();
@@ -104,8 +152,11 @@ void JogRepeater::sendTarget()
         if (!self)
             return;
         self->inFlight_ = false;
-        if (!r.ok)
-            emit self->refused(joint, r.error, r.message());
+        if (!r.ok) {
+            if (self->following_)
+                self->release();
+            emit self->refused(joint, r.error, resultWords(r));
+        }
         if (self->pending_)
             self->sendTarget();
     });

@@ -5,9 +5,13 @@
 // step), never more than one line in flight, so a slow link cannot pile jogs up. Letting go of a
 // step hold that repeated stops the arm where it is (the target may be a step ahead); a slider's
 // target is absolute, so letting go simply stops repeating and the dead-man ends the move.
+// A clicked Cartesian step (follow) repeats its target until the arm is there: near the mouth
+// the robot jogs at its slow approach speed, and one jog line would not last the way. A stop
+// sent by anyone ends every repeat at once: nothing here may set a stopped arm going again.
 #ifndef SPOONFUL_APP_JOGREPEATER_H
 #define SPOONFUL_APP_JOGREPEATER_H
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QPointer>
 #include <QTimer>
@@ -37,6 +41,11 @@ public:
     void holdTarget(int joint);
     // Jogs to target now (or as soon as the jog in flight is answered).
     void setTarget(const Pose &target);
+    // Jogs to target and repeats it every 150 ms until the arm is there, the jog ends
+    // otherwise (refused, held short, timed out) or kFollowMs pass; release() ends it too.
+    void follow(const Pose &target);
+    static constexpr int kFollowMs = 10000;
+    bool following() const { return following_; }
     void release();
 
     int heldJoint() const { return joint_; }
@@ -60,6 +69,9 @@ private:
     bool repeated_ = false;
     bool inFlight_ = false;
     bool pending_ = false;  // a target waits for the jog in flight
+    bool following_ = false; // a Cartesian step is being followed to pose_
+    bool sawJogging_ = false; // ... and the robot has reported jogging towards it
+    QElapsedTimer followClock_;
     Pose pose_{};
 };
 

@@ -17,6 +17,7 @@
 #include <QVBoxLayout>
 
 #include "connection.h"
+#include "consolemodel.h"
 #include "connectpanel.h"
 #include "language.h"
 #include "livepanel.h"
@@ -89,6 +90,30 @@ MainWindow::MainWindow(QWidget *parent)
     connect(stopKeys_, &StopKeys::stopPressed, stopBar_, &StopBar::stop);
     connect(stopBar_, &StopBar::stopRequested, this, [this] {
         statusBar()->showMessage(tr("Stop sent."), 3000);
+    });
+    // What the robot did on its own that the person at the console must know: an approach held
+    // short of the face, a cycle abandoned, a restart, a table fault.
+    connect(connection_->client(), &RobotClient::eventReceived, this, [this](const QString &text) {
+        const RobotEvent e = describeEvent(text);
+        const bool tell = e.kind == RobotEvent::Kind::Close || e.kind == RobotEvent::Kind::Boot ||
+                          e.kind == RobotEvent::Kind::Fault || e.kind == RobotEvent::Kind::Reset ||
+                          (e.kind == RobotEvent::Kind::Cycle && (e.what == QLatin1String("close") ||
+                                                                  e.what == QLatin1String("abort")));
+        if (!tell || e.words.isEmpty())
+            return;
+        // A cycle cut short by a reset or a restart is told with its cause, whichever comes first.
+        const QString shown = statusBar()->currentMessage();
+        const bool cause = e.kind == RobotEvent::Kind::Boot || e.kind == RobotEvent::Kind::Reset;
+        const bool abort = e.kind == RobotEvent::Kind::Cycle && e.what == QLatin1String("abort");
+        QString said = e.words + QLatin1Char('.');
+        if ((abort && lastEventWasCause_) || (cause && lastEventWasAbort_))
+            said = shown + QLatin1Char(' ') + said;
+        lastEventWasCause_ = cause;
+        lastEventWasAbort_ = abort;
+        statusBar()->showMessage(said, 10000);
+    });
+    connect(stopBar_, &StopBar::resumeAnswered, this, [this](bool ok, const QString &why) {
+        statusBar()->showMessage(ok ? tr("Resumed.") : tr("Not resumed: %1.").arg(why), ok ? 3000 : 10000);
     });
     connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) {
         if (index >= 0 && index < kViews)

@@ -85,6 +85,8 @@ private:
     TrafficView *trafficView_;
     StopKeys *stopKeys_;
     QLabel *status_;
+    bool lastEventWasCause_ = false; // the last event told was a reset or a restart
+    bool lastEventWasAbort_ = false; // ... or a cycle abandoned
 
     QMenu *robotMenu_;
     QMenu *viewMenu_;

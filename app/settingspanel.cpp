@@ -23,6 +23,7 @@
 
 #include "connection.h"
 #include "consolemodel.h"
+#include "foodnamevalidator.h"
 #include "profile.h"
 #include "robotclient.h"
 
@@ -260,6 +261,25 @@ void SettingsPanel::build()
         forms[groupOf(s)]->addRow(e.label, e.widget);
         editors_ << e;
     }
+    // The bowls' food names, with the table and the bowls: saved in the profile when all four
+    // fit together (two bowls may trade names), else the reason beside them.
+    for (int b = 0; b < proto::kMaxBowls; ++b) {
+        foodLabel_[b] = new QLabel;
+        food_[b] = new QLineEdit;
+        food_[b]->setObjectName(QStringLiteral("settings.food.%1").arg(b + 1));
+        food_[b]->setMaxLength(proto::kFoodNameMax);
+        food_[b]->setValidator(new FoodNameValidator(food_[b]));
+        foodLabel_[b]->setBuddy(food_[b]);
+        connect(food_[b], &QLineEdit::textEdited, this, &SettingsPanel::refreshFoodHint);
+        connect(food_[b], &QLineEdit::editingFinished, this, &SettingsPanel::foodsChanged);
+        forms[2]->addRow(foodLabel_[b], food_[b]);
+    }
+    foodHint_ = new QLabel;
+    foodHint_->setObjectName(QStringLiteral("settings.foodHint"));
+    foodHint_->setWordWrap(true);
+    foodHint_->setTextFormat(Qt::PlainText);
+    foodHint_->setVisible(false);
+    forms[2]->addRow(foodHint_);
     v->addStretch(1);
 
     auto *actions = new QHBoxLayout;
@@ -318,6 +338,14 @@ QString SettingsPanel::settingSuffix(Setting s) const
 
 void SettingsPanel::retranslate()
 {
+    for (int b = 0; b < proto::kMaxBowls; ++b) {
+        foodLabel_[b]->setText(tr("Food in bowl %1:").arg(b + 1));
+        food_[b]->setAccessibleName(tr("Food in bowl %1").arg(b + 1));
+        food_[b]->setToolTip(tr("How the person orders this bowl: up to %1 letters a-z, spaces and hyphens, "
+                                "no command word such as \"stop\", not another bowl's name")
+                                 .arg(proto::kFoodNameMax));
+    }
+    refreshFoodHint();
     profileBox_->setTitle(tr("Profile"));
     profileLabel_->setText(tr("Pro&file:"));
     profile_->setAccessibleName(tr("Profile in use"));
@@ -452,6 +480,11 @@ void SettingsPanel::refreshValues()
     }
     for (QLineEdit *f : {name_, person_, place_, notes_})
         f->setEnabled(open);
+    for (int b = 0; b < proto::kMaxBowls; ++b) {
+        food_[b]->setEnabled(open);
+        food_[b]->setText(p.foods[b]);
+    }
+    refreshFoodHint();
     name_->setText(p.name);
     person_->setText(p.person);
     place_->setText(p.setting);
@@ -544,6 +577,41 @@ void SettingsPanel::editorChanged(const Editor &e)
         return;
     }
     showMessage(QString());
+}
+
+FoodNames SettingsPanel::typedFoods() const
+{
+    FoodNames names;
+    for (int b = 0; b < proto::kMaxBowls; ++b)
+        names[b] = checkFoodName(food_[b]->text()).name;
+    return names;
+}
+
+void SettingsPanel::refreshFoodHint()
+{
+    const FoodNames names = typedFoods();
+    QString hint;
+    for (int b = 0; b < proto::kMaxBowls && hint.isEmpty(); ++b) {
+        const FoodNameCheck c = checkFoodName(food_[b]->text(), uint8_t(b), names);
+        if (c.verdict != FoodNameCheck::Verdict::Acceptable)
+            hint = tr("Bowl %1: %2.").arg(b + 1).arg(c.reason);
+    }
+    foodHint_->setText(hint);
+    foodHint_->setVisible(!hint.isEmpty());
+}
+
+void SettingsPanel::foodsChanged()
+{
+    if (refreshing_ || !model_ || !model_->hasProfile())
+        return;
+    const FoodNames names = typedFoods();
+    if (names == model_->profile().foods)
+        return;
+    // A name that does not fit yet stays in its field with the reason beside it (the other
+    // half of a swap may still be typed); the profile keeps its names meanwhile.
+    const QString error = model_->setFoods(names);
+    showMessage(error.isEmpty() ? QString() : tr("Not changed yet: %1").arg(error));
+    refreshFoodHint();
 }
 
 void SettingsPanel::describeChanged()

@@ -13,6 +13,7 @@
 
 #include <array>
 
+#include "foodnames.h"
 #include "protocol.h"
 
 class QComboBox;
@@ -61,6 +62,9 @@ private:
     void refreshRobotLine();
     void editorChanged(const Editor &e);
     void describeChanged();
+    void foodsChanged();
+    void refreshFoodHint();
+    spoonful::FoodNames typedFoods() const; // the fields' names, folded as the robot stores them
     void createProfile();
     void switchProfile(int index);
     void openImportDialog();
@@ -99,6 +103,9 @@ private:
     QPointer<QFileDialog> dialog_;
 
     std::array<QGroupBox *, 4> groups_{};
+    std::array<QLabel *, proto::kMaxBowls> foodLabel_{};
+    std::array<QLineEdit *, proto::kMaxBowls> food_{};
+    QLabel *foodHint_ = nullptr; // why the typed names cannot be saved yet, or hidden
     QList<Editor> editors_;
     QPushButton *upload_ = nullptr;
 };

@@ -3,6 +3,7 @@
 
 #include "consolemodel.h"
 #include "robotclient.h"
+#include "robotwords.h"
 
 namespace spoonful::ui {
 
@@ -57,7 +58,7 @@ void SlowTry::start(int slowSpeed, const Command &command)
         if (!self)
             return;
         if (!r.ok) {
-            emit self->message(tr("Could not slow the robot down for the try: %1").arg(r.message()));
+            emit self->message(tr("Could not slow the robot down for the try: %1").arg(resultWords(r)));
             return;
         }
         self->normalSpeed_ = normal;
@@ -80,7 +81,7 @@ void SlowTry::onEvent(const QString &text)
 {
     const RobotEvent e = describeEvent(text);
     if (running_ && (endsCycle(e) || (e.kind == RobotEvent::Kind::Move && e.what == QLatin1String("done")) ||
-                     e.kind == RobotEvent::Kind::Reset))
+                     e.kind == RobotEvent::Kind::Reset || e.kind == RobotEvent::Kind::Close))
         finish();
 }
 

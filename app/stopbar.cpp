@@ -4,10 +4,12 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPointer>
 #include <QPushButton>
 #include <QtMath>
 
 #include "connection.h"
+#include "robotwords.h"
 
 namespace spoonful::ui {
 
@@ -123,7 +125,13 @@ void StopBar::stop()
 
 void StopBar::resume()
 {
-    connection_->client()->resumeNow();
+    // A line, not a byte: the robot answers it, and may refuse (nothing held, the person at
+    // the spoon). The answer is the window's to show.
+    QPointer<StopBar> self(this);
+    connection_->client()->resumeNow([self](const RobotResult &r) {
+        if (self)
+            emit self->resumeAnswered(r.ok, resultWords(r));
+    });
     emit resumeRequested();
 }
 

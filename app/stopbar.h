@@ -2,7 +2,7 @@
 //
 // It sits at the top of the main window and never scrolls away. Stop sends the protocol's
 // real-time stop byte (RobotClient::stop()), which the firmware acts on within one servo frame
-// even when its line buffer is full. Its colours come from the palette: a red derived from the
+// even when its line buffer is full. Resume sends the line "$R" and reports the robot's answer. Its colours come from the palette: a red derived from the
 // palette's highlight, darkened or lightened until its text stands out (WCAG contrast of at
 // least 4.5), so it works in light and dark palettes alike.
 #ifndef SPOONFUL_APP_STOPBAR_H
@@ -48,6 +48,8 @@ public slots:
 signals:
     void stopRequested();   // Stop was pressed (button, key or menu), whether or not connected
     void resumeRequested();
+    // The robot's answer to Resume: ok, or why not in words (robotwords.h).
+    void resumeAnswered(bool ok, const QString &why);
 
 protected:
     void changeEvent(QEvent *event) override;

@@ -25,9 +25,11 @@
 #include "arm.h"
 #include "connection.h"
 #include "consolemodel.h"
+#include "foodnamevalidator.h"
 #include "jogrepeater.h"
 #include "profile.h"
 #include "robotclient.h"
+#include "robotwords.h"
 #include "slowtry.h"
 
 namespace spoonful::ui {
@@ -39,20 +41,6 @@ constexpr int kCoarseDegrees = 5;
 constexpr int kDefaultTrySpeed = 20;
 const double kCartesianStepsCm[] = {0.5, 1.0, 2.0};
 constexpr double kCmPerInch = 2.54;
-
-// Food names as the firmware takes them; upper case is folded while typing.
-class FoodNameValidator : public QValidator {
-public:
-    using QValidator::QValidator;
-    State validate(QString &input, int &) const override
-    {
-        const FoodNameCheck c = checkFoodName(input);
-        if (c.verdict == FoodNameCheck::Verdict::Invalid)
-            return Invalid;
-        input = c.name;
-        return c.verdict == FoodNameCheck::Verdict::Acceptable ? Acceptable : Intermediate;
-    }
-};
 
 QString foodOf(const Settings &s, int bowl0)
 {
@@ -71,14 +59,19 @@ TeachPanel::TeachPanel(Connection *connection, QWidget *parent)
         try_ = new SlowTry(model_->client(), this);
         connect(jog_, &JogRepeater::refused, this, [this](int joint, int error, const QString &message) {
             keyDirection_ = 0;
-            showMessage(error == int(proto::Error::OutOfRange) ? tr("Joint %1 is at its limit.").arg(joint)
-                                                               : tr("The robot refused the jog: %1").arg(message));
+            if (joint == 0) // a Cartesian step (JogRepeater::follow)
+                showMessage(tr("The robot refused the move: %1").arg(message));
+            else
+                showMessage(error == int(proto::Error::OutOfRange) ? tr("Joint %1 is at its limit.").arg(joint)
+                                                                   : tr("The robot refused the jog: %1").arg(message));
         });
         connect(try_, &SlowTry::message, this, &TeachPanel::showMessage);
     }
     build();
-    // A held key whose release goes elsewhere must not keep the arm going.
-    connect(qApp, &QApplication::focusChanged, this, [this] {
+    // A held key whose release goes elsewhere must not keep the arm going. Disconnected in
+    // ~TeachPanel: ~QWidget deletes the children after this class is gone, and the focused
+    // one's deletion moves the focus (the context object alone would disconnect too late).
+    focusWatch_ = connect(qApp, &QApplication::focusChanged, this, [this] {
         if (keyDirection_)
             stopJog();
     });
@@ -116,7 +109,11 @@ TeachPanel::TeachPanel(Connection *connection, QWidget *parent)
     refreshStatus();
 }
 
-TeachPanel::~TeachPanel() = default;
+TeachPanel::~TeachPanel()
+{
+    disconnect(focusWatch_);
+    stopJog(); // a key held as the panel goes: the jog ends here, not at the dead-man timeout
+}
 
 bool TeachPanel::ready() const
 {
@@ -299,14 +296,20 @@ void TeachPanel::build()
         food_[b]->setMaxLength(proto::kFoodNameMax);
         food_[b]->setValidator(new FoodNameValidator(food_[b]));
         foodLabel_[b]->setBuddy(food_[b]);
-        connect(food_[b], &QLineEdit::returnPressed, this, [this, b] { sendFood(b); });
+        connect(food_[b], &QLineEdit::returnPressed, this, &TeachPanel::sendFoods);
+        connect(food_[b], &QLineEdit::textEdited, this, &TeachPanel::refreshFoodHint);
         fg->addWidget(foodLabel_[b], b, 0);
         fg->addWidget(food_[b], b, 1);
     }
+    foodHint_ = new QLabel;
+    foodHint_->setObjectName(QStringLiteral("teach.foodHint"));
+    foodHint_->setWordWrap(true);
+    foodHint_->setTextFormat(Qt::PlainText);
+    fg->addWidget(foodHint_, proto::kMaxBowls, 0, 1, 2);
     sendFoods_ = new QPushButton;
     sendFoods_->setObjectName(QStringLiteral("teach.sendFoods"));
     connect(sendFoods_, &QPushButton::clicked, this, &TeachPanel::sendFoods);
-    fg->addWidget(sendFoods_, proto::kMaxBowls, 1, Qt::AlignLeft);
+    fg->addWidget(sendFoods_, proto::kMaxBowls + 1, 1, Qt::AlignLeft);
     fg->setColumnStretch(1, 1);
     v->addWidget(foodBox_);
 
@@ -430,9 +433,11 @@ void TeachPanel::retranslate()
     for (int b = 0; b < proto::kMaxBowls; ++b) {
         foodLabel_[b]->setText(tr("Bowl %1:").arg(b + 1));
         food_[b]->setAccessibleName(tr("Food in bowl %1").arg(b + 1));
-        food_[b]->setToolTip(tr("Up to %1 letters a-z, spaces and hyphens; Enter sends it")
+        food_[b]->setToolTip(tr("Up to %1 letters a-z, spaces and hyphens; not a command word such as "
+                                "\"stop\", and not another bowl's name. Enter sends the changed names")
                                  .arg(proto::kFoodNameMax));
     }
+    refreshFoodHint();
     sendFoods_->setText(tr("Send &names"));
     sendFoods_->setAccessibleName(tr("Send the changed food names to the robot"));
 
@@ -544,6 +549,8 @@ void TeachPanel::onEvent(const QString &text)
     const RobotEvent e = describeEvent(text);
     if (e.kind == RobotEvent::Kind::Jog && jog_->heldJoint())
         showMessage(tr("The robot stopped jogging: the jog lines stopped coming in time."));
+    else if (e.kind == RobotEvent::Kind::Close)
+        showMessage(e.words + QLatin1Char('.')); // a jog or a try towards the mouth held short
 }
 
 void TeachPanel::refreshFoods(bool force)
@@ -554,6 +561,7 @@ void TeachPanel::refreshFoods(bool force)
     for (int b = 0; b < proto::kMaxBowls; ++b)
         if (force || !food_[b]->isModified())
             food_[b]->setText(foodOf(s, b)); // clears the modified flag
+    refreshFoodHint();
     refreshTryBowls();
 }
 
@@ -744,11 +752,9 @@ void TeachPanel::moveSpoon(Cartesian how)
         return;
     }
     cartesianTarget_ = r.pose;
-    QPointer<TeachPanel> self(this);
-    c->jogTo(r.pose.data(), [self](const RobotResult &res) {
-        if (self && !res.ok)
-            self->showMessage(tr("The robot refused the move: %1").arg(res.message()));
-    });
+    // Followed to the end: near the mouth the robot takes a jog slowly, longer than one jog
+    // line keeps it going. A refusal comes back through JogRepeater::refused.
+    jog_->follow(r.pose);
     showMessage(QString());
 }
 
@@ -778,38 +784,56 @@ void TeachPanel::saveSlot()
     });
 }
 
-void TeachPanel::sendFood(int bowl0)
+FoodNames TeachPanel::typedFoods() const
 {
-    if (!ready())
-        return;
-    const QString name = food_[bowl0]->text();
-    QPointer<TeachPanel> self(this);
-    model_->sendFood(uint8_t(bowl0), name, [self, bowl0, name](bool ok, const QString &message) {
-        if (!self)
-            return;
-        if (!ok) {
-            self->showMessage(tr("Food %1 not sent: %2").arg(bowl0 + 1).arg(message));
-            return;
-        }
-        self->food_[bowl0]->setModified(false);
-        self->showMessage(name.isEmpty() ? tr("Bowl %1 has no food name now.").arg(bowl0 + 1)
-                                         : tr("Bowl %1 holds \"%2\" now.").arg(bowl0 + 1).arg(name));
-    });
+    FoodNames names;
+    for (int b = 0; b < proto::kMaxBowls; ++b)
+        names[b] = checkFoodName(food_[b]->text()).name;
+    return names;
+}
+
+void TeachPanel::refreshFoodHint()
+{
+    // The first field whose name the robot would refuse, beside the names the fields hold now
+    // (so a swap typed in two fields is fine once both are typed).
+    const FoodNames names = typedFoods();
+    QString hint;
+    for (int b = 0; b < proto::kMaxBowls && hint.isEmpty(); ++b) {
+        const FoodNameCheck c = checkFoodName(food_[b]->text(), uint8_t(b), names);
+        if (c.verdict != FoodNameCheck::Verdict::Acceptable)
+            hint = tr("Bowl %1: %2.").arg(b + 1).arg(c.reason);
+    }
+    foodHint_->setText(hint);
+    foodHint_->setVisible(!hint.isEmpty());
 }
 
 void TeachPanel::sendFoods()
 {
     if (!ready())
         return;
-    const Settings &s = model_->client()->state();
-    bool any = false;
-    for (int b = 0; b < proto::kMaxBowls; ++b)
-        if (food_[b]->text() != foodOf(s, b)) {
-            sendFood(b);
-            any = true;
-        }
-    if (!any)
+    const FoodNames names = typedFoods();
+    if (names == foodNamesOf(model_->client()->state())) {
         showMessage(tr("The robot has these names already."));
+        return;
+    }
+    QPointer<TeachPanel> self(this);
+    model_->sendFoods(names, [self, names](bool ok, const QString &message) {
+        if (!self)
+            return;
+        if (!ok) {
+            self->showMessage(tr("Food names not sent: %1").arg(message));
+            return;
+        }
+        for (QLineEdit *f : self->food_)
+            f->setModified(false);
+        QStringList list;
+        for (int b = 0; b < proto::kMaxBowls; ++b)
+            list << tr("bowl %1 \"%2\"").arg(b + 1).arg(names[b]);
+        QString text = tr("The robot has the food names: %1.").arg(list.join(QStringLiteral(", ")));
+        if (!message.isEmpty())
+            text += QLatin1Char(' ') + message;
+        self->showMessage(text);
+    });
 }
 
 void TeachPanel::keepOnRobot()
@@ -821,7 +845,7 @@ void TeachPanel::keepOnRobot()
         if (!self)
             return;
         self->showMessage(r.ok ? tr("Stored: the robot keeps what it holds now after power-off.")
-                               : tr("Not stored: %1").arg(r.message()));
+                               : tr("Not stored: %1").arg(resultWords(r)));
     });
 }
 
@@ -834,7 +858,7 @@ void TeachPanel::tryPose()
     const int slot = slot_->currentData().toInt();
     RobotClient *c = model_->client();
     try_->start(trySpeed_->value(), [c, slot](std::function<void(bool, const QString &)> done) {
-        c->goTo(uint8_t(slot), [done](const RobotResult &r) { done(r.ok, r.message()); });
+        c->goTo(uint8_t(slot), [done](const RobotResult &r) { done(r.ok, resultWords(r)); });
     });
 }
 
@@ -845,7 +869,7 @@ void TeachPanel::tryCycle()
     const int bowl0 = tryBowl_->currentData().toInt();
     RobotClient *c = model_->client();
     try_->start(trySpeed_->value(), [c, bowl0](std::function<void(bool, const QString &)> done) {
-        c->feed(uint8_t(bowl0), [done](const RobotResult &r) { done(r.ok, r.message()); });
+        c->feed(uint8_t(bowl0), [done](const RobotResult &r) { done(r.ok, resultWords(r)); });
     });
 }
 

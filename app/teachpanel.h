@@ -15,6 +15,7 @@
 #include <array>
 #include <optional>
 
+#include "foodnames.h"
 #include "kinematics.h"
 #include "protocol.h"
 
@@ -76,8 +77,9 @@ private:
     void onSlider(int joint, int value);
     void moveSpoon(Cartesian how);
     void saveSlot();
-    void sendFood(int bowl0);
     void sendFoods();
+    void refreshFoodHint();
+    spoonful::FoodNames typedFoods() const; // the fields' names, folded as the robot stores them
     void tryPose();
     void tryCycle();
     void keepOnRobot();
@@ -92,6 +94,7 @@ private:
     int selected_ = 1;
     JogRepeater *jog_ = nullptr;
     int keyDirection_ = 0; // a jog key held: -1/+1; it ends on release or when the focus moves
+    QMetaObject::Connection focusWatch_;
     bool updatingSliders_ = false;
     std::optional<spoonful::ServoPose> cartesianTarget_; // last Cartesian jog while still moving
     spoonful::proto::State lastState_ = spoonful::proto::State::Starting;
@@ -121,6 +124,7 @@ private:
     QLabel *saveHint_ = nullptr;
     std::array<QLabel *, spoonful::proto::kMaxBowls> foodLabel_{};
     std::array<QLineEdit *, spoonful::proto::kMaxBowls> food_{};
+    QLabel *foodHint_ = nullptr; // why a typed name cannot be a food, or hidden
     QPushButton *sendFoods_ = nullptr;
     QLabel *trySpeedLabel_ = nullptr;
     QSpinBox *trySpeed_ = nullptr;

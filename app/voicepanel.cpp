@@ -15,6 +15,7 @@
 #include "connection.h"
 #include "consolemodel.h"
 #include "robotclient.h"
+#include "robotwords.h"
 
 namespace spoonful::ui {
 
@@ -197,7 +198,12 @@ void VoicePanel::send()
         // The item may have been cleared away meanwhile; only touch it if it is still listed.
         if (!history || history->indexOfTopLevelItem(item) < 0)
             return;
-        item->setText(ReplyColumn, r.message());
+        // The robot's reply in words (error 15: the person is at the spoon ...); the wire's own
+        // short form in the tooltip.
+        const QString words = r.ok ? r.message()
+                              : (r.timedOut || r.dropped) ? resultWords(r)
+                                                          : VoicePanel::tr("error %1: %2").arg(r.error).arg(resultWords(r));
+        item->setText(ReplyColumn, words);
         item->setToolTip(ReplyColumn, r.message());
     });
 }

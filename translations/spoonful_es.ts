@@ -88,11 +88,243 @@
     </message>
 </context>
 <context>
+    <name>spoonful::ConsoleModel</name>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="408"/>
+        <location filename="../core/consolemodel.cpp" line="426"/>
+        <location filename="../core/consolemodel.cpp" line="567"/>
+        <location filename="../core/consolemodel.cpp" line="743"/>
+        <source>Food %1: %2</source>
+        <translation>Comida %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="784"/>
+        <source>Food %1: the robot refused a stand-in name on the way to the new names: %2</source>
+        <translation>Comida %1: el robot rechazó un nombre provisional camino de los nombres nuevos: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="786"/>
+        <source>Food %1: the robot refused: %2</source>
+        <translation>Comida %1: el robot lo rechazó: %2</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::FoodNames</name>
+    <message>
+        <location filename="../core/foodnames.cpp" line="46"/>
+        <source>Every bowl needs a name: the person orders food by its name</source>
+        <translation>Cada cuenco necesita un nombre: la persona pide la comida por su nombre</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="49"/>
+        <source>A food name has at most %1 characters</source>
+        <translation>Un nombre de comida tiene como mucho %1 caracteres</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="52"/>
+        <source>A food name holds only letters a-z, spaces and hyphens, with no space at either end</source>
+        <translation>Un nombre de comida solo lleva letras a-z, espacios y guiones, sin espacio al principio ni al final</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="56"/>
+        <source>A food name needs at least one letter</source>
+        <translation>Un nombre de comida necesita al menos una letra</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="71"/>
+        <source>&quot;%1&quot; is heard as a command (stop or resume): a bowl with it in its name could stop the arm or be served by a resume</source>
+        <translation>«%1» se oye como una orden (parar o reanudar): un cuenco con esa palabra en su nombre podría parar el brazo o servirse con un «reanudar»</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="77"/>
+        <source>Bowl %1 has this name already: the person could not say which bowl they want</source>
+        <translation>El cuenco %1 ya tiene este nombre: la persona no podría decir qué cuenco quiere</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="106"/>
+        <source>&quot;%1&quot; cannot be in a food name (letters a-z, space and - only)</source>
+        <translation>«%1» no puede ir en un nombre de comida (solo letras a-z, espacio y -)</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="119"/>
+        <source>A food name cannot start with a space</source>
+        <translation>Un nombre de comida no puede empezar por un espacio</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="126"/>
+        <source>A food name cannot end with a space</source>
+        <translation>Un nombre de comida no puede terminar en un espacio</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::QtBluetoothBackend</name>
     <message>
         <location filename="../core/bluetoothbackend.cpp" line="94"/>
         <source>the Bluetooth adapter cannot look up that device&apos;s services</source>
         <translation>el adaptador Bluetooth no puede consultar los servicios de ese dispositivo</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::RobotWords</name>
+    <message>
+        <location filename="../core/robotwords.cpp" line="17"/>
+        <source>No error</source>
+        <translation>Sin error</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="19"/>
+        <source>The robot does not know that command or setting</source>
+        <translation>El robot no conoce esa orden o ese ajuste</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="21"/>
+        <source>The command was not written as the robot expects</source>
+        <translation>La orden no está escrita como el robot espera</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="23"/>
+        <source>A value is outside what the robot allows (joint limits included)</source>
+        <translation>Un valor está fuera de lo que el robot permite (límites de las articulaciones incluidos)</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="26"/>
+        <source>The line was too long for the robot</source>
+        <translation>La línea era demasiado larga para el robot</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="28"/>
+        <source>The line held a character the robot does not take</source>
+        <translation>La línea llevaba un carácter que el robot no acepta</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="31"/>
+        <source>The robot understood no food and no command</source>
+        <translation>El robot no entendió ninguna comida ni ninguna orden</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="33"/>
+        <source>The words name two foods equally well: the robot moves nothing</source>
+        <translation>Las palabras nombran dos comidas por igual: el robot no mueve nada</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="36"/>
+        <source>The arm is busy with a cycle or a move: stop it first</source>
+        <translation>El brazo está ocupado con un ciclo o un movimiento: párelo antes</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="39"/>
+        <source>The face sensor is not working: the arm does not go to the mouth</source>
+        <translation>El sensor de la cara no funciona: el brazo no va a la boca</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="42"/>
+        <source>The robot is still starting up</source>
+        <translation>El robot aún está arrancando</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="44"/>
+        <source>The spoon would go below the table</source>
+        <translation>La cuchara bajaría por debajo de la mesa</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="46"/>
+        <source>The robot&apos;s memory did not keep what was written</source>
+        <translation>La memoria del robot no guardó lo que se escribió</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="49"/>
+        <source>There is nothing to resume</source>
+        <translation>No hay nada que reanudar</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="51"/>
+        <source>Part of the line was lost on the way: the robot ignored it</source>
+        <translation>Parte de la línea se perdió por el camino: el robot la ignoró</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="54"/>
+        <source>The person is at the spoon: the arm waits until they have drawn back</source>
+        <translation>La persona está en la cuchara: el brazo espera a que se haya retirado</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="57"/>
+        <source>That name cannot be a food: it must hold a letter, be no command word such as &quot;stop&quot; or &quot;resume&quot;, and differ from the other bowls&apos; names</source>
+        <translation>Ese nombre no puede ser una comida: debe llevar una letra, no ser una orden como «stop» o «resume» y ser distinto de los nombres de los otros cuencos</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="61"/>
+        <source>The robot answered error %1, which this console does not know</source>
+        <translation>El robot respondió con el error %1, que esta consola no conoce</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="71"/>
+        <source>The robot went away before it answered</source>
+        <translation>El robot se desconectó antes de responder</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="73"/>
+        <source>The robot did not answer in time</source>
+        <translation>El robot no respondió a tiempo</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="82"/>
+        <source>The arm stopped short of the mouth: the face is closer than the taught mouth</source>
+        <translation>El brazo se paró antes de la boca: la cara está más cerca que la boca enseñada</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="84"/>
+        <source>The arm stopped</source>
+        <translation>El brazo se paró</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="86"/>
+        <source>The arm carries on</source>
+        <translation>El brazo continúa</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="88"/>
+        <source>The robot was reset: it holds where it is</source>
+        <translation>El robot se reinició: se queda donde está</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="90"/>
+        <source>The arm stopped: the spoon would have gone below the table</source>
+        <translation>El brazo se paró: la cuchara habría bajado por debajo de la mesa</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="92"/>
+        <source>Jogging stopped: the jog commands stopped coming</source>
+        <translation>El movimiento manual se paró: dejaron de llegar las órdenes</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="95"/>
+        <source>The robot restarted after a fault: the arm holds where it was</source>
+        <translation>El robot volvió a arrancar tras un fallo: el brazo se queda donde estaba</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="97"/>
+        <source>The robot restarted: the arm holds where it was</source>
+        <translation>El robot volvió a arrancar: el brazo se queda donde estaba</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="98"/>
+        <source>The robot was switched on</source>
+        <translation>El robot se encendió</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="104"/>
+        <source>Bowl %1: the face is closer than the taught mouth, so the spoon stopped there</source>
+        <translation>Cuenco %1: la cara está más cerca que la boca enseñada, así que la cuchara se paró ahí</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="107"/>
+        <source>Bowl %1: the spoonful was abandoned</source>
+        <translation>Cuenco %1: se abandonó la cucharada</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="109"/>
+        <source>Bowl %1: nobody came to the spoon in time; the arm goes back</source>
+        <translation>Cuenco %1: nadie llegó a la cuchara a tiempo; el brazo vuelve</translation>
     </message>
 </context>
 <context>
@@ -1104,17 +1336,27 @@
 <context>
     <name>spoonful::ui::MainWindow</name>
     <message>
-        <location filename="../app/mainwindow.cpp" line="91"/>
+        <location filename="../app/mainwindow.cpp" line="92"/>
         <source>Stop sent.</source>
         <translation>Parada enviada.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="172"/>
+        <location filename="../app/mainwindow.cpp" line="116"/>
+        <source>Resumed.</source>
+        <translation>Reanudado.</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="116"/>
+        <source>Not resumed: %1.</source>
+        <translation>No reanudado: %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="197"/>
         <source>Keyboard</source>
         <translation>Teclado</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="173"/>
+        <location filename="../app/mainwindow.cpp" line="198"/>
         <source>Esc: Stop, from anywhere, even while typing.
 Space: Stop, except in a text field, where it types a space.
 Enter: press the focused button (Space is Stop).
@@ -1129,12 +1371,12 @@ Ctrl+1 ... Ctrl+6: Conectar, En directo, Enseñar, Ajustes, Voz, Tráfico.
 Tab, Mayús+Tab: pasar de un control a otro; Alt + letra subrayada: ese control.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="181"/>
+        <location filename="../app/mainwindow.cpp" line="206"/>
         <source>About Spoonful Console</source>
         <translation>Acerca de Spoonful Console</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="182"/>
+        <location filename="../app/mainwindow.cpp" line="207"/>
         <source>Spoonful Console
 
 Teach, watch and relay voice to a Spoonful feeding robot, or to the simulated one.
@@ -1145,117 +1387,117 @@ Enseñe, vigile y transmita la voz a un robot de alimentación Spoonful, o al si
 Software libre.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="190"/>
+        <location filename="../app/mainwindow.cpp" line="215"/>
         <source>Spoonful Console</source>
         <translation>Spoonful Console</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="191"/>
+        <location filename="../app/mainwindow.cpp" line="216"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="191"/>
+        <location filename="../app/mainwindow.cpp" line="216"/>
         <source>Live</source>
         <translation>En directo</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="191"/>
+        <location filename="../app/mainwindow.cpp" line="216"/>
         <source>Teach</source>
         <translation>Enseñar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="191"/>
+        <location filename="../app/mainwindow.cpp" line="216"/>
         <source>Settings</source>
         <translation>Ajustes</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="192"/>
+        <location filename="../app/mainwindow.cpp" line="217"/>
         <source>Voice</source>
         <translation>Voz</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="192"/>
+        <location filename="../app/mainwindow.cpp" line="217"/>
         <source>Traffic</source>
         <translation>Tráfico</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="195"/>
+        <location filename="../app/mainwindow.cpp" line="220"/>
         <source>%1 (Ctrl+%2)</source>
         <translation>%1 (Ctrl+%2)</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="198"/>
+        <location filename="../app/mainwindow.cpp" line="223"/>
         <source>Views</source>
         <translation>Vistas</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="199"/>
+        <location filename="../app/mainwindow.cpp" line="224"/>
         <source>Connection status</source>
         <translation>Estado de la conexión</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="201"/>
+        <location filename="../app/mainwindow.cpp" line="226"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="202"/>
+        <location filename="../app/mainwindow.cpp" line="227"/>
         <source>&amp;Stop</source>
         <translation>&amp;Parar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="202"/>
+        <location filename="../app/mainwindow.cpp" line="227"/>
         <source>Esc, Space</source>
         <translation>Esc, Espacio</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="203"/>
+        <location filename="../app/mainwindow.cpp" line="228"/>
         <source>R&amp;esume</source>
         <translation>R&amp;eanudar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="204"/>
+        <location filename="../app/mainwindow.cpp" line="229"/>
         <source>Connect to the s&amp;imulated robot</source>
         <translation>Conectar al robot s&amp;imulado</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="205"/>
+        <location filename="../app/mainwindow.cpp" line="230"/>
         <source>&amp;Disconnect</source>
         <translation>&amp;Desconectar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="206"/>
+        <location filename="../app/mainwindow.cpp" line="231"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="207"/>
+        <location filename="../app/mainwindow.cpp" line="232"/>
         <source>&amp;View</source>
         <translation>&amp;Vista</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="208"/>
+        <location filename="../app/mainwindow.cpp" line="233"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="209"/>
+        <location filename="../app/mainwindow.cpp" line="234"/>
         <source>&amp;System language</source>
         <translation>Idioma del &amp;sistema</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="210"/>
+        <location filename="../app/mainwindow.cpp" line="235"/>
         <source>&amp;Help</source>
         <translation>Ay&amp;uda</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="211"/>
+        <location filename="../app/mainwindow.cpp" line="236"/>
         <source>&amp;Keyboard</source>
         <translation>&amp;Teclado</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="212"/>
+        <location filename="../app/mainwindow.cpp" line="237"/>
         <source>&amp;About</source>
         <translation>&amp;Acerca de</translation>
     </message>
@@ -1263,510 +1505,535 @@ Software libre.</translation>
 <context>
     <name>spoonful::ui::SettingsPanel</name>
     <message>
-        <location filename="../app/settingspanel.cpp" line="68"/>
+        <location filename="../app/settingspanel.cpp" line="69"/>
         <source>No profile could be opened or made: %1</source>
         <translation>No se pudo abrir ni crear ningún perfil: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="80"/>
+        <location filename="../app/settingspanel.cpp" line="81"/>
         <source>Uploading: %1 of %2 changes sent…</source>
         <translation>Enviando: %1 de %2 cambios…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="281"/>
+        <location filename="../app/settingspanel.cpp" line="301"/>
         <source>Servo &amp;speed:</source>
         <translation>&amp;Velocidad de los servos:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="282"/>
+        <location filename="../app/settingspanel.cpp" line="302"/>
         <source>Slower &amp;approach near the mouth:</source>
         <translation>&amp;Acercamiento más lento cerca de la boca:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="284"/>
+        <location filename="../app/settingspanel.cpp" line="304"/>
         <source>&amp;Presence threshold (ZX distance):</source>
         <translation>Umbral de presencia (distancia &amp;ZX):</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="285"/>
+        <location filename="../app/settingspanel.cpp" line="305"/>
         <source>&amp;Draw-back time:</source>
         <translation>&amp;Tiempo de retirada:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="286"/>
+        <location filename="../app/settingspanel.cpp" line="306"/>
         <source>Closest face at the &amp;mouth (ZX distance, 0: off):</source>
         <translation>Cara más próxima en la &amp;boca (distancia ZX, 0: desactivado):</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="287"/>
+        <location filename="../app/settingspanel.cpp" line="307"/>
         <source>&amp;Wait at the mouth (0: for ever):</source>
         <translation>E&amp;spera en la boca (0: sin límite):</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="288"/>
+        <location filename="../app/settingspanel.cpp" line="308"/>
         <source>&amp;Bowls in use:</source>
         <translation>C&amp;uencos en uso:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="289"/>
+        <location filename="../app/settingspanel.cpp" line="309"/>
         <source>&amp;Table plane (height in the base frame):</source>
         <translation>Plano de la &amp;mesa (altura en el sistema de la base):</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="290"/>
+        <location filename="../app/settingspanel.cpp" line="310"/>
         <source>Base offset:</source>
         <translation>Desfase de la base:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="291"/>
+        <location filename="../app/settingspanel.cpp" line="311"/>
         <source>Shoulder offset:</source>
         <translation>Desfase del hombro:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="292"/>
+        <location filename="../app/settingspanel.cpp" line="312"/>
         <source>Elbow offset:</source>
         <translation>Desfase del codo:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="293"/>
+        <location filename="../app/settingspanel.cpp" line="313"/>
         <source>Wrist offset:</source>
         <translation>Desfase de la muñeca:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="294"/>
+        <location filename="../app/settingspanel.cpp" line="314"/>
         <source>Base direction:</source>
         <translation>Sentido de la base:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="295"/>
+        <location filename="../app/settingspanel.cpp" line="315"/>
         <source>Shoulder direction:</source>
         <translation>Sentido del hombro:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="296"/>
+        <location filename="../app/settingspanel.cpp" line="316"/>
         <source>Elbow direction:</source>
         <translation>Sentido del codo:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="297"/>
+        <location filename="../app/settingspanel.cpp" line="317"/>
         <source>Wrist direction:</source>
         <translation>Sentido de la muñeca:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="306"/>
+        <location filename="../app/settingspanel.cpp" line="326"/>
         <source> deg/s</source>
         <translation> °/s</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="307"/>
+        <location filename="../app/settingspanel.cpp" line="327"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="308"/>
+        <location filename="../app/settingspanel.cpp" line="328"/>
         <source> ms</source>
         <translation> ms</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="309"/>
+        <location filename="../app/settingspanel.cpp" line="329"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="310"/>
+        <location filename="../app/settingspanel.cpp" line="330"/>
         <source> in</source>
         <translation> pulg.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="314"/>
+        <location filename="../app/settingspanel.cpp" line="334"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="321"/>
+        <location filename="../app/settingspanel.cpp" line="342"/>
+        <source>Food in bowl %1:</source>
+        <translation>Comida del cuenco %1:</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="343"/>
+        <source>Food in bowl %1</source>
+        <translation>Comida del cuenco %1</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="344"/>
+        <source>How the person orders this bowl: up to %1 letters a-z, spaces and hyphens, no command word such as &quot;stop&quot;, not another bowl&apos;s name</source>
+        <translation>Cómo pide la persona este cuenco: hasta %1 letras a-z, espacios y guiones, ninguna orden como «stop», no el nombre de otro cuenco</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="349"/>
         <source>Profile</source>
         <translation>Perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="323"/>
+        <location filename="../app/settingspanel.cpp" line="351"/>
         <source>Profile in use</source>
         <translation>Perfil en uso</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="324"/>
+        <location filename="../app/settingspanel.cpp" line="352"/>
         <source>Switch to another profile (person and setting)</source>
         <translation>Cambiar a otro perfil (persona y lugar)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="325"/>
+        <location filename="../app/settingspanel.cpp" line="353"/>
         <source>&amp;Name:</source>
         <translation>&amp;Nombre:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="328"/>
+        <location filename="../app/settingspanel.cpp" line="356"/>
         <source>N&amp;otes:</source>
         <translation>N&amp;otas:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="329"/>
+        <location filename="../app/settingspanel.cpp" line="357"/>
         <source>Profile name</source>
         <translation>Nombre del perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="330"/>
+        <location filename="../app/settingspanel.cpp" line="358"/>
         <source>Person</source>
         <translation>Persona</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="331"/>
+        <location filename="../app/settingspanel.cpp" line="359"/>
         <source>Setting, e.g. bed or wheelchair</source>
         <translation>Lugar, p. ej. cama o silla de ruedas</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="332"/>
+        <location filename="../app/settingspanel.cpp" line="360"/>
         <source>bed, wheelchair, table…</source>
         <translation>cama, silla de ruedas, mesa…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="333"/>
+        <location filename="../app/settingspanel.cpp" line="361"/>
         <source>Notes</source>
         <translation>Notas</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="335"/>
+        <location filename="../app/settingspanel.cpp" line="363"/>
         <source>Name of the new profile</source>
         <translation>Nombre del nuevo perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="336"/>
+        <location filename="../app/settingspanel.cpp" line="364"/>
         <source>name</source>
         <translation>nombre</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="338"/>
+        <location filename="../app/settingspanel.cpp" line="366"/>
         <source>the robot&apos;s values</source>
         <translation>los valores del robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="339"/>
+        <location filename="../app/settingspanel.cpp" line="367"/>
         <source>a copy of this profile</source>
         <translation>una copia de este perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="340"/>
+        <location filename="../app/settingspanel.cpp" line="368"/>
         <source>factory defaults</source>
         <translation>los valores de fábrica</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="341"/>
+        <location filename="../app/settingspanel.cpp" line="369"/>
         <source>What the new profile starts from</source>
         <translation>Punto de partida del nuevo perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="342"/>
+        <location filename="../app/settingspanel.cpp" line="370"/>
         <source>&amp;Create</source>
         <translation>&amp;Crear</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="343"/>
+        <location filename="../app/settingspanel.cpp" line="371"/>
         <source>Create the new profile</source>
         <translation>Crear el nuevo perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="344"/>
+        <location filename="../app/settingspanel.cpp" line="372"/>
         <source>&amp;Import…</source>
         <translation>&amp;Importar…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="345"/>
+        <location filename="../app/settingspanel.cpp" line="373"/>
         <source>Import a profile file</source>
         <translation>Importar un archivo de perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="346"/>
+        <location filename="../app/settingspanel.cpp" line="374"/>
         <source>E&amp;xport…</source>
         <translation>E&amp;xportar…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="347"/>
+        <location filename="../app/settingspanel.cpp" line="375"/>
         <source>Export this profile to a file</source>
         <translation>Exportar este perfil a un archivo</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="349"/>
+        <location filename="../app/settingspanel.cpp" line="377"/>
         <source>Motion</source>
         <translation>Movimiento</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="349"/>
+        <location filename="../app/settingspanel.cpp" line="377"/>
         <source>At the mouth</source>
         <translation>En la boca</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="349"/>
+        <location filename="../app/settingspanel.cpp" line="377"/>
         <source>Bowls and table</source>
         <translation>Cuencos y mesa</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="349"/>
+        <location filename="../app/settingspanel.cpp" line="377"/>
         <source>Calibration</source>
         <translation>Calibración</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="352"/>
+        <location filename="../app/settingspanel.cpp" line="380"/>
         <source>Servo reading at which each joint&apos;s model angle is zero, and whether the servo turns the model&apos;s way (docs/kinematics.md)</source>
         <translation>Lectura del servo a la que el ángulo de cada articulación en el modelo es cero, y si el servo gira en el sentido del modelo (docs/kinematics.md)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="361"/>
+        <location filename="../app/settingspanel.cpp" line="389"/>
         <source>Robot setting &quot;%1&quot;, %2 to %3</source>
         <translation>Ajuste del robot &quot;%1&quot;, de %2 a %3</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="363"/>
+        <location filename="../app/settingspanel.cpp" line="391"/>
         <source>+1 (turns the model&apos;s way)</source>
         <translation>+1 (gira en el sentido del modelo)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="364"/>
+        <location filename="../app/settingspanel.cpp" line="392"/>
         <source>-1 (mounted the other way round)</source>
         <translation>-1 (montado al revés)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="283"/>
+        <location filename="../app/settingspanel.cpp" line="303"/>
         <source>Part of the way taken slowl&amp;y:</source>
         <translation>Parte del recorrido &amp;hecha despacio:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="322"/>
+        <location filename="../app/settingspanel.cpp" line="350"/>
         <source>Pro&amp;file:</source>
         <translation>Per&amp;fil:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="326"/>
+        <location filename="../app/settingspanel.cpp" line="354"/>
         <source>P&amp;erson:</source>
         <translation>Pe&amp;rsona:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="327"/>
+        <location filename="../app/settingspanel.cpp" line="355"/>
         <source>Settin&amp;g:</source>
         <translation>Lu&amp;gar:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="334"/>
+        <location filename="../app/settingspanel.cpp" line="362"/>
         <source>New p&amp;rofile:</source>
         <translation>Nuevo &amp;perfil:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="337"/>
+        <location filename="../app/settingspanel.cpp" line="365"/>
         <source>from</source>
         <translation>a partir de</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="371"/>
+        <location filename="../app/settingspanel.cpp" line="399"/>
         <source>Detai&amp;ls</source>
         <translation>&amp;Detalles</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="372"/>
+        <location filename="../app/settingspanel.cpp" line="400"/>
         <source>Show the differences</source>
         <translation>Mostrar las diferencias</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="373"/>
+        <location filename="../app/settingspanel.cpp" line="401"/>
         <source>Ta&amp;ke the robot&apos;s values</source>
         <translation>Tomar &amp;los valores del robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="374"/>
+        <location filename="../app/settingspanel.cpp" line="402"/>
         <source>Take the robot&apos;s values into this profile</source>
         <translation>Copiar los valores del robot en este perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="375"/>
+        <location filename="../app/settingspanel.cpp" line="403"/>
         <source>The robot is the source of truth: copy what it holds into this profile</source>
         <translation>El robot es la referencia: copiar en este perfil lo que tiene</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="376"/>
+        <location filename="../app/settingspanel.cpp" line="404"/>
         <source>What</source>
         <translation>Elemento</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="376"/>
+        <location filename="../app/settingspanel.cpp" line="404"/>
         <source>This profile</source>
         <translation>Este perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="376"/>
+        <location filename="../app/settingspanel.cpp" line="404"/>
         <source>The robot</source>
         <translation>El robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="377"/>
+        <location filename="../app/settingspanel.cpp" line="405"/>
         <source>Differences between this profile and the robot</source>
         <translation>Diferencias entre este perfil y el robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="378"/>
+        <location filename="../app/settingspanel.cpp" line="406"/>
         <source>&amp;Upload to robot</source>
         <translation>&amp;Enviar al robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="379"/>
+        <location filename="../app/settingspanel.cpp" line="407"/>
         <source>Upload this profile to the robot and save it there</source>
         <translation>Enviar este perfil al robot y guardarlo allí</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="380"/>
+        <location filename="../app/settingspanel.cpp" line="408"/>
         <source>Sends every value and pose that differs, then saves them in the robot&apos;s memory</source>
         <translation>Envía cada valor y pose que difiera y después los guarda en la memoria del robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="411"/>
+        <location filename="../app/settingspanel.cpp" line="439"/>
         <source>The profile folder cannot be read: %1</source>
         <translation>No se puede leer la carpeta de perfiles: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="413"/>
+        <location filename="../app/settingspanel.cpp" line="441"/>
         <source>These files in %1 could not be read and are left as they are:
 %2</source>
         <translation>Estos archivos de %1 no se pudieron leer y se dejan como están:
 %2</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="474"/>
+        <location filename="../app/settingspanel.cpp" line="507"/>
         <source>1 difference with the robot</source>
         <translation>1 diferencia con el robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="475"/>
+        <location filename="../app/settingspanel.cpp" line="508"/>
         <source>%1 differences with the robot</source>
         <translation>%1 diferencias con el robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="490"/>
+        <location filename="../app/settingspanel.cpp" line="523"/>
         <source>The robot has %1</source>
         <translation>En el robot: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="503"/>
+        <location filename="../app/settingspanel.cpp" line="536"/>
         <source>No robot connected: this profile can be edited here and uploaded later.</source>
         <translation>Ningún robot conectado: este perfil se puede editar aquí y enviar más tarde.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="507"/>
+        <location filename="../app/settingspanel.cpp" line="540"/>
         <source>Reading the robot&apos;s settings…</source>
         <translation>Leyendo los ajustes del robot…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="510"/>
+        <location filename="../app/settingspanel.cpp" line="543"/>
         <source>The robot&apos;s firmware does not speak this console&apos;s protocol.</source>
         <translation>El firmware del robot no habla el protocolo de esta consola.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="514"/>
+        <location filename="../app/settingspanel.cpp" line="547"/>
         <source>The robot holds this profile.</source>
         <translation>El robot tiene los valores de este perfil.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="516"/>
+        <location filename="../app/settingspanel.cpp" line="549"/>
         <source>The robot holds other values than this profile: upload the profile, or take the robot&apos;s values.</source>
         <translation>El robot tiene valores distintos de los de este perfil: envíe el perfil o tome los valores del robot.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="519"/>
+        <location filename="../app/settingspanel.cpp" line="552"/>
         <source>The robot has changes that are not yet in its memory (they are lost at power-off until an upload or &quot;Keep on the robot&quot;).</source>
         <translation>El robot tiene cambios que aún no están en su memoria (se pierden al apagarlo, salvo que se envíe el perfil o se use &quot;Conservar en el robot&quot;).</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="522"/>
+        <location filename="../app/settingspanel.cpp" line="555"/>
         <source>The robot&apos;s memory held no valid settings at start-up: it runs on factory defaults.</source>
         <translation>La memoria del robot no tenía ajustes válidos al arrancar: funciona con los valores de fábrica.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="542"/>
-        <location filename="../app/settingspanel.cpp" line="555"/>
+        <location filename="../app/settingspanel.cpp" line="575"/>
+        <location filename="../app/settingspanel.cpp" line="623"/>
         <source>Not changed: %1</source>
         <translation>No se cambió: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="571"/>
+        <location filename="../app/settingspanel.cpp" line="597"/>
+        <source>Bowl %1: %2.</source>
+        <translation>Cuenco %1: %2.</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="613"/>
+        <source>Not changed yet: %1</source>
+        <translation>Aún sin cambiar: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="639"/>
         <source>Profile &quot;%1&quot; created and opened.</source>
         <translation>Perfil &quot;%1&quot; creado y abierto.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="583"/>
+        <location filename="../app/settingspanel.cpp" line="651"/>
         <source>Not opened: %1</source>
         <translation>No se abrió: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="587"/>
+        <location filename="../app/settingspanel.cpp" line="655"/>
         <source>Profile &quot;%1&quot; opened.</source>
         <translation>Perfil &quot;%1&quot; abierto.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="594"/>
+        <location filename="../app/settingspanel.cpp" line="662"/>
         <source>Import a profile</source>
         <translation>Importar un perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="596"/>
+        <location filename="../app/settingspanel.cpp" line="664"/>
         <source>Spoonful profiles (*.json);;All files (*)</source>
         <translation>Perfiles de Spoonful (*.json);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="613"/>
+        <location filename="../app/settingspanel.cpp" line="681"/>
         <source>Export this profile</source>
         <translation>Exportar este perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="616"/>
+        <location filename="../app/settingspanel.cpp" line="684"/>
         <source>Spoonful profiles (*.json)</source>
         <translation>Perfiles de Spoonful (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="633"/>
+        <location filename="../app/settingspanel.cpp" line="701"/>
         <source>Not imported: %1</source>
         <translation>No se importó: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="636"/>
+        <location filename="../app/settingspanel.cpp" line="704"/>
         <source>Imported as &quot;%1&quot; and opened.</source>
         <translation>Importado como &quot;%1&quot; y abierto.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="647"/>
+        <location filename="../app/settingspanel.cpp" line="715"/>
         <source>Exported to %1.</source>
         <translation>Exportado a %1.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="647"/>
+        <location filename="../app/settingspanel.cpp" line="715"/>
         <source>Not exported: %1</source>
         <translation>No se exportó: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="655"/>
+        <location filename="../app/settingspanel.cpp" line="723"/>
         <source>Uploading…</source>
         <translation>Enviando…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="660"/>
+        <location filename="../app/settingspanel.cpp" line="728"/>
         <source>Uploaded: %1.</source>
         <translation>Enviado: %1.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="660"/>
+        <location filename="../app/settingspanel.cpp" line="728"/>
         <source>Not uploaded: %1</source>
         <translation>No se envió: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="670"/>
+        <location filename="../app/settingspanel.cpp" line="738"/>
         <source>This profile now holds the robot&apos;s values.</source>
         <translation>Este perfil tiene ahora los valores del robot.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="671"/>
+        <location filename="../app/settingspanel.cpp" line="739"/>
         <source>Not taken: %1</source>
         <translation>No se tomaron: %1</translation>
     </message>
@@ -1774,37 +2041,37 @@ Software libre.</translation>
 <context>
     <name>spoonful::ui::SlowTry</name>
     <message>
-        <location filename="../app/slowtry.cpp" line="26"/>
+        <location filename="../app/slowtry.cpp" line="27"/>
         <source>A try is under way: wait for it to end, or stop it.</source>
         <translation>Hay una prueba en curso: espere a que termine o deténgala.</translation>
     </message>
     <message>
-        <location filename="../app/slowtry.cpp" line="39"/>
+        <location filename="../app/slowtry.cpp" line="40"/>
         <source>The robot refused the try: %1</source>
         <translation>El robot rechazó la prueba: %1</translation>
     </message>
     <message>
-        <location filename="../app/slowtry.cpp" line="45"/>
+        <location filename="../app/slowtry.cpp" line="46"/>
         <source>Trying at %1 deg/s; the speed goes back to %2 deg/s afterwards.</source>
         <translation>Probando a %1 °/s; después la velocidad vuelve a %2 °/s.</translation>
     </message>
     <message>
-        <location filename="../app/slowtry.cpp" line="48"/>
+        <location filename="../app/slowtry.cpp" line="49"/>
         <source>Trying at the robot&apos;s speed (%1 deg/s).</source>
         <translation>Probando a la velocidad del robot (%1 °/s).</translation>
     </message>
     <message>
-        <location filename="../app/slowtry.cpp" line="60"/>
+        <location filename="../app/slowtry.cpp" line="61"/>
         <source>Could not slow the robot down for the try: %1</source>
         <translation>No se pudo reducir la velocidad del robot para la prueba: %1</translation>
     </message>
     <message>
-        <location filename="../app/slowtry.cpp" line="94"/>
+        <location filename="../app/slowtry.cpp" line="95"/>
         <source>Try over: the speed goes back to %1 deg/s.</source>
         <translation>Prueba terminada: la velocidad vuelve a %1 °/s.</translation>
     </message>
     <message>
-        <location filename="../app/slowtry.cpp" line="94"/>
+        <location filename="../app/slowtry.cpp" line="95"/>
         <source>Try over.</source>
         <translation>Prueba terminada.</translation>
     </message>
@@ -1812,127 +2079,127 @@ Software libre.</translation>
 <context>
     <name>spoonful::ui::StopBar</name>
     <message>
-        <location filename="../app/stopbar.cpp" line="55"/>
+        <location filename="../app/stopbar.cpp" line="57"/>
         <source>Starting up: rising slowly to rest</source>
         <translation>Arrancando: sube despacio a reposo</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="57"/>
+        <location filename="../app/stopbar.cpp" line="59"/>
         <source>Ready, at rest</source>
         <translation>Listo, en reposo</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="59"/>
+        <location filename="../app/stopbar.cpp" line="61"/>
         <source>Jogging</source>
         <translation>Movimiento manual</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="61"/>
+        <location filename="../app/stopbar.cpp" line="63"/>
         <source>Moving to a pose</source>
         <translation>Yendo a una postura</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="63"/>
+        <location filename="../app/stopbar.cpp" line="65"/>
         <source>Scooping food</source>
         <translation>Tomando comida</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="63"/>
+        <location filename="../app/stopbar.cpp" line="65"/>
         <source>Scooping %1</source>
         <translation>Tomando %1</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="65"/>
+        <location filename="../app/stopbar.cpp" line="67"/>
         <source>Carrying to the mouth</source>
         <translation>Llevando a la boca</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="65"/>
+        <location filename="../app/stopbar.cpp" line="67"/>
         <source>Carrying %1 to the mouth</source>
         <translation>Llevando %1 a la boca</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="67"/>
+        <location filename="../app/stopbar.cpp" line="69"/>
         <source>Approaching the mouth slowly</source>
         <translation>Acercándose despacio a la boca</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="69"/>
+        <location filename="../app/stopbar.cpp" line="71"/>
         <source>At the mouth, waiting for the person</source>
         <translation>En la boca, esperando a la persona</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="71"/>
+        <location filename="../app/stopbar.cpp" line="73"/>
         <source>Eating: waiting until the person draws back</source>
         <translation>Comiendo: espera a que la persona se retire</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="73"/>
+        <location filename="../app/stopbar.cpp" line="75"/>
         <source>Returning to rest</source>
         <translation>Volviendo a reposo</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="75"/>
+        <location filename="../app/stopbar.cpp" line="77"/>
         <source>Stopped. Resume continues, any other command starts afresh.</source>
         <translation>Parado. Reanudar continúa; cualquier otra orden empieza de nuevo.</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="77"/>
+        <location filename="../app/stopbar.cpp" line="79"/>
         <source>Unknown state</source>
         <translation>Estado desconocido</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="138"/>
+        <location filename="../app/stopbar.cpp" line="146"/>
         <source>Not connected: there is no robot to stop.</source>
         <translation>Sin conexión: no hay ningún robot que parar.</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="139"/>
+        <location filename="../app/stopbar.cpp" line="147"/>
         <source>Not connected to a robot</source>
         <translation>Sin conexión con un robot</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="142"/>
+        <location filename="../app/stopbar.cpp" line="150"/>
         <source>Waiting for the robot&apos;s status</source>
         <translation>Esperando el estado del robot</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="199"/>
+        <location filename="../app/stopbar.cpp" line="207"/>
         <source>STOP</source>
         <translation>PARAR</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="200"/>
+        <location filename="../app/stopbar.cpp" line="208"/>
         <source>Stop every joint now (Esc or Space, from anywhere in the window)</source>
         <translation>Detiene ya todas las articulaciones (Esc o Espacio, desde cualquier parte de la ventana)</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="201"/>
+        <location filename="../app/stopbar.cpp" line="209"/>
         <source>Stop the robot</source>
         <translation>Parar el robot</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="202"/>
+        <location filename="../app/stopbar.cpp" line="210"/>
         <source>Halts every joint at once. Esc or Space does the same.</source>
         <translation>Detiene todas las articulaciones al instante. Esc o Espacio hacen lo mismo.</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="203"/>
+        <location filename="../app/stopbar.cpp" line="211"/>
         <source>Resume</source>
         <translation>Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="204"/>
+        <location filename="../app/stopbar.cpp" line="212"/>
         <source>Continue what the robot was doing before Stop (Ctrl+R)</source>
         <translation>Continúa lo que hacía el robot antes de Parar (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="205"/>
+        <location filename="../app/stopbar.cpp" line="213"/>
         <source>Resume after stop</source>
         <translation>Reanudar tras la parada</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="206"/>
+        <location filename="../app/stopbar.cpp" line="214"/>
         <source>Robot state</source>
         <translation>Estado del robot</translation>
     </message>
@@ -1940,503 +2207,508 @@ Software libre.</translation>
 <context>
     <name>spoonful::ui::TeachPanel</name>
     <message>
-        <location filename="../app/teachpanel.cpp" line="364"/>
+        <location filename="../app/teachpanel.cpp" line="367"/>
         <source>Base</source>
         <translation>Base</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="364"/>
+        <location filename="../app/teachpanel.cpp" line="367"/>
         <source>Shoulder</source>
         <translation>Hombro</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="364"/>
+        <location filename="../app/teachpanel.cpp" line="367"/>
         <source>Elbow</source>
         <translation>Codo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="365"/>
+        <location filename="../app/teachpanel.cpp" line="368"/>
         <source>Wrist pitch</source>
         <translation>Inclinación de muñeca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="365"/>
+        <location filename="../app/teachpanel.cpp" line="368"/>
         <source>Wrist roll</source>
         <translation>Giro de muñeca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="365"/>
+        <location filename="../app/teachpanel.cpp" line="368"/>
         <source>Gripper</source>
         <translation>Pinza</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="366"/>
+        <location filename="../app/teachpanel.cpp" line="369"/>
         <source>Joints</source>
         <translation>Articulaciones</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="368"/>
+        <location filename="../app/teachpanel.cpp" line="371"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="369"/>
+        <location filename="../app/teachpanel.cpp" line="372"/>
         <source>−</source>
         <translation>−</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="370"/>
+        <location filename="../app/teachpanel.cpp" line="373"/>
         <source>+</source>
         <translation>+</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="371"/>
+        <location filename="../app/teachpanel.cpp" line="374"/>
         <source>Move %1 down</source>
         <translation>%1: mover hacia abajo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="372"/>
+        <location filename="../app/teachpanel.cpp" line="375"/>
         <source>Move %1 up</source>
         <translation>%1: mover hacia arriba</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="373"/>
+        <location filename="../app/teachpanel.cpp" line="376"/>
         <source>Hold to keep moving %1; let go to stop</source>
         <translation>%1: mantenga pulsado para seguir moviendo; suelte para parar</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="375"/>
+        <location filename="../app/teachpanel.cpp" line="378"/>
         <source>%1 angle</source>
         <translation>%1: ángulo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="376"/>
+        <location filename="../app/teachpanel.cpp" line="379"/>
         <source>Drag to move %1; it stops when you let go</source>
         <translation>%1: arrastre para mover; se detiene al soltar</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="377"/>
+        <location filename="../app/teachpanel.cpp" line="380"/>
         <source>%1 angle now</source>
         <translation>%1: ángulo actual</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="379"/>
+        <location filename="../app/teachpanel.cpp" line="382"/>
         <source>Step:</source>
         <translation>Paso:</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="380"/>
+        <location filename="../app/teachpanel.cpp" line="383"/>
         <source>&amp;Fine (%1°)</source>
         <translation>&amp;Fino (%1°)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="381"/>
+        <location filename="../app/teachpanel.cpp" line="384"/>
         <source>&amp;Coarse (%1°)</source>
         <translation>&amp;Grueso (%1°)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="382"/>
+        <location filename="../app/teachpanel.cpp" line="385"/>
         <source>Fine steps of %1 degree</source>
         <translation>Pasos finos de %1 grado</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="383"/>
+        <location filename="../app/teachpanel.cpp" line="386"/>
         <source>Coarse steps of %1 degrees</source>
         <translation>Pasos gruesos de %1 grados</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="384"/>
+        <location filename="../app/teachpanel.cpp" line="387"/>
         <source>Keys: 1-6 choose a joint; Left/Right or -/+ move it (Shift with the arrows: coarse steps). Holding a button or key keeps the joint moving; letting go stops it.</source>
         <translation>Teclas: 1-6 eligen una articulación; Izquierda/Derecha o -/+ la mueven (Mayús con las flechas: pasos gruesos). Mantener pulsado un botón o una tecla sigue moviendo la articulación; al soltarlo, se detiene.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="388"/>
+        <location filename="../app/teachpanel.cpp" line="391"/>
         <source>Move the spoon (kept at its angle)</source>
         <translation>Mover la cuchara (manteniendo su ángulo)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="389"/>
+        <location filename="../app/teachpanel.cpp" line="392"/>
         <source>S&amp;tep:</source>
         <translation>Pa&amp;so:</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="391"/>
+        <location filename="../app/teachpanel.cpp" line="394"/>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="392"/>
+        <location filename="../app/teachpanel.cpp" line="395"/>
         <source>Spoon step size</source>
         <translation>Tamaño del paso de la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="393"/>
+        <location filename="../app/teachpanel.cpp" line="396"/>
         <source>&amp;Up</source>
         <translation>&amp;Arriba</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="394"/>
+        <location filename="../app/teachpanel.cpp" line="397"/>
         <source>&amp;Down</source>
         <translation>Aba&amp;jo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="395"/>
+        <location filename="../app/teachpanel.cpp" line="398"/>
         <source>Towards the &amp;mouth</source>
         <translation>Hacia la &amp;boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="396"/>
+        <location filename="../app/teachpanel.cpp" line="399"/>
         <source>&amp;Away from the mouth</source>
         <translation>&amp;Lejos de la boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="397"/>
+        <location filename="../app/teachpanel.cpp" line="400"/>
         <source>&amp;Left</source>
         <translation>&amp;Izquierda</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="398"/>
+        <location filename="../app/teachpanel.cpp" line="401"/>
         <source>&amp;Right</source>
         <translation>&amp;Derecha</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="399"/>
+        <location filename="../app/teachpanel.cpp" line="402"/>
         <source>Le&amp;vel the spoon</source>
         <translation>Ni&amp;velar la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="400"/>
+        <location filename="../app/teachpanel.cpp" line="403"/>
         <source>Spoon up</source>
         <translation>Cuchara hacia arriba</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="401"/>
+        <location filename="../app/teachpanel.cpp" line="404"/>
         <source>Spoon down</source>
         <translation>Cuchara hacia abajo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="402"/>
+        <location filename="../app/teachpanel.cpp" line="405"/>
         <source>Spoon towards the mouth</source>
         <translation>Cuchara hacia la boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="403"/>
+        <location filename="../app/teachpanel.cpp" line="406"/>
         <source>Spoon away from the mouth</source>
         <translation>Cuchara lejos de la boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="404"/>
+        <location filename="../app/teachpanel.cpp" line="407"/>
         <source>Spoon to the robot&apos;s left</source>
         <translation>Cuchara hacia la izquierda del robot</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="405"/>
+        <location filename="../app/teachpanel.cpp" line="408"/>
         <source>Spoon to the robot&apos;s right</source>
         <translation>Cuchara hacia la derecha del robot</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="406"/>
+        <location filename="../app/teachpanel.cpp" line="409"/>
         <source>Level the spoon</source>
         <translation>Nivelar la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="407"/>
+        <location filename="../app/teachpanel.cpp" line="410"/>
         <source>To the robot&apos;s left, looking from the robot towards the mouth</source>
         <translation>Hacia la izquierda del robot, mirando desde el robot hacia la boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="408"/>
+        <location filename="../app/teachpanel.cpp" line="411"/>
         <source>To the robot&apos;s right, looking from the robot towards the mouth</source>
         <translation>Hacia la derecha del robot, mirando desde el robot hacia la boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="409"/>
+        <location filename="../app/teachpanel.cpp" line="412"/>
         <source>Turn the spoon level without moving its tip</source>
         <translation>Poner la cuchara horizontal sin mover su punta</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="410"/>
+        <location filename="../app/teachpanel.cpp" line="413"/>
         <source>Spoon position</source>
         <translation>Posición de la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="412"/>
+        <location filename="../app/teachpanel.cpp" line="415"/>
         <source>Save the present pose</source>
         <translation>Guardar la pose actual</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="413"/>
+        <location filename="../app/teachpanel.cpp" line="416"/>
         <source>&amp;Pose:</source>
         <translation>&amp;Pose:</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="414"/>
+        <location filename="../app/teachpanel.cpp" line="417"/>
         <source>approach</source>
         <translation>aproximación</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="414"/>
+        <location filename="../app/teachpanel.cpp" line="417"/>
         <source>dip</source>
         <translation>inmersión</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="414"/>
+        <location filename="../app/teachpanel.cpp" line="417"/>
         <source>scoop</source>
         <translation>recogida</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="414"/>
+        <location filename="../app/teachpanel.cpp" line="417"/>
         <source>lift</source>
         <translation>elevación</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="416"/>
+        <location filename="../app/teachpanel.cpp" line="419"/>
         <source>Rest</source>
         <translation>Reposo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="417"/>
+        <location filename="../app/teachpanel.cpp" line="420"/>
         <source>Mouth</source>
         <translation>Boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="418"/>
-        <location filename="../app/teachpanel.cpp" line="565"/>
+        <location filename="../app/teachpanel.cpp" line="421"/>
+        <location filename="../app/teachpanel.cpp" line="573"/>
         <source>Bowl %1: %2</source>
         <translation>Cuenco %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="421"/>
+        <location filename="../app/teachpanel.cpp" line="424"/>
         <source>Pose to save or try</source>
         <translation>Pose que guardar o probar</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="422"/>
+        <location filename="../app/teachpanel.cpp" line="425"/>
         <source>&amp;Save pose</source>
         <translation>G&amp;uardar pose</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="423"/>
+        <location filename="../app/teachpanel.cpp" line="426"/>
         <source>Save the arm&apos;s present pose to the chosen pose</source>
         <translation>Guardar la pose actual del brazo en la pose elegida</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="424"/>
+        <location filename="../app/teachpanel.cpp" line="427"/>
         <source>The feeding cycles that use this pose are checked first: reachable, within the joint limits, above the table, spoon level while carrying food</source>
         <translation>Antes se comprueban los ciclos de alimentación que usan esta pose: alcanzable, dentro de los límites de las articulaciones, por encima de la mesa, cuchara horizontal al llevar comida</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="426"/>
+        <location filename="../app/teachpanel.cpp" line="429"/>
         <source>A saved pose goes to the robot&apos;s working memory and to this console&apos;s profile. &quot;Keep on the robot&quot; stores everything in the robot&apos;s memory.</source>
         <translation>Una pose guardada va a la memoria de trabajo del robot y al perfil de esta consola. &quot;Conservar en el robot&quot; almacena todo en la memoria del robot.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="429"/>
+        <location filename="../app/teachpanel.cpp" line="432"/>
         <source>Food names</source>
         <translation>Nombres de las comidas</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="431"/>
+        <location filename="../app/teachpanel.cpp" line="434"/>
         <source>Bowl %1:</source>
         <translation>Cuenco %1:</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="432"/>
+        <location filename="../app/teachpanel.cpp" line="435"/>
         <source>Food in bowl %1</source>
         <translation>Comida del cuenco %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="433"/>
-        <source>Up to %1 letters a-z, spaces and hyphens; Enter sends it</source>
-        <translation>Hasta %1 letras a-z, espacios y guiones; Intro lo envía</translation>
+        <location filename="../app/teachpanel.cpp" line="804"/>
+        <source>Bowl %1: %2.</source>
+        <translation>Cuenco %1: %2.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="436"/>
+        <location filename="../app/teachpanel.cpp" line="441"/>
         <source>Send &amp;names</source>
         <translation>Enviar &amp;nombres</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="437"/>
+        <location filename="../app/teachpanel.cpp" line="442"/>
         <source>Send the changed food names to the robot</source>
         <translation>Enviar al robot los nombres de comida cambiados</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="439"/>
+        <location filename="../app/teachpanel.cpp" line="444"/>
         <source>Try it</source>
         <translation>Probar</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="440"/>
+        <location filename="../app/teachpanel.cpp" line="445"/>
         <source>Tr&amp;y speed:</source>
         <translation>Velocidad de p&amp;rueba:</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="441"/>
+        <location filename="../app/teachpanel.cpp" line="446"/>
         <source> deg/s</source>
         <translation> °/s</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="442"/>
+        <location filename="../app/teachpanel.cpp" line="447"/>
         <source>Speed for trying</source>
         <translation>Velocidad para las pruebas</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="443"/>
+        <location filename="../app/teachpanel.cpp" line="448"/>
         <source>&amp;Go to the chosen pose</source>
         <translation>Ir a la pose &amp;elegida</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="444"/>
+        <location filename="../app/teachpanel.cpp" line="449"/>
         <source>Go slowly to the chosen pose</source>
         <translation>Ir despacio a la pose elegida</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="445"/>
+        <location filename="../app/teachpanel.cpp" line="450"/>
         <source>&amp;Bowl:</source>
         <translation>Cuen&amp;co:</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="448"/>
+        <location filename="../app/teachpanel.cpp" line="453"/>
         <source>Try a &amp;whole cycle</source>
         <translation>Probar un ciclo co&amp;mpleto</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="565"/>
+        <location filename="../app/teachpanel.cpp" line="573"/>
         <source>Bowl %1</source>
         <translation>Cuenco %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="447"/>
+        <location filename="../app/teachpanel.cpp" line="452"/>
         <source>Bowl to try</source>
         <translation>Cuenco para la prueba</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="449"/>
+        <location filename="../app/teachpanel.cpp" line="436"/>
+        <source>Up to %1 letters a-z, spaces and hyphens; not a command word such as &quot;stop&quot;, and not another bowl&apos;s name. Enter sends the changed names</source>
+        <translation>Hasta %1 letras a-z, espacios y guiones; ninguna orden como «stop» y no el nombre de otro cuenco. Intro envía los nombres cambiados</translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="454"/>
         <source>Try a whole feeding cycle slowly</source>
         <translation>Probar despacio un ciclo de alimentación completo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="450"/>
+        <location filename="../app/teachpanel.cpp" line="455"/>
         <source>&amp;Keep on the robot</source>
         <translation>C&amp;onservar en el robot</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="451"/>
+        <location filename="../app/teachpanel.cpp" line="456"/>
         <source>Store everything the robot holds now in its memory</source>
         <translation>Almacenar en su memoria todo lo que el robot tiene ahora</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="452"/>
+        <location filename="../app/teachpanel.cpp" line="457"/>
         <source>A try lowers the robot&apos;s speed to the try speed, runs the pose or the cycle, and puts the speed back when it is over (the cycle is done, the move arrived, or the arm is idle again). Stop works as always.</source>
         <translation>Una prueba baja la velocidad del robot a la velocidad de prueba, ejecuta la pose o el ciclo y restablece la velocidad al terminar (el ciclo ha acabado, el movimiento ha llegado o el brazo vuelve a estar inactivo). Parar funciona como siempre.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="491"/>
+        <location filename="../app/teachpanel.cpp" line="496"/>
         <source>No robot connected: connect one to teach it.</source>
         <translation>Ningún robot conectado: conecte uno para enseñarle.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="495"/>
+        <location filename="../app/teachpanel.cpp" line="500"/>
         <source>Connecting to the robot…</source>
         <translation>Conectando con el robot…</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="498"/>
+        <location filename="../app/teachpanel.cpp" line="503"/>
         <source>This robot&apos;s firmware does not speak this console&apos;s protocol: see the connection.</source>
         <translation>El firmware de este robot no habla el protocolo de esta consola: consulte la conexión.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="502"/>
+        <location filename="../app/teachpanel.cpp" line="507"/>
         <source>Waiting for the robot&apos;s status…</source>
         <translation>Esperando el estado del robot…</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="504"/>
+        <location filename="../app/teachpanel.cpp" line="509"/>
         <source>The robot is starting up (a slow move to rest); jogging works once it is done.</source>
         <translation>El robot está arrancando (un movimiento lento a reposo); el movimiento paso a paso funcionará cuando termine.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="506"/>
+        <location filename="../app/teachpanel.cpp" line="511"/>
         <source>Ready. Selected joint: %1.</source>
         <translation>Listo. Articulación seleccionada: %1.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="519"/>
+        <location filename="../app/teachpanel.cpp" line="524"/>
         <source>%1°</source>
         <translation>%1°</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="530"/>
+        <location filename="../app/teachpanel.cpp" line="535"/>
         <source>Spoon tip: x %1, y %2, z %3 in; pitch %4° (0 is level)</source>
         <translation>Punta de la cuchara: x %1, y %2, z %3 pulg.; inclinación %4° (0 es horizontal)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="546"/>
+        <location filename="../app/teachpanel.cpp" line="551"/>
         <source>The robot stopped jogging: the jog lines stopped coming in time.</source>
         <translation>El robot dejó de moverse paso a paso: las órdenes de movimiento no llegaron a tiempo.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="579"/>
+        <location filename="../app/teachpanel.cpp" line="587"/>
         <source>The robot holds: %1</source>
         <translation>El robot tiene: %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="74"/>
+        <location filename="../app/teachpanel.cpp" line="65"/>
         <source>Joint %1 is at its limit.</source>
         <translation>La articulación %1 está en su límite.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="75"/>
+        <location filename="../app/teachpanel.cpp" line="66"/>
         <source>The robot refused the jog: %1</source>
         <translation>El robot rechazó el movimiento paso a paso: %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="750"/>
+        <location filename="../app/teachpanel.cpp" line="63"/>
         <source>The robot refused the move: %1</source>
         <translation>El robot rechazó el movimiento: %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="743"/>
+        <location filename="../app/teachpanel.cpp" line="751"/>
         <source>Not moved: %1</source>
         <translation>No se movió: %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="770"/>
+        <location filename="../app/teachpanel.cpp" line="776"/>
         <source>Not saved: %1</source>
         <translation>No se guardó: %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="773"/>
+        <location filename="../app/teachpanel.cpp" line="779"/>
         <source>Saved the present pose as &quot;%1&quot; on the robot.</source>
         <translation>Pose actual guardada como &quot;%1&quot; en el robot.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="791"/>
-        <source>Food %1 not sent: %2</source>
-        <translation>Comida %1 no enviada: %2</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="795"/>
-        <source>Bowl %1 has no food name now.</source>
-        <translation>El cuenco %1 ya no tiene nombre de comida.</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="796"/>
-        <source>Bowl %1 holds &quot;%2&quot; now.</source>
-        <translation>El cuenco %1 contiene ahora &quot;%2&quot;.</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="812"/>
+        <location filename="../app/teachpanel.cpp" line="816"/>
         <source>The robot has these names already.</source>
         <translation>El robot ya tiene estos nombres.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="823"/>
+        <location filename="../app/teachpanel.cpp" line="824"/>
+        <source>Food names not sent: %1</source>
+        <translation>Nombres de comida no enviados: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="831"/>
+        <source>bowl %1 &quot;%2&quot;</source>
+        <translation>cuenco %1 «%2»</translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="832"/>
+        <source>The robot has the food names: %1.</source>
+        <translation>El robot tiene los nombres de comida: %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="847"/>
         <source>Stored: the robot keeps what it holds now after power-off.</source>
         <translation>Almacenado: el robot conserva lo que tiene ahora aunque se apague.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="824"/>
+        <location filename="../app/teachpanel.cpp" line="848"/>
         <source>Not stored: %1</source>
         <translation>No se almacenó: %1</translation>
     </message>
@@ -2561,139 +2833,144 @@ Software libre.</translation>
 <context>
     <name>spoonful::ui::VoicePanel</name>
     <message>
-        <location filename="../app/voicepanel.cpp" line="103"/>
+        <location filename="../app/voicepanel.cpp" line="104"/>
         <source>&amp;Phrase:</source>
         <translation>&amp;Frase:</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="104"/>
+        <location filename="../app/voicepanel.cpp" line="105"/>
         <source>Phrase to send to the robot</source>
         <translation>Frase que enviar al robot</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="105"/>
+        <location filename="../app/voicepanel.cpp" line="106"/>
         <source>e.g. I want soup</source>
         <translation>p. ej. quiero sopa</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="106"/>
+        <location filename="../app/voicepanel.cpp" line="107"/>
         <source>What a phone&apos;s voice app would send; Enter sends it</source>
         <translation>Lo que enviaría la aplicación de voz de un teléfono; Intro la envía</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="107"/>
+        <location filename="../app/voicepanel.cpp" line="108"/>
         <source>&amp;Send</source>
         <translation>&amp;Enviar</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="108"/>
+        <location filename="../app/voicepanel.cpp" line="109"/>
         <source>Send the phrase to the robot</source>
         <translation>Enviar la frase al robot</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="109"/>
+        <location filename="../app/voicepanel.cpp" line="110"/>
         <source>The robot will read:</source>
         <translation>El robot entenderá:</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="110"/>
+        <location filename="../app/voicepanel.cpp" line="111"/>
         <source>What the robot will make of the phrase</source>
         <translation>Lo que el robot entenderá de la frase</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="111"/>
+        <location filename="../app/voicepanel.cpp" line="112"/>
         <source>&amp;History</source>
         <translation>&amp;Historial</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="112"/>
+        <location filename="../app/voicepanel.cpp" line="113"/>
         <source>Phrase</source>
         <translation>Frase</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="112"/>
+        <location filename="../app/voicepanel.cpp" line="113"/>
         <source>Understood as</source>
         <translation>Entendido como</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="112"/>
+        <location filename="../app/voicepanel.cpp" line="113"/>
         <source>Reply</source>
         <translation>Respuesta</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="112"/>
+        <location filename="../app/voicepanel.cpp" line="113"/>
         <source>What followed</source>
         <translation>Qué ocurrió después</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="113"/>
+        <location filename="../app/voicepanel.cpp" line="114"/>
         <source>Phrases sent and what the robot did</source>
         <translation>Frases enviadas y lo que hizo el robot</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="114"/>
+        <location filename="../app/voicepanel.cpp" line="115"/>
         <source>C&amp;lear history</source>
         <translation>&amp;Borrar historial</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="115"/>
+        <location filename="../app/voicepanel.cpp" line="116"/>
         <source>Clear the history</source>
         <translation>Borrar el historial</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="132"/>
+        <location filename="../app/voicepanel.cpp" line="133"/>
         <source>Type what the person would say. The robot matches it against its food names as it would a phone&apos;s voice app.</source>
         <translation>Escriba lo que diría la persona. El robot lo compara con sus nombres de comida, como haría con la aplicación de voz de un teléfono.</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="134"/>
+        <location filename="../app/voicepanel.cpp" line="135"/>
         <source>No robot connected: phrases can be sent once a robot is connected.</source>
         <translation>Ningún robot conectado: podrá enviar frases cuando haya un robot conectado.</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="141"/>
+        <location filename="../app/voicepanel.cpp" line="142"/>
         <source>too long: the robot takes at most %1 bytes</source>
         <translation>demasiado larga: el robot admite como máximo %1 bytes</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="143"/>
+        <location filename="../app/voicepanel.cpp" line="144"/>
         <source>bowl %1: %2</source>
         <translation>cuenco %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="144"/>
+        <location filename="../app/voicepanel.cpp" line="145"/>
         <source>stop</source>
         <translation>parar</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="145"/>
+        <location filename="../app/voicepanel.cpp" line="146"/>
         <source>resume</source>
         <translation>reanudar</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="146"/>
+        <location filename="../app/voicepanel.cpp" line="147"/>
         <source>none: no food name is close</source>
         <translation>nada: ningún nombre de comida se parece</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="147"/>
+        <location filename="../app/voicepanel.cpp" line="148"/>
         <source>ambiguous: %1 or %2</source>
         <translation>ambigua: %1 o %2</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="148"/>
+        <location filename="../app/voicepanel.cpp" line="149"/>
         <source>nothing to send</source>
         <translation>nada que enviar</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="159"/>
+        <location filename="../app/voicepanel.cpp" line="160"/>
         <source>(no robot connected: its food names are not known)</source>
         <translation>(ningún robot conectado: no se conocen sus nombres de comida)</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="183"/>
+        <location filename="../app/voicepanel.cpp" line="184"/>
         <source>sent…</source>
         <translation>enviada…</translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="205"/>
+        <source>error %1: %2</source>
+        <translation>error %1: %2</translation>
     </message>
 </context>
 </TS>

@@ -88,11 +88,243 @@
     </message>
 </context>
 <context>
+    <name>spoonful::ConsoleModel</name>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="408"/>
+        <location filename="../core/consolemodel.cpp" line="426"/>
+        <location filename="../core/consolemodel.cpp" line="567"/>
+        <location filename="../core/consolemodel.cpp" line="743"/>
+        <source>Food %1: %2</source>
+        <translation>Aliment %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="784"/>
+        <source>Food %1: the robot refused a stand-in name on the way to the new names: %2</source>
+        <translation>Aliment %1 : le robot a refusé un nom provisoire en route vers les nouveaux noms : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="786"/>
+        <source>Food %1: the robot refused: %2</source>
+        <translation>Aliment %1 : le robot a refusé : %2</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::FoodNames</name>
+    <message>
+        <location filename="../core/foodnames.cpp" line="46"/>
+        <source>Every bowl needs a name: the person orders food by its name</source>
+        <translation>Chaque bol a besoin d’un nom : la personne demande l’aliment par son nom</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="49"/>
+        <source>A food name has at most %1 characters</source>
+        <translation>Un nom d’aliment a au plus %1 caractères</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="52"/>
+        <source>A food name holds only letters a-z, spaces and hyphens, with no space at either end</source>
+        <translation>Un nom d’aliment ne contient que des lettres a-z, des espaces et des traits d’union, sans espace au début ni à la fin</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="56"/>
+        <source>A food name needs at least one letter</source>
+        <translation>Un nom d’aliment doit contenir au moins une lettre</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="71"/>
+        <source>&quot;%1&quot; is heard as a command (stop or resume): a bowl with it in its name could stop the arm or be served by a resume</source>
+        <translation>« %1 » s’entend comme un ordre (arrêter ou reprendre) : un bol avec ce mot dans son nom pourrait arrêter le bras ou être servi par un « reprendre »</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="77"/>
+        <source>Bowl %1 has this name already: the person could not say which bowl they want</source>
+        <translation>Le bol %1 a déjà ce nom : la personne ne pourrait pas dire quel bol elle veut</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="106"/>
+        <source>&quot;%1&quot; cannot be in a food name (letters a-z, space and - only)</source>
+        <translation>« %1 » ne peut pas figurer dans un nom d’aliment (lettres a-z, espace et - seulement)</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="119"/>
+        <source>A food name cannot start with a space</source>
+        <translation>Un nom d’aliment ne peut pas commencer par une espace</translation>
+    </message>
+    <message>
+        <location filename="../core/foodnames.cpp" line="126"/>
+        <source>A food name cannot end with a space</source>
+        <translation>Un nom d’aliment ne peut pas finir par une espace</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::QtBluetoothBackend</name>
     <message>
         <location filename="../core/bluetoothbackend.cpp" line="94"/>
         <source>the Bluetooth adapter cannot look up that device&apos;s services</source>
         <translation>l&apos;adaptateur Bluetooth ne peut pas interroger les services de cet appareil</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::RobotWords</name>
+    <message>
+        <location filename="../core/robotwords.cpp" line="17"/>
+        <source>No error</source>
+        <translation>Aucune erreur</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="19"/>
+        <source>The robot does not know that command or setting</source>
+        <translation>Le robot ne connaît pas cette commande ou ce réglage</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="21"/>
+        <source>The command was not written as the robot expects</source>
+        <translation>La commande n’est pas écrite comme le robot l’attend</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="23"/>
+        <source>A value is outside what the robot allows (joint limits included)</source>
+        <translation>Une valeur sort de ce que le robot permet (limites des articulations comprises)</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="26"/>
+        <source>The line was too long for the robot</source>
+        <translation>La ligne était trop longue pour le robot</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="28"/>
+        <source>The line held a character the robot does not take</source>
+        <translation>La ligne contenait un caractère que le robot n’accepte pas</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="31"/>
+        <source>The robot understood no food and no command</source>
+        <translation>Le robot n’a compris aucun aliment ni aucun ordre</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="33"/>
+        <source>The words name two foods equally well: the robot moves nothing</source>
+        <translation>Les mots désignent deux aliments aussi bien l’un que l’autre : le robot ne bouge pas</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="36"/>
+        <source>The arm is busy with a cycle or a move: stop it first</source>
+        <translation>Le bras est occupé par un cycle ou un mouvement : arrêtez-le d’abord</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="39"/>
+        <source>The face sensor is not working: the arm does not go to the mouth</source>
+        <translation>Le capteur du visage ne fonctionne pas : le bras ne va pas à la bouche</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="42"/>
+        <source>The robot is still starting up</source>
+        <translation>Le robot est encore en train de démarrer</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="44"/>
+        <source>The spoon would go below the table</source>
+        <translation>La cuillère passerait sous la table</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="46"/>
+        <source>The robot&apos;s memory did not keep what was written</source>
+        <translation>La mémoire du robot n’a pas gardé ce qui a été écrit</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="49"/>
+        <source>There is nothing to resume</source>
+        <translation>Il n’y a rien à reprendre</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="51"/>
+        <source>Part of the line was lost on the way: the robot ignored it</source>
+        <translation>Une partie de la ligne s’est perdue en route : le robot l’a ignorée</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="54"/>
+        <source>The person is at the spoon: the arm waits until they have drawn back</source>
+        <translation>La personne est à la cuillère : le bras attend qu’elle se soit retirée</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="57"/>
+        <source>That name cannot be a food: it must hold a letter, be no command word such as &quot;stop&quot; or &quot;resume&quot;, and differ from the other bowls&apos; names</source>
+        <translation>Ce nom ne peut pas être un aliment : il doit contenir une lettre, ne pas être un ordre comme « stop » ou « resume » et différer des noms des autres bols</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="61"/>
+        <source>The robot answered error %1, which this console does not know</source>
+        <translation>Le robot a répondu par l’erreur %1, que cette console ne connaît pas</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="71"/>
+        <source>The robot went away before it answered</source>
+        <translation>Le robot s’est déconnecté avant de répondre</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="73"/>
+        <source>The robot did not answer in time</source>
+        <translation>Le robot n’a pas répondu à temps</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="82"/>
+        <source>The arm stopped short of the mouth: the face is closer than the taught mouth</source>
+        <translation>Le bras s’est arrêté avant la bouche : le visage est plus près que la bouche apprise</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="84"/>
+        <source>The arm stopped</source>
+        <translation>Le bras s’est arrêté</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="86"/>
+        <source>The arm carries on</source>
+        <translation>Le bras continue</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="88"/>
+        <source>The robot was reset: it holds where it is</source>
+        <translation>Le robot a été réinitialisé : il reste où il est</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="90"/>
+        <source>The arm stopped: the spoon would have gone below the table</source>
+        <translation>Le bras s’est arrêté : la cuillère serait passée sous la table</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="92"/>
+        <source>Jogging stopped: the jog commands stopped coming</source>
+        <translation>Le déplacement manuel s’est arrêté : les ordres ont cessé d’arriver</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="95"/>
+        <source>The robot restarted after a fault: the arm holds where it was</source>
+        <translation>Le robot a redémarré après une panne : le bras reste où il était</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="97"/>
+        <source>The robot restarted: the arm holds where it was</source>
+        <translation>Le robot a redémarré : le bras reste où il était</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="98"/>
+        <source>The robot was switched on</source>
+        <translation>Le robot a été allumé</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="104"/>
+        <source>Bowl %1: the face is closer than the taught mouth, so the spoon stopped there</source>
+        <translation>Bol %1 : le visage est plus près que la bouche apprise, la cuillère s’est donc arrêtée là</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="107"/>
+        <source>Bowl %1: the spoonful was abandoned</source>
+        <translation>Bol %1 : la cuillerée a été abandonnée</translation>
+    </message>
+    <message>
+        <location filename="../core/robotwords.cpp" line="109"/>
+        <source>Bowl %1: nobody came to the spoon in time; the arm goes back</source>
+        <translation>Bol %1 : personne n’est venu à la cuillère à temps ; le bras revient</translation>
     </message>
 </context>
 <context>
@@ -1104,17 +1336,27 @@
 <context>
     <name>spoonful::ui::MainWindow</name>
     <message>
-        <location filename="../app/mainwindow.cpp" line="91"/>
+        <location filename="../app/mainwindow.cpp" line="92"/>
         <source>Stop sent.</source>
         <translation>Arrêt envoyé.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="172"/>
+        <location filename="../app/mainwindow.cpp" line="116"/>
+        <source>Resumed.</source>
+        <translation>Repris.</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="116"/>
+        <source>Not resumed: %1.</source>
+        <translation>Non repris : %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="197"/>
         <source>Keyboard</source>
         <translation>Clavier</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="173"/>
+        <location filename="../app/mainwindow.cpp" line="198"/>
         <source>Esc: Stop, from anywhere, even while typing.
 Space: Stop, except in a text field, where it types a space.
 Enter: press the focused button (Space is Stop).
@@ -1129,12 +1371,12 @@ Ctrl+1 ... Ctrl+6 : Connexion, En direct, Apprentissage, Réglages, Voix, Trafic
 Tab, Maj+Tab : passer d&apos;une commande à l&apos;autre ; Alt + lettre soulignée : cette commande.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="181"/>
+        <location filename="../app/mainwindow.cpp" line="206"/>
         <source>About Spoonful Console</source>
         <translation>À propos de Spoonful Console</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="182"/>
+        <location filename="../app/mainwindow.cpp" line="207"/>
         <source>Spoonful Console
 
 Teach, watch and relay voice to a Spoonful feeding robot, or to the simulated one.
@@ -1145,117 +1387,117 @@ Apprenez, surveillez et transmettez la voix à un robot d&apos;aide au repas Spo
 Logiciel libre.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="190"/>
+        <location filename="../app/mainwindow.cpp" line="215"/>
         <source>Spoonful Console</source>
         <translation>Spoonful Console</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="191"/>
+        <location filename="../app/mainwindow.cpp" line="216"/>
         <source>Connect</source>
         <translation>Connexion</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="191"/>
+        <location filename="../app/mainwindow.cpp" line="216"/>
         <source>Live</source>
         <translation>En direct</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="191"/>
+        <location filename="../app/mainwindow.cpp" line="216"/>
         <source>Teach</source>
         <translation>Apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="191"/>
+        <location filename="../app/mainwindow.cpp" line="216"/>
         <source>Settings</source>
         <translation>Réglages</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="192"/>
+        <location filename="../app/mainwindow.cpp" line="217"/>
         <source>Voice</source>
         <translation>Voix</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="192"/>
+        <location filename="../app/mainwindow.cpp" line="217"/>
         <source>Traffic</source>
         <translation>Trafic</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="195"/>
+        <location filename="../app/mainwindow.cpp" line="220"/>
         <source>%1 (Ctrl+%2)</source>
         <translation>%1 (Ctrl+%2)</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="198"/>
+        <location filename="../app/mainwindow.cpp" line="223"/>
         <source>Views</source>
         <translation>Vues</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="199"/>
+        <location filename="../app/mainwindow.cpp" line="224"/>
         <source>Connection status</source>
         <translation>État de la connexion</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="201"/>
+        <location filename="../app/mainwindow.cpp" line="226"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="202"/>
+        <location filename="../app/mainwindow.cpp" line="227"/>
         <source>&amp;Stop</source>
         <translation>&amp;Arrêter</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="202"/>
+        <location filename="../app/mainwindow.cpp" line="227"/>
         <source>Esc, Space</source>
         <translation>Échap, Espace</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="203"/>
+        <location filename="../app/mainwindow.cpp" line="228"/>
         <source>R&amp;esume</source>
         <translation>Re&amp;prendre</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="204"/>
+        <location filename="../app/mainwindow.cpp" line="229"/>
         <source>Connect to the s&amp;imulated robot</source>
         <translation>Se connecter au robot &amp;simulé</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="205"/>
+        <location filename="../app/mainwindow.cpp" line="230"/>
         <source>&amp;Disconnect</source>
         <translation>&amp;Déconnecter</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="206"/>
+        <location filename="../app/mainwindow.cpp" line="231"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="207"/>
+        <location filename="../app/mainwindow.cpp" line="232"/>
         <source>&amp;View</source>
         <translation>A&amp;ffichage</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="208"/>
+        <location filename="../app/mainwindow.cpp" line="233"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="209"/>
+        <location filename="../app/mainwindow.cpp" line="234"/>
         <source>&amp;System language</source>
         <translation>Langue du &amp;système</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="210"/>
+        <location filename="../app/mainwindow.cpp" line="235"/>
         <source>&amp;Help</source>
         <translation>Aid&amp;e</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="211"/>
+        <location filename="../app/mainwindow.cpp" line="236"/>
         <source>&amp;Keyboard</source>
         <translation>&amp;Clavier</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="212"/>
+        <location filename="../app/mainwindow.cpp" line="237"/>
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
@@ -1263,510 +1505,535 @@ Logiciel libre.</translation>
 <context>
     <name>spoonful::ui::SettingsPanel</name>
     <message>
-        <location filename="../app/settingspanel.cpp" line="68"/>
+        <location filename="../app/settingspanel.cpp" line="69"/>
         <source>No profile could be opened or made: %1</source>
         <translation>Aucun profil n&apos;a pu être ouvert ni créé : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="80"/>
+        <location filename="../app/settingspanel.cpp" line="81"/>
         <source>Uploading: %1 of %2 changes sent…</source>
         <translation>Envoi : %1 modifications sur %2 envoyées…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="281"/>
+        <location filename="../app/settingspanel.cpp" line="301"/>
         <source>Servo &amp;speed:</source>
         <translation>&amp;Vitesse des servos :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="282"/>
+        <location filename="../app/settingspanel.cpp" line="302"/>
         <source>Slower &amp;approach near the mouth:</source>
         <translation>&amp;Approche ralentie près de la bouche :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="284"/>
+        <location filename="../app/settingspanel.cpp" line="304"/>
         <source>&amp;Presence threshold (ZX distance):</source>
         <translation>Seuil de présence (distance &amp;ZX) :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="285"/>
+        <location filename="../app/settingspanel.cpp" line="305"/>
         <source>&amp;Draw-back time:</source>
         <translation>&amp;Délai de recul :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="286"/>
+        <location filename="../app/settingspanel.cpp" line="306"/>
         <source>Closest face at the &amp;mouth (ZX distance, 0: off):</source>
         <translation>Visage le plus proche à la &amp;bouche (distance ZX, 0 : désactivé) :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="287"/>
+        <location filename="../app/settingspanel.cpp" line="307"/>
         <source>&amp;Wait at the mouth (0: for ever):</source>
         <translation>Attente à la bouche (0 : &amp;sans limite) :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="288"/>
+        <location filename="../app/settingspanel.cpp" line="308"/>
         <source>&amp;Bowls in use:</source>
         <translation>Bols &amp;utilisés :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="289"/>
+        <location filename="../app/settingspanel.cpp" line="309"/>
         <source>&amp;Table plane (height in the base frame):</source>
         <translation>Plan de la table (&amp;hauteur dans le repère de la base) :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="290"/>
+        <location filename="../app/settingspanel.cpp" line="310"/>
         <source>Base offset:</source>
         <translation>Décalage de la base :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="291"/>
+        <location filename="../app/settingspanel.cpp" line="311"/>
         <source>Shoulder offset:</source>
         <translation>Décalage de l&apos;épaule :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="292"/>
+        <location filename="../app/settingspanel.cpp" line="312"/>
         <source>Elbow offset:</source>
         <translation>Décalage du coude :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="293"/>
+        <location filename="../app/settingspanel.cpp" line="313"/>
         <source>Wrist offset:</source>
         <translation>Décalage du poignet :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="294"/>
+        <location filename="../app/settingspanel.cpp" line="314"/>
         <source>Base direction:</source>
         <translation>Sens de la base :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="295"/>
+        <location filename="../app/settingspanel.cpp" line="315"/>
         <source>Shoulder direction:</source>
         <translation>Sens de l&apos;épaule :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="296"/>
+        <location filename="../app/settingspanel.cpp" line="316"/>
         <source>Elbow direction:</source>
         <translation>Sens du coude :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="297"/>
+        <location filename="../app/settingspanel.cpp" line="317"/>
         <source>Wrist direction:</source>
         <translation>Sens du poignet :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="306"/>
+        <location filename="../app/settingspanel.cpp" line="326"/>
         <source> deg/s</source>
         <translation> °/s</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="307"/>
+        <location filename="../app/settingspanel.cpp" line="327"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="308"/>
+        <location filename="../app/settingspanel.cpp" line="328"/>
         <source> ms</source>
         <translation> ms</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="309"/>
+        <location filename="../app/settingspanel.cpp" line="329"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="310"/>
+        <location filename="../app/settingspanel.cpp" line="330"/>
         <source> in</source>
         <translation> po</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="314"/>
+        <location filename="../app/settingspanel.cpp" line="334"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="321"/>
+        <location filename="../app/settingspanel.cpp" line="342"/>
+        <source>Food in bowl %1:</source>
+        <translation>Aliment du bol %1 :</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="343"/>
+        <source>Food in bowl %1</source>
+        <translation>Aliment du bol %1</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="344"/>
+        <source>How the person orders this bowl: up to %1 letters a-z, spaces and hyphens, no command word such as &quot;stop&quot;, not another bowl&apos;s name</source>
+        <translation>Comment la personne demande ce bol : jusqu’à %1 lettres a-z, espaces et traits d’union, aucun ordre comme « stop », pas le nom d’un autre bol</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="349"/>
         <source>Profile</source>
         <translation>Profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="323"/>
+        <location filename="../app/settingspanel.cpp" line="351"/>
         <source>Profile in use</source>
         <translation>Profil utilisé</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="324"/>
+        <location filename="../app/settingspanel.cpp" line="352"/>
         <source>Switch to another profile (person and setting)</source>
         <translation>Passer à un autre profil (personne et lieu)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="325"/>
+        <location filename="../app/settingspanel.cpp" line="353"/>
         <source>&amp;Name:</source>
         <translation>&amp;Nom :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="328"/>
+        <location filename="../app/settingspanel.cpp" line="356"/>
         <source>N&amp;otes:</source>
         <translation>N&amp;otes :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="329"/>
+        <location filename="../app/settingspanel.cpp" line="357"/>
         <source>Profile name</source>
         <translation>Nom du profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="330"/>
+        <location filename="../app/settingspanel.cpp" line="358"/>
         <source>Person</source>
         <translation>Personne</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="331"/>
+        <location filename="../app/settingspanel.cpp" line="359"/>
         <source>Setting, e.g. bed or wheelchair</source>
         <translation>Lieu, par ex. lit ou fauteuil roulant</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="332"/>
+        <location filename="../app/settingspanel.cpp" line="360"/>
         <source>bed, wheelchair, table…</source>
         <translation>lit, fauteuil roulant, table…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="333"/>
+        <location filename="../app/settingspanel.cpp" line="361"/>
         <source>Notes</source>
         <translation>Notes</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="335"/>
+        <location filename="../app/settingspanel.cpp" line="363"/>
         <source>Name of the new profile</source>
         <translation>Nom du nouveau profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="336"/>
+        <location filename="../app/settingspanel.cpp" line="364"/>
         <source>name</source>
         <translation>nom</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="338"/>
+        <location filename="../app/settingspanel.cpp" line="366"/>
         <source>the robot&apos;s values</source>
         <translation>les valeurs du robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="339"/>
+        <location filename="../app/settingspanel.cpp" line="367"/>
         <source>a copy of this profile</source>
         <translation>une copie de ce profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="340"/>
+        <location filename="../app/settingspanel.cpp" line="368"/>
         <source>factory defaults</source>
         <translation>les réglages d&apos;usine</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="341"/>
+        <location filename="../app/settingspanel.cpp" line="369"/>
         <source>What the new profile starts from</source>
         <translation>Point de départ du nouveau profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="342"/>
+        <location filename="../app/settingspanel.cpp" line="370"/>
         <source>&amp;Create</source>
         <translation>&amp;Créer</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="343"/>
+        <location filename="../app/settingspanel.cpp" line="371"/>
         <source>Create the new profile</source>
         <translation>Créer le nouveau profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="344"/>
+        <location filename="../app/settingspanel.cpp" line="372"/>
         <source>&amp;Import…</source>
         <translation>I&amp;mporter…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="345"/>
+        <location filename="../app/settingspanel.cpp" line="373"/>
         <source>Import a profile file</source>
         <translation>Importer un fichier de profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="346"/>
+        <location filename="../app/settingspanel.cpp" line="374"/>
         <source>E&amp;xport…</source>
         <translation>E&amp;xporter…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="347"/>
+        <location filename="../app/settingspanel.cpp" line="375"/>
         <source>Export this profile to a file</source>
         <translation>Exporter ce profil dans un fichier</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="349"/>
+        <location filename="../app/settingspanel.cpp" line="377"/>
         <source>Motion</source>
         <translation>Mouvement</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="349"/>
+        <location filename="../app/settingspanel.cpp" line="377"/>
         <source>At the mouth</source>
         <translation>À la bouche</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="349"/>
+        <location filename="../app/settingspanel.cpp" line="377"/>
         <source>Bowls and table</source>
         <translation>Bols et table</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="349"/>
+        <location filename="../app/settingspanel.cpp" line="377"/>
         <source>Calibration</source>
         <translation>Calibrage</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="352"/>
+        <location filename="../app/settingspanel.cpp" line="380"/>
         <source>Servo reading at which each joint&apos;s model angle is zero, and whether the servo turns the model&apos;s way (docs/kinematics.md)</source>
         <translation>Valeur lue sur le servo pour laquelle l&apos;angle de chaque articulation dans le modèle vaut zéro, et si le servo tourne dans le sens du modèle (docs/kinematics.md)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="361"/>
+        <location filename="../app/settingspanel.cpp" line="389"/>
         <source>Robot setting &quot;%1&quot;, %2 to %3</source>
         <translation>Réglage du robot « %1 », de %2 à %3</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="363"/>
+        <location filename="../app/settingspanel.cpp" line="391"/>
         <source>+1 (turns the model&apos;s way)</source>
         <translation>+1 (tourne dans le sens du modèle)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="364"/>
+        <location filename="../app/settingspanel.cpp" line="392"/>
         <source>-1 (mounted the other way round)</source>
         <translation>-1 (monté à l&apos;envers)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="283"/>
+        <location filename="../app/settingspanel.cpp" line="303"/>
         <source>Part of the way taken slowl&amp;y:</source>
         <translation>Part du tra&amp;jet faite lentement :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="322"/>
+        <location filename="../app/settingspanel.cpp" line="350"/>
         <source>Pro&amp;file:</source>
         <translation>Pro&amp;fil :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="326"/>
+        <location filename="../app/settingspanel.cpp" line="354"/>
         <source>P&amp;erson:</source>
         <translation>&amp;Personne :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="327"/>
+        <location filename="../app/settingspanel.cpp" line="355"/>
         <source>Settin&amp;g:</source>
         <translation>L&amp;ieu :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="334"/>
+        <location filename="../app/settingspanel.cpp" line="362"/>
         <source>New p&amp;rofile:</source>
         <translation>Nouveau p&amp;rofil :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="337"/>
+        <location filename="../app/settingspanel.cpp" line="365"/>
         <source>from</source>
         <translation>basé sur</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="371"/>
+        <location filename="../app/settingspanel.cpp" line="399"/>
         <source>Detai&amp;ls</source>
         <translation>Dé&amp;tails</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="372"/>
+        <location filename="../app/settingspanel.cpp" line="400"/>
         <source>Show the differences</source>
         <translation>Afficher les différences</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="373"/>
+        <location filename="../app/settingspanel.cpp" line="401"/>
         <source>Ta&amp;ke the robot&apos;s values</source>
         <translation>Récupérer &amp;les valeurs du robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="374"/>
+        <location filename="../app/settingspanel.cpp" line="402"/>
         <source>Take the robot&apos;s values into this profile</source>
         <translation>Copier les valeurs du robot dans ce profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="375"/>
+        <location filename="../app/settingspanel.cpp" line="403"/>
         <source>The robot is the source of truth: copy what it holds into this profile</source>
         <translation>Le robot fait foi : copier dans ce profil ce qu&apos;il contient</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="376"/>
+        <location filename="../app/settingspanel.cpp" line="404"/>
         <source>What</source>
         <translation>Élément</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="376"/>
+        <location filename="../app/settingspanel.cpp" line="404"/>
         <source>This profile</source>
         <translation>Ce profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="376"/>
+        <location filename="../app/settingspanel.cpp" line="404"/>
         <source>The robot</source>
         <translation>Le robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="377"/>
+        <location filename="../app/settingspanel.cpp" line="405"/>
         <source>Differences between this profile and the robot</source>
         <translation>Différences entre ce profil et le robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="378"/>
+        <location filename="../app/settingspanel.cpp" line="406"/>
         <source>&amp;Upload to robot</source>
         <translation>&amp;Envoyer au robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="379"/>
+        <location filename="../app/settingspanel.cpp" line="407"/>
         <source>Upload this profile to the robot and save it there</source>
         <translation>Envoyer ce profil au robot et l&apos;y enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="380"/>
+        <location filename="../app/settingspanel.cpp" line="408"/>
         <source>Sends every value and pose that differs, then saves them in the robot&apos;s memory</source>
         <translation>Envoie chaque valeur et pose qui diffère, puis les enregistre dans la mémoire du robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="411"/>
+        <location filename="../app/settingspanel.cpp" line="439"/>
         <source>The profile folder cannot be read: %1</source>
         <translation>Impossible de lire le dossier des profils : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="413"/>
+        <location filename="../app/settingspanel.cpp" line="441"/>
         <source>These files in %1 could not be read and are left as they are:
 %2</source>
         <translation>Ces fichiers de %1 n&apos;ont pas pu être lus et sont laissés tels quels :
 %2</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="474"/>
+        <location filename="../app/settingspanel.cpp" line="507"/>
         <source>1 difference with the robot</source>
         <translation>1 différence avec le robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="475"/>
+        <location filename="../app/settingspanel.cpp" line="508"/>
         <source>%1 differences with the robot</source>
         <translation>%1 différences avec le robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="490"/>
+        <location filename="../app/settingspanel.cpp" line="523"/>
         <source>The robot has %1</source>
         <translation>Sur le robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="503"/>
+        <location filename="../app/settingspanel.cpp" line="536"/>
         <source>No robot connected: this profile can be edited here and uploaded later.</source>
         <translation>Aucun robot connecté : ce profil peut être modifié ici et envoyé plus tard.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="507"/>
+        <location filename="../app/settingspanel.cpp" line="540"/>
         <source>Reading the robot&apos;s settings…</source>
         <translation>Lecture des réglages du robot…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="510"/>
+        <location filename="../app/settingspanel.cpp" line="543"/>
         <source>The robot&apos;s firmware does not speak this console&apos;s protocol.</source>
         <translation>Le micrologiciel du robot ne parle pas le protocole de cette console.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="514"/>
+        <location filename="../app/settingspanel.cpp" line="547"/>
         <source>The robot holds this profile.</source>
         <translation>Le robot a les valeurs de ce profil.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="516"/>
+        <location filename="../app/settingspanel.cpp" line="549"/>
         <source>The robot holds other values than this profile: upload the profile, or take the robot&apos;s values.</source>
         <translation>Le robot a d&apos;autres valeurs que ce profil : envoyez le profil ou récupérez les valeurs du robot.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="519"/>
+        <location filename="../app/settingspanel.cpp" line="552"/>
         <source>The robot has changes that are not yet in its memory (they are lost at power-off until an upload or &quot;Keep on the robot&quot;).</source>
         <translation>Le robot a des modifications qui ne sont pas encore dans sa mémoire (elles sont perdues à l&apos;extinction, sauf après un envoi ou « Conserver sur le robot »).</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="522"/>
+        <location filename="../app/settingspanel.cpp" line="555"/>
         <source>The robot&apos;s memory held no valid settings at start-up: it runs on factory defaults.</source>
         <translation>La mémoire du robot ne contenait aucun réglage valide au démarrage : il fonctionne avec les réglages d&apos;usine.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="542"/>
-        <location filename="../app/settingspanel.cpp" line="555"/>
+        <location filename="../app/settingspanel.cpp" line="575"/>
+        <location filename="../app/settingspanel.cpp" line="623"/>
         <source>Not changed: %1</source>
         <translation>Non modifié : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="571"/>
+        <location filename="../app/settingspanel.cpp" line="597"/>
+        <source>Bowl %1: %2.</source>
+        <translation>Bol %1 : %2.</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="613"/>
+        <source>Not changed yet: %1</source>
+        <translation>Pas encore modifié : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="639"/>
         <source>Profile &quot;%1&quot; created and opened.</source>
         <translation>Profil « %1 » créé et ouvert.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="583"/>
+        <location filename="../app/settingspanel.cpp" line="651"/>
         <source>Not opened: %1</source>
         <translation>Non ouvert : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="587"/>
+        <location filename="../app/settingspanel.cpp" line="655"/>
         <source>Profile &quot;%1&quot; opened.</source>
         <translation>Profil « %1 » ouvert.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="594"/>
+        <location filename="../app/settingspanel.cpp" line="662"/>
         <source>Import a profile</source>
         <translation>Importer un profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="596"/>
+        <location filename="../app/settingspanel.cpp" line="664"/>
         <source>Spoonful profiles (*.json);;All files (*)</source>
         <translation>Profils Spoonful (*.json);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="613"/>
+        <location filename="../app/settingspanel.cpp" line="681"/>
         <source>Export this profile</source>
         <translation>Exporter ce profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="616"/>
+        <location filename="../app/settingspanel.cpp" line="684"/>
         <source>Spoonful profiles (*.json)</source>
         <translation>Profils Spoonful (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="633"/>
+        <location filename="../app/settingspanel.cpp" line="701"/>
         <source>Not imported: %1</source>
         <translation>Non importé : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="636"/>
+        <location filename="../app/settingspanel.cpp" line="704"/>
         <source>Imported as &quot;%1&quot; and opened.</source>
         <translation>Importé sous le nom « %1 » et ouvert.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="647"/>
+        <location filename="../app/settingspanel.cpp" line="715"/>
         <source>Exported to %1.</source>
         <translation>Exporté vers %1.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="647"/>
+        <location filename="../app/settingspanel.cpp" line="715"/>
         <source>Not exported: %1</source>
         <translation>Non exporté : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="655"/>
+        <location filename="../app/settingspanel.cpp" line="723"/>
         <source>Uploading…</source>
         <translation>Envoi en cours…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="660"/>
+        <location filename="../app/settingspanel.cpp" line="728"/>
         <source>Uploaded: %1.</source>
         <translation>Envoyé : %1.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="660"/>
+        <location filename="../app/settingspanel.cpp" line="728"/>
         <source>Not uploaded: %1</source>
         <translation>Non envoyé : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="670"/>
+        <location filename="../app/settingspanel.cpp" line="738"/>
         <source>This profile now holds the robot&apos;s values.</source>
         <translation>Ce profil contient maintenant les valeurs du robot.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="671"/>
+        <location filename="../app/settingspanel.cpp" line="739"/>
         <source>Not taken: %1</source>
         <translation>Non récupérées : %1</translation>
     </message>
@@ -1774,37 +2041,37 @@ Logiciel libre.</translation>
 <context>
     <name>spoonful::ui::SlowTry</name>
     <message>
-        <location filename="../app/slowtry.cpp" line="26"/>
+        <location filename="../app/slowtry.cpp" line="27"/>
         <source>A try is under way: wait for it to end, or stop it.</source>
         <translation>Un essai est en cours : attendez qu&apos;il se termine ou arrêtez-le.</translation>
     </message>
     <message>
-        <location filename="../app/slowtry.cpp" line="39"/>
+        <location filename="../app/slowtry.cpp" line="40"/>
         <source>The robot refused the try: %1</source>
         <translation>Le robot a refusé l&apos;essai : %1</translation>
     </message>
     <message>
-        <location filename="../app/slowtry.cpp" line="45"/>
+        <location filename="../app/slowtry.cpp" line="46"/>
         <source>Trying at %1 deg/s; the speed goes back to %2 deg/s afterwards.</source>
         <translation>Essai à %1 °/s ; la vitesse revient ensuite à %2 °/s.</translation>
     </message>
     <message>
-        <location filename="../app/slowtry.cpp" line="48"/>
+        <location filename="../app/slowtry.cpp" line="49"/>
         <source>Trying at the robot&apos;s speed (%1 deg/s).</source>
         <translation>Essai à la vitesse du robot (%1 °/s).</translation>
     </message>
     <message>
-        <location filename="../app/slowtry.cpp" line="60"/>
+        <location filename="../app/slowtry.cpp" line="61"/>
         <source>Could not slow the robot down for the try: %1</source>
         <translation>Impossible de ralentir le robot pour l&apos;essai : %1</translation>
     </message>
     <message>
-        <location filename="../app/slowtry.cpp" line="94"/>
+        <location filename="../app/slowtry.cpp" line="95"/>
         <source>Try over: the speed goes back to %1 deg/s.</source>
         <translation>Essai terminé : la vitesse revient à %1 °/s.</translation>
     </message>
     <message>
-        <location filename="../app/slowtry.cpp" line="94"/>
+        <location filename="../app/slowtry.cpp" line="95"/>
         <source>Try over.</source>
         <translation>Essai terminé.</translation>
     </message>
@@ -1812,127 +2079,127 @@ Logiciel libre.</translation>
 <context>
     <name>spoonful::ui::StopBar</name>
     <message>
-        <location filename="../app/stopbar.cpp" line="55"/>
+        <location filename="../app/stopbar.cpp" line="57"/>
         <source>Starting up: rising slowly to rest</source>
         <translation>Démarrage : remonte lentement au repos</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="57"/>
+        <location filename="../app/stopbar.cpp" line="59"/>
         <source>Ready, at rest</source>
         <translation>Prêt, au repos</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="59"/>
+        <location filename="../app/stopbar.cpp" line="61"/>
         <source>Jogging</source>
         <translation>Déplacement manuel</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="61"/>
+        <location filename="../app/stopbar.cpp" line="63"/>
         <source>Moving to a pose</source>
         <translation>Vers une pose</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="63"/>
+        <location filename="../app/stopbar.cpp" line="65"/>
         <source>Scooping food</source>
         <translation>Prend de la nourriture</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="63"/>
+        <location filename="../app/stopbar.cpp" line="65"/>
         <source>Scooping %1</source>
         <translation>Prend : %1</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="65"/>
+        <location filename="../app/stopbar.cpp" line="67"/>
         <source>Carrying to the mouth</source>
         <translation>Vers la bouche</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="65"/>
+        <location filename="../app/stopbar.cpp" line="67"/>
         <source>Carrying %1 to the mouth</source>
         <translation>Apporte %1 à la bouche</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="67"/>
+        <location filename="../app/stopbar.cpp" line="69"/>
         <source>Approaching the mouth slowly</source>
         <translation>S&apos;approche lentement de la bouche</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="69"/>
+        <location filename="../app/stopbar.cpp" line="71"/>
         <source>At the mouth, waiting for the person</source>
         <translation>À la bouche, attend la personne</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="71"/>
+        <location filename="../app/stopbar.cpp" line="73"/>
         <source>Eating: waiting until the person draws back</source>
         <translation>Repas : attend que la personne recule</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="73"/>
+        <location filename="../app/stopbar.cpp" line="75"/>
         <source>Returning to rest</source>
         <translation>Retour au repos</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="75"/>
+        <location filename="../app/stopbar.cpp" line="77"/>
         <source>Stopped. Resume continues, any other command starts afresh.</source>
         <translation>Arrêté. Reprendre continue ; toute autre commande repart de zéro.</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="77"/>
+        <location filename="../app/stopbar.cpp" line="79"/>
         <source>Unknown state</source>
         <translation>État inconnu</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="138"/>
+        <location filename="../app/stopbar.cpp" line="146"/>
         <source>Not connected: there is no robot to stop.</source>
         <translation>Non connecté : il n&apos;y a aucun robot à arrêter.</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="139"/>
+        <location filename="../app/stopbar.cpp" line="147"/>
         <source>Not connected to a robot</source>
         <translation>Non connecté à un robot</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="142"/>
+        <location filename="../app/stopbar.cpp" line="150"/>
         <source>Waiting for the robot&apos;s status</source>
         <translation>En attente de l&apos;état du robot</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="199"/>
+        <location filename="../app/stopbar.cpp" line="207"/>
         <source>STOP</source>
         <translation>ARRÊTER</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="200"/>
+        <location filename="../app/stopbar.cpp" line="208"/>
         <source>Stop every joint now (Esc or Space, from anywhere in the window)</source>
         <translation>Arrête tout de suite toutes les articulations (Échap ou Espace, de n&apos;importe où dans la fenêtre)</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="201"/>
+        <location filename="../app/stopbar.cpp" line="209"/>
         <source>Stop the robot</source>
         <translation>Arrêter le robot</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="202"/>
+        <location filename="../app/stopbar.cpp" line="210"/>
         <source>Halts every joint at once. Esc or Space does the same.</source>
         <translation>Arrête toutes les articulations immédiatement. Échap ou Espace font de même.</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="203"/>
+        <location filename="../app/stopbar.cpp" line="211"/>
         <source>Resume</source>
         <translation>Reprendre</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="204"/>
+        <location filename="../app/stopbar.cpp" line="212"/>
         <source>Continue what the robot was doing before Stop (Ctrl+R)</source>
         <translation>Continue ce que faisait le robot avant l&apos;arrêt (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="205"/>
+        <location filename="../app/stopbar.cpp" line="213"/>
         <source>Resume after stop</source>
         <translation>Reprendre après l&apos;arrêt</translation>
     </message>
     <message>
-        <location filename="../app/stopbar.cpp" line="206"/>
+        <location filename="../app/stopbar.cpp" line="214"/>
         <source>Robot state</source>
         <translation>État du robot</translation>
     </message>
@@ -1940,503 +2207,508 @@ Logiciel libre.</translation>
 <context>
     <name>spoonful::ui::TeachPanel</name>
     <message>
-        <location filename="../app/teachpanel.cpp" line="364"/>
+        <location filename="../app/teachpanel.cpp" line="367"/>
         <source>Base</source>
         <translation>Base</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="364"/>
+        <location filename="../app/teachpanel.cpp" line="367"/>
         <source>Shoulder</source>
         <translation>Épaule</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="364"/>
+        <location filename="../app/teachpanel.cpp" line="367"/>
         <source>Elbow</source>
         <translation>Coude</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="365"/>
+        <location filename="../app/teachpanel.cpp" line="368"/>
         <source>Wrist pitch</source>
         <translation>Inclinaison du poignet</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="365"/>
+        <location filename="../app/teachpanel.cpp" line="368"/>
         <source>Wrist roll</source>
         <translation>Rotation du poignet</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="365"/>
+        <location filename="../app/teachpanel.cpp" line="368"/>
         <source>Gripper</source>
         <translation>Pince</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="366"/>
+        <location filename="../app/teachpanel.cpp" line="369"/>
         <source>Joints</source>
         <translation>Articulations</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="368"/>
+        <location filename="../app/teachpanel.cpp" line="371"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="369"/>
+        <location filename="../app/teachpanel.cpp" line="372"/>
         <source>−</source>
         <translation>−</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="370"/>
+        <location filename="../app/teachpanel.cpp" line="373"/>
         <source>+</source>
         <translation>+</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="371"/>
+        <location filename="../app/teachpanel.cpp" line="374"/>
         <source>Move %1 down</source>
         <translation>%1 : déplacer vers le bas</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="372"/>
+        <location filename="../app/teachpanel.cpp" line="375"/>
         <source>Move %1 up</source>
         <translation>%1 : déplacer vers le haut</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="373"/>
+        <location filename="../app/teachpanel.cpp" line="376"/>
         <source>Hold to keep moving %1; let go to stop</source>
         <translation>%1 : maintenez appuyé pour continuer le déplacement ; relâchez pour arrêter</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="375"/>
+        <location filename="../app/teachpanel.cpp" line="378"/>
         <source>%1 angle</source>
         <translation>%1 : angle</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="376"/>
+        <location filename="../app/teachpanel.cpp" line="379"/>
         <source>Drag to move %1; it stops when you let go</source>
         <translation>%1 : faites glisser pour déplacer ; le mouvement s&apos;arrête quand vous relâchez</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="377"/>
+        <location filename="../app/teachpanel.cpp" line="380"/>
         <source>%1 angle now</source>
         <translation>%1 : angle actuel</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="379"/>
+        <location filename="../app/teachpanel.cpp" line="382"/>
         <source>Step:</source>
         <translation>Pas :</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="380"/>
+        <location filename="../app/teachpanel.cpp" line="383"/>
         <source>&amp;Fine (%1°)</source>
         <translation>&amp;Fin (%1°)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="381"/>
+        <location filename="../app/teachpanel.cpp" line="384"/>
         <source>&amp;Coarse (%1°)</source>
         <translation>Gross&amp;ier (%1°)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="382"/>
+        <location filename="../app/teachpanel.cpp" line="385"/>
         <source>Fine steps of %1 degree</source>
         <translation>Pas fins de %1 degré</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="383"/>
+        <location filename="../app/teachpanel.cpp" line="386"/>
         <source>Coarse steps of %1 degrees</source>
         <translation>Pas grossiers de %1 degrés</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="384"/>
+        <location filename="../app/teachpanel.cpp" line="387"/>
         <source>Keys: 1-6 choose a joint; Left/Right or -/+ move it (Shift with the arrows: coarse steps). Holding a button or key keeps the joint moving; letting go stops it.</source>
         <translation>Touches : 1-6 choisissent une articulation ; Gauche/Droite ou -/+ la déplacent (Maj avec les flèches : pas grossiers). Maintenir un bouton ou une touche enfoncé poursuit le déplacement ; le relâcher l&apos;arrête.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="388"/>
+        <location filename="../app/teachpanel.cpp" line="391"/>
         <source>Move the spoon (kept at its angle)</source>
         <translation>Déplacer la cuillère (en gardant son angle)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="389"/>
+        <location filename="../app/teachpanel.cpp" line="392"/>
         <source>S&amp;tep:</source>
         <translation>Pa&amp;s :</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="391"/>
+        <location filename="../app/teachpanel.cpp" line="394"/>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="392"/>
+        <location filename="../app/teachpanel.cpp" line="395"/>
         <source>Spoon step size</source>
         <translation>Taille du pas de la cuillère</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="393"/>
+        <location filename="../app/teachpanel.cpp" line="396"/>
         <source>&amp;Up</source>
         <translation>&amp;Haut</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="394"/>
+        <location filename="../app/teachpanel.cpp" line="397"/>
         <source>&amp;Down</source>
         <translation>&amp;Bas</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="395"/>
+        <location filename="../app/teachpanel.cpp" line="398"/>
         <source>Towards the &amp;mouth</source>
         <translation>Ve&amp;rs la bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="396"/>
+        <location filename="../app/teachpanel.cpp" line="399"/>
         <source>&amp;Away from the mouth</source>
         <translation>&amp;Loin de la bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="397"/>
+        <location filename="../app/teachpanel.cpp" line="400"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="398"/>
+        <location filename="../app/teachpanel.cpp" line="401"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="399"/>
+        <location filename="../app/teachpanel.cpp" line="402"/>
         <source>Le&amp;vel the spoon</source>
         <translation>Mettre la cuillère à ni&amp;veau</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="400"/>
+        <location filename="../app/teachpanel.cpp" line="403"/>
         <source>Spoon up</source>
         <translation>Cuillère vers le haut</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="401"/>
+        <location filename="../app/teachpanel.cpp" line="404"/>
         <source>Spoon down</source>
         <translation>Cuillère vers le bas</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="402"/>
+        <location filename="../app/teachpanel.cpp" line="405"/>
         <source>Spoon towards the mouth</source>
         <translation>Cuillère vers la bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="403"/>
+        <location filename="../app/teachpanel.cpp" line="406"/>
         <source>Spoon away from the mouth</source>
         <translation>Cuillère loin de la bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="404"/>
+        <location filename="../app/teachpanel.cpp" line="407"/>
         <source>Spoon to the robot&apos;s left</source>
         <translation>Cuillère vers la gauche du robot</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="405"/>
+        <location filename="../app/teachpanel.cpp" line="408"/>
         <source>Spoon to the robot&apos;s right</source>
         <translation>Cuillère vers la droite du robot</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="406"/>
+        <location filename="../app/teachpanel.cpp" line="409"/>
         <source>Level the spoon</source>
         <translation>Mettre la cuillère à niveau</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="407"/>
+        <location filename="../app/teachpanel.cpp" line="410"/>
         <source>To the robot&apos;s left, looking from the robot towards the mouth</source>
         <translation>Vers la gauche du robot, en regardant du robot vers la bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="408"/>
+        <location filename="../app/teachpanel.cpp" line="411"/>
         <source>To the robot&apos;s right, looking from the robot towards the mouth</source>
         <translation>Vers la droite du robot, en regardant du robot vers la bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="409"/>
+        <location filename="../app/teachpanel.cpp" line="412"/>
         <source>Turn the spoon level without moving its tip</source>
         <translation>Mettre la cuillère à l&apos;horizontale sans déplacer sa pointe</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="410"/>
+        <location filename="../app/teachpanel.cpp" line="413"/>
         <source>Spoon position</source>
         <translation>Position de la cuillère</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="412"/>
+        <location filename="../app/teachpanel.cpp" line="415"/>
         <source>Save the present pose</source>
         <translation>Mémoriser la pose actuelle</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="413"/>
+        <location filename="../app/teachpanel.cpp" line="416"/>
         <source>&amp;Pose:</source>
         <translation>&amp;Pose :</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="414"/>
+        <location filename="../app/teachpanel.cpp" line="417"/>
         <source>approach</source>
         <translation>approche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="414"/>
+        <location filename="../app/teachpanel.cpp" line="417"/>
         <source>dip</source>
         <translation>plongée</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="414"/>
+        <location filename="../app/teachpanel.cpp" line="417"/>
         <source>scoop</source>
         <translation>ramassage</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="414"/>
+        <location filename="../app/teachpanel.cpp" line="417"/>
         <source>lift</source>
         <translation>remontée</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="416"/>
+        <location filename="../app/teachpanel.cpp" line="419"/>
         <source>Rest</source>
         <translation>Repos</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="417"/>
+        <location filename="../app/teachpanel.cpp" line="420"/>
         <source>Mouth</source>
         <translation>Bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="418"/>
-        <location filename="../app/teachpanel.cpp" line="565"/>
+        <location filename="../app/teachpanel.cpp" line="421"/>
+        <location filename="../app/teachpanel.cpp" line="573"/>
         <source>Bowl %1: %2</source>
         <translation>Bol %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="421"/>
+        <location filename="../app/teachpanel.cpp" line="424"/>
         <source>Pose to save or try</source>
         <translation>Pose à mémoriser ou à essayer</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="422"/>
+        <location filename="../app/teachpanel.cpp" line="425"/>
         <source>&amp;Save pose</source>
         <translation>&amp;Mémoriser la pose</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="423"/>
+        <location filename="../app/teachpanel.cpp" line="426"/>
         <source>Save the arm&apos;s present pose to the chosen pose</source>
         <translation>Mémoriser la pose actuelle du bras dans la pose choisie</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="424"/>
+        <location filename="../app/teachpanel.cpp" line="427"/>
         <source>The feeding cycles that use this pose are checked first: reachable, within the joint limits, above the table, spoon level while carrying food</source>
         <translation>Les cycles de repas qui utilisent cette pose sont vérifiés d&apos;abord : atteignable, dans les limites des articulations, au-dessus de la table, cuillère à plat pendant le transport de nourriture</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="426"/>
+        <location filename="../app/teachpanel.cpp" line="429"/>
         <source>A saved pose goes to the robot&apos;s working memory and to this console&apos;s profile. &quot;Keep on the robot&quot; stores everything in the robot&apos;s memory.</source>
         <translation>Une pose mémorisée va dans la mémoire de travail du robot et dans le profil de cette console. « Conserver sur le robot » enregistre tout dans la mémoire du robot.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="429"/>
+        <location filename="../app/teachpanel.cpp" line="432"/>
         <source>Food names</source>
         <translation>Noms des aliments</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="431"/>
+        <location filename="../app/teachpanel.cpp" line="434"/>
         <source>Bowl %1:</source>
         <translation>Bol %1 :</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="432"/>
+        <location filename="../app/teachpanel.cpp" line="435"/>
         <source>Food in bowl %1</source>
         <translation>Aliment du bol %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="433"/>
-        <source>Up to %1 letters a-z, spaces and hyphens; Enter sends it</source>
-        <translation>Jusqu&apos;à %1 lettres a-z, espaces et traits d&apos;union ; Entrée l&apos;envoie</translation>
+        <location filename="../app/teachpanel.cpp" line="804"/>
+        <source>Bowl %1: %2.</source>
+        <translation>Bol %1 : %2.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="436"/>
+        <location filename="../app/teachpanel.cpp" line="441"/>
         <source>Send &amp;names</source>
         <translation>Envoyer les &amp;noms</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="437"/>
+        <location filename="../app/teachpanel.cpp" line="442"/>
         <source>Send the changed food names to the robot</source>
         <translation>Envoyer au robot les noms d&apos;aliments modifiés</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="439"/>
+        <location filename="../app/teachpanel.cpp" line="444"/>
         <source>Try it</source>
         <translation>Essayer</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="440"/>
+        <location filename="../app/teachpanel.cpp" line="445"/>
         <source>Tr&amp;y speed:</source>
         <translation>Vitesse d&apos;&amp;essai :</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="441"/>
+        <location filename="../app/teachpanel.cpp" line="446"/>
         <source> deg/s</source>
         <translation> °/s</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="442"/>
+        <location filename="../app/teachpanel.cpp" line="447"/>
         <source>Speed for trying</source>
         <translation>Vitesse pour les essais</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="443"/>
+        <location filename="../app/teachpanel.cpp" line="448"/>
         <source>&amp;Go to the chosen pose</source>
         <translation>&amp;Aller à la pose choisie</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="444"/>
+        <location filename="../app/teachpanel.cpp" line="449"/>
         <source>Go slowly to the chosen pose</source>
         <translation>Aller lentement à la pose choisie</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="445"/>
+        <location filename="../app/teachpanel.cpp" line="450"/>
         <source>&amp;Bowl:</source>
         <translation>B&amp;ol :</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="448"/>
+        <location filename="../app/teachpanel.cpp" line="453"/>
         <source>Try a &amp;whole cycle</source>
         <translation>Essayer un cycle &amp;complet</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="565"/>
+        <location filename="../app/teachpanel.cpp" line="573"/>
         <source>Bowl %1</source>
         <translation>Bol %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="447"/>
+        <location filename="../app/teachpanel.cpp" line="452"/>
         <source>Bowl to try</source>
         <translation>Bol à essayer</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="449"/>
+        <location filename="../app/teachpanel.cpp" line="436"/>
+        <source>Up to %1 letters a-z, spaces and hyphens; not a command word such as &quot;stop&quot;, and not another bowl&apos;s name. Enter sends the changed names</source>
+        <translation>Jusqu’à %1 lettres a-z, espaces et traits d’union ; aucun ordre comme « stop », pas le nom d’un autre bol. Entrée envoie les noms modifiés</translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="454"/>
         <source>Try a whole feeding cycle slowly</source>
         <translation>Essayer lentement un cycle de repas complet</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="450"/>
+        <location filename="../app/teachpanel.cpp" line="455"/>
         <source>&amp;Keep on the robot</source>
         <translation>Conserver sur le robo&amp;t</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="451"/>
+        <location filename="../app/teachpanel.cpp" line="456"/>
         <source>Store everything the robot holds now in its memory</source>
         <translation>Enregistrer dans sa mémoire tout ce que le robot contient maintenant</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="452"/>
+        <location filename="../app/teachpanel.cpp" line="457"/>
         <source>A try lowers the robot&apos;s speed to the try speed, runs the pose or the cycle, and puts the speed back when it is over (the cycle is done, the move arrived, or the arm is idle again). Stop works as always.</source>
         <translation>Un essai abaisse la vitesse du robot à la vitesse d&apos;essai, exécute la pose ou le cycle, puis rétablit la vitesse une fois terminé (cycle achevé, mouvement arrivé ou bras de nouveau inactif). Arrêter fonctionne comme toujours.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="491"/>
+        <location filename="../app/teachpanel.cpp" line="496"/>
         <source>No robot connected: connect one to teach it.</source>
         <translation>Aucun robot connecté : connectez-en un pour lui apprendre des poses.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="495"/>
+        <location filename="../app/teachpanel.cpp" line="500"/>
         <source>Connecting to the robot…</source>
         <translation>Connexion au robot…</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="498"/>
+        <location filename="../app/teachpanel.cpp" line="503"/>
         <source>This robot&apos;s firmware does not speak this console&apos;s protocol: see the connection.</source>
         <translation>Le micrologiciel de ce robot ne parle pas le protocole de cette console : voir la connexion.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="502"/>
+        <location filename="../app/teachpanel.cpp" line="507"/>
         <source>Waiting for the robot&apos;s status…</source>
         <translation>En attente de l&apos;état du robot…</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="504"/>
+        <location filename="../app/teachpanel.cpp" line="509"/>
         <source>The robot is starting up (a slow move to rest); jogging works once it is done.</source>
         <translation>Le robot démarre (un déplacement lent vers le repos) ; le déplacement pas à pas fonctionnera une fois le démarrage terminé.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="506"/>
+        <location filename="../app/teachpanel.cpp" line="511"/>
         <source>Ready. Selected joint: %1.</source>
         <translation>Prêt. Articulation sélectionnée : %1.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="519"/>
+        <location filename="../app/teachpanel.cpp" line="524"/>
         <source>%1°</source>
         <translation>%1°</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="530"/>
+        <location filename="../app/teachpanel.cpp" line="535"/>
         <source>Spoon tip: x %1, y %2, z %3 in; pitch %4° (0 is level)</source>
         <translation>Pointe de la cuillère : x %1, y %2, z %3 po ; inclinaison %4° (0 = à plat)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="546"/>
+        <location filename="../app/teachpanel.cpp" line="551"/>
         <source>The robot stopped jogging: the jog lines stopped coming in time.</source>
         <translation>Le robot a arrêté le déplacement pas à pas : les lignes de déplacement ne sont pas arrivées à temps.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="579"/>
+        <location filename="../app/teachpanel.cpp" line="587"/>
         <source>The robot holds: %1</source>
         <translation>Le robot contient : %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="74"/>
+        <location filename="../app/teachpanel.cpp" line="65"/>
         <source>Joint %1 is at its limit.</source>
         <translation>L&apos;articulation %1 est en butée.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="75"/>
+        <location filename="../app/teachpanel.cpp" line="66"/>
         <source>The robot refused the jog: %1</source>
         <translation>Le robot a refusé le déplacement pas à pas : %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="750"/>
+        <location filename="../app/teachpanel.cpp" line="63"/>
         <source>The robot refused the move: %1</source>
         <translation>Le robot a refusé le mouvement : %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="743"/>
+        <location filename="../app/teachpanel.cpp" line="751"/>
         <source>Not moved: %1</source>
         <translation>Non déplacé : %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="770"/>
+        <location filename="../app/teachpanel.cpp" line="776"/>
         <source>Not saved: %1</source>
         <translation>Non mémorisée : %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="773"/>
+        <location filename="../app/teachpanel.cpp" line="779"/>
         <source>Saved the present pose as &quot;%1&quot; on the robot.</source>
         <translation>Pose actuelle mémorisée sous « %1 » sur le robot.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="791"/>
-        <source>Food %1 not sent: %2</source>
-        <translation>Aliment %1 non envoyé : %2</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="795"/>
-        <source>Bowl %1 has no food name now.</source>
-        <translation>Le bol %1 n&apos;a plus de nom d&apos;aliment.</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="796"/>
-        <source>Bowl %1 holds &quot;%2&quot; now.</source>
-        <translation>Le bol %1 contient maintenant « %2 ».</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="812"/>
+        <location filename="../app/teachpanel.cpp" line="816"/>
         <source>The robot has these names already.</source>
         <translation>Le robot a déjà ces noms.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="823"/>
+        <location filename="../app/teachpanel.cpp" line="824"/>
+        <source>Food names not sent: %1</source>
+        <translation>Noms d’aliments non envoyés : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="831"/>
+        <source>bowl %1 &quot;%2&quot;</source>
+        <translation>bol %1 « %2 »</translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="832"/>
+        <source>The robot has the food names: %1.</source>
+        <translation>Le robot a les noms d’aliments : %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/teachpanel.cpp" line="847"/>
         <source>Stored: the robot keeps what it holds now after power-off.</source>
         <translation>Enregistré : le robot conserve ce qu&apos;il contient maintenant, même après extinction.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="824"/>
+        <location filename="../app/teachpanel.cpp" line="848"/>
         <source>Not stored: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
@@ -2561,139 +2833,144 @@ Logiciel libre.</translation>
 <context>
     <name>spoonful::ui::VoicePanel</name>
     <message>
-        <location filename="../app/voicepanel.cpp" line="103"/>
+        <location filename="../app/voicepanel.cpp" line="104"/>
         <source>&amp;Phrase:</source>
         <translation>&amp;Phrase :</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="104"/>
+        <location filename="../app/voicepanel.cpp" line="105"/>
         <source>Phrase to send to the robot</source>
         <translation>Phrase à envoyer au robot</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="105"/>
+        <location filename="../app/voicepanel.cpp" line="106"/>
         <source>e.g. I want soup</source>
         <translation>par ex. je veux de la soupe</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="106"/>
+        <location filename="../app/voicepanel.cpp" line="107"/>
         <source>What a phone&apos;s voice app would send; Enter sends it</source>
         <translation>Ce qu&apos;enverrait l&apos;application vocale d&apos;un téléphone ; Entrée l&apos;envoie</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="107"/>
+        <location filename="../app/voicepanel.cpp" line="108"/>
         <source>&amp;Send</source>
         <translation>&amp;Envoyer</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="108"/>
+        <location filename="../app/voicepanel.cpp" line="109"/>
         <source>Send the phrase to the robot</source>
         <translation>Envoyer la phrase au robot</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="109"/>
+        <location filename="../app/voicepanel.cpp" line="110"/>
         <source>The robot will read:</source>
         <translation>Le robot comprendra :</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="110"/>
+        <location filename="../app/voicepanel.cpp" line="111"/>
         <source>What the robot will make of the phrase</source>
         <translation>Ce que le robot comprendra de la phrase</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="111"/>
+        <location filename="../app/voicepanel.cpp" line="112"/>
         <source>&amp;History</source>
         <translation>&amp;Historique</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="112"/>
+        <location filename="../app/voicepanel.cpp" line="113"/>
         <source>Phrase</source>
         <translation>Phrase</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="112"/>
+        <location filename="../app/voicepanel.cpp" line="113"/>
         <source>Understood as</source>
         <translation>Compris comme</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="112"/>
+        <location filename="../app/voicepanel.cpp" line="113"/>
         <source>Reply</source>
         <translation>Réponse</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="112"/>
+        <location filename="../app/voicepanel.cpp" line="113"/>
         <source>What followed</source>
         <translation>Ce qui a suivi</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="113"/>
+        <location filename="../app/voicepanel.cpp" line="114"/>
         <source>Phrases sent and what the robot did</source>
         <translation>Phrases envoyées et ce qu&apos;a fait le robot</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="114"/>
+        <location filename="../app/voicepanel.cpp" line="115"/>
         <source>C&amp;lear history</source>
         <translation>Effa&amp;cer l&apos;historique</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="115"/>
+        <location filename="../app/voicepanel.cpp" line="116"/>
         <source>Clear the history</source>
         <translation>Effacer l&apos;historique</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="132"/>
+        <location filename="../app/voicepanel.cpp" line="133"/>
         <source>Type what the person would say. The robot matches it against its food names as it would a phone&apos;s voice app.</source>
         <translation>Saisissez ce que dirait la personne. Le robot le compare à ses noms d&apos;aliments, comme il le ferait pour l&apos;application vocale d&apos;un téléphone.</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="134"/>
+        <location filename="../app/voicepanel.cpp" line="135"/>
         <source>No robot connected: phrases can be sent once a robot is connected.</source>
         <translation>Aucun robot connecté : vous pourrez envoyer des phrases une fois un robot connecté.</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="141"/>
+        <location filename="../app/voicepanel.cpp" line="142"/>
         <source>too long: the robot takes at most %1 bytes</source>
         <translation>trop longue : le robot accepte au plus %1 octets</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="143"/>
+        <location filename="../app/voicepanel.cpp" line="144"/>
         <source>bowl %1: %2</source>
         <translation>bol %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="144"/>
+        <location filename="../app/voicepanel.cpp" line="145"/>
         <source>stop</source>
         <translation>arrêter</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="145"/>
+        <location filename="../app/voicepanel.cpp" line="146"/>
         <source>resume</source>
         <translation>reprendre</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="146"/>
+        <location filename="../app/voicepanel.cpp" line="147"/>
         <source>none: no food name is close</source>
         <translation>rien : aucun nom d&apos;aliment n&apos;est proche</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="147"/>
+        <location filename="../app/voicepanel.cpp" line="148"/>
         <source>ambiguous: %1 or %2</source>
         <translation>ambiguë : %1 ou %2</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="148"/>
+        <location filename="../app/voicepanel.cpp" line="149"/>
         <source>nothing to send</source>
         <translation>rien à envoyer</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="159"/>
+        <location filename="../app/voicepanel.cpp" line="160"/>
         <source>(no robot connected: its food names are not known)</source>
         <translation>(aucun robot connecté : ses noms d&apos;aliments sont inconnus)</translation>
     </message>
     <message>
-        <location filename="../app/voicepanel.cpp" line="183"/>
+        <location filename="../app/voicepanel.cpp" line="184"/>
         <source>sent…</source>
         <translation>envoyée…</translation>
+    </message>
+    <message>
+        <location filename="../app/voicepanel.cpp" line="205"/>
+        <source>error %1: %2</source>
+        <translation>erreur %1 : %2</translation>
     </message>
 </context>
 </TS>

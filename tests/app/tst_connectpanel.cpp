@@ -52,8 +52,9 @@ private slots:
     void initTestCase()
     {
         QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName(QStringLiteral("Spoonful"));
-        QCoreApplication::setApplicationName(QStringLiteral("Spoonful Console Test"));
+        QCoreApplication::setOrganizationName(QStringLiteral("SpoonfulTest"));
+        // Its own settings file: tst_mainwindow may run at the same time (CTest -j).
+        QCoreApplication::setApplicationName(QStringLiteral("tst_connectpanel"));
     }
     void init()
     {

@@ -1,6 +1,6 @@
 // tst_mainwindow.cpp - the whole console, driven like a caregiver would: it starts on the
-// simulated robot and reaches Ready; Stop by button, Esc and Space halts a feed, Resume goes
-// on; the language switches at run time and back; the layout persists; the traffic view
+// simulated robot and reaches Ready; Stop by button, Esc and Space halts a feed, Resume ("$R")
+// goes on and its answer is said; the language switches at run time and back; the layout persists; the traffic view
 // records, filters, pauses, copies and stays bounded.
 #include <QtTest>
 
@@ -128,7 +128,17 @@ private slots:
     {
         QCOMPARE(state(), proto::State::Held);
         QTRY_VERIFY(w_->stopBar()->resumeButton()->isEnabled());
+        w_->trafficView()->clear();
         QTest::mouseClick(w_->stopBar()->resumeButton(), Qt::LeftButton);
+        // Resume is the line "$R" (no single byte sets the arm going), shown as a line, and
+        // the robot's answer is said.
+        QTRY_COMPARE_WITH_TIMEOUT(w_->statusBar()->currentMessage(), QStringLiteral("Resumed."), 3000);
+        w_->trafficView()->flush();
+        const QStringList traffic = w_->trafficView()->shownText().split(QLatin1Char('\n'));
+        QVERIFY2(std::any_of(traffic.begin(), traffic.end(),
+                             [](const QString &l) { return l.endsWith(QString::fromUtf8("\u2192 $R")); }),
+                 qPrintable(traffic.join('\n')));
+        QVERIFY(!w_->trafficView()->shownText().contains("\\x12"));
         // The same spoonful goes on to the mouth (a new one would start with Scooping again).
         QVERIFY(QTest::qWaitFor([&] { return state() == proto::State::Carrying || state() == proto::State::Approaching ||
                                              state() == proto::State::AtMouth; }, 20000));
@@ -138,6 +148,10 @@ private slots:
         QTest::keyClick(w_->tabs(), Qt::Key_R, Qt::ControlModifier);
         QVERIFY(QTest::qWaitFor([&] { return state() != proto::State::Held; }, 2000));
         QVERIFY(home());
+        // Nothing held: Ctrl+R asks all the same, and the refusal is said in words.
+        QTest::keyClick(w_->tabs(), Qt::Key_R, Qt::ControlModifier);
+        QTRY_COMPARE_WITH_TIMEOUT(w_->statusBar()->currentMessage(),
+                                  QStringLiteral("Not resumed: There is nothing to resume."), 3000);
     }
 
     void escStopsEvenWhileTyping()

@@ -165,6 +165,48 @@ private slots:
         QVERIFY(!bannerShown());
     }
 
+    // The food fields: a name the robot would refuse stays out of the profile with the reason;
+    // bowls 1 and 2 trade names, which one edit at a time could not do, and the upload sends it.
+    void foodNamesSwappedAndRefused()
+    {
+        auto *first = find<QLineEdit>("settings.food.1");
+        auto *second = find<QLineEdit>("settings.food.2");
+        auto *hint = find<QLabel>("settings.foodHint");
+        QCOMPARE(first->text(), QStringLiteral("rice"));
+        QVERIFY(hint->isHidden());
+        auto type = [](QLineEdit *field, const QString &text) {
+            field->setFocus();
+            field->selectAll();
+            QTest::keyClicks(field, text);
+        };
+        type(first, "Halt");
+        QVERIFY2(hint->isVisible() && hint->text().startsWith("Bowl 1: \"halt\" is heard as a command"),
+                 qPrintable(hint->text()));
+        QTest::keyClick(first, Qt::Key_Return);
+        QVERIFY2(find<QLabel>("settings.message")->text().startsWith("Not changed yet: Food 1: "),
+                 qPrintable(find<QLabel>("settings.message")->text()));
+        QCOMPARE(model()->profile().foods[0], QStringLiteral("rice"));
+
+        type(first, "soup");
+        QVERIFY(hint->text().contains("Bowl 2 has this name already"));
+        QTest::keyClick(first, Qt::Key_Return);
+        QCOMPARE(model()->profile().foods[0], QStringLiteral("rice")); // the swap is half typed
+        type(second, "rice");
+        QVERIFY(hint->isHidden());
+        QTest::keyClick(second, Qt::Key_Return);
+        QCOMPARE(model()->profile().foods[0], QStringLiteral("soup"));
+        QCOMPARE(model()->profile().foods[1], QStringLiteral("rice"));
+        QTRY_COMPARE(find<QLabel>("settings.bannerText")->text(), QStringLiteral("2 differences with the robot"));
+
+        QTest::mouseClick(find<QPushButton>("settings.upload"), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(find<QLabel>("settings.message")->text().startsWith("Uploaded"), 10000);
+        QVERIFY2(find<QLabel>("settings.message")->text().contains("2 change(s)"),
+                 qPrintable(find<QLabel>("settings.message")->text()));
+        QCOMPARE(QByteArray(c().state().foods[0]), QByteArray("soup"));
+        QCOMPARE(QByteArray(c().state().foods[1]), QByteArray("rice"));
+        QVERIFY(!bannerShown());
+    }
+
     void takeTheRobotsValues()
     {
         QVERIFY(!bannerShown());

@@ -5,8 +5,10 @@
 // repeats, and letting go stops it (nothing moves for a second after). The spoon goes up with
 // its pitch kept (forward kinematics of the telemetry), a try goes slowly to a pose and puts the
 // speed back, a save teaches the robot, a save whose cycle would go below the table is refused
-// with the reason and sends nothing, food names are checked as typed and sent, and a whole cycle
-// is tried slowly. Then: no robot, accessible names, a runtime language change, a render.
+// with the reason and sends nothing, food names are checked as typed and sent (a name the robot
+// would refuse is refused with the reason, a swap goes through), a refusal at the spoon is said
+// in words, a whole cycle is tried slowly, and a panel destroyed with a jog key held leaves no
+// handler behind. Then: no robot, accessible names, a runtime language change, a render.
 #include <QtTest>
 
 #include <QApplication>
@@ -22,6 +24,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTranslator>
+#include <QVBoxLayout>
 
 #include "connection.h"
 #include "consolemodel.h"
@@ -204,6 +207,9 @@ private slots:
 
     void tryAPoseThenSpoonUpKeepsPitchAndSave()
     {
+        // Nobody at the sensor: with a person at the spoon the robot moves nothing (error:15,
+        // atTheSpoonTheTryIsRefusedInWords), and this test jogs at the mouth.
+        QVERIFY(static_cast<SimLink *>(conn_->link())->setPersonScript("away"));
         // Try the mouth pose: slowly, then the robot's speed is back.
         chooseSlot(proto::kSlotMouth);
         QSignalSpy sent(&c(), &RobotClient::lineSent);
@@ -223,13 +229,25 @@ private slots:
         const ArmFrames before = forwardKinematics(poseOf(c().telemetry()), cal);
         auto *step = find<QComboBox>("teach.cartStep");
         QCOMPARE(step->currentIndex(), 1);
+        // Near the mouth the robot jogs at its approach speed, and this step takes more than the
+        // 500 ms one jog line lasts: the panel repeats it until the arm is there. In real time,
+        // as the repeats are paced for it.
+        auto *sim = static_cast<SimLink *>(conn_->link());
+        QVERIFY(sim->setSpeed(1));
+        QSignalSpy events(&c(), &RobotClient::eventReceived);
+        QSignalSpy jogs(&c(), &RobotClient::lineSent);
         QTest::mouseClick(find<QPushButton>("teach.up"), Qt::LeftButton);
-        QTRY_VERIFY_WITH_TIMEOUT(idle() && poseOf(c().telemetry()) != mouth, 3000);
+        QTRY_VERIFY_WITH_TIMEOUT(idle() && poseOf(c().telemetry()) != mouth, 10000);
+        QVERIFY(sim->setSpeed(20));
+        for (const auto &args : events)
+            QVERIFY2(args.at(0).toString() != "jog timeout", "the step was cut short");
+        QVERIFY2(jogs.count() > 3, qPrintable(QString::number(jogs.count()))); // repeated
         QVERIFY(holdsStill(300));
         const ArmFrames after = forwardKinematics(poseOf(c().telemetry()), cal);
         QVERIFY2(std::abs(after.tip.z() - before.tip.z() - 1.0 / 2.54) < 0.06,
                  qPrintable(QString::number(after.tip.z() - before.tip.z())));
-        QVERIFY(std::abs(after.pitch - before.pitch) < 0.3);
+        QVERIFY2(std::abs(after.pitch - before.pitch) < 0.3,
+                 qPrintable(QStringLiteral("pitch %1 -> %2").arg(before.pitch).arg(after.pitch)));
         QVERIFY((after.tip - before.tip).head<2>().norm() < 0.06);
 
         // Towards the mouth from the mouth itself: refused, with core's reason shown.
@@ -305,6 +323,105 @@ private slots:
         QTest::keyClick(third, Qt::Key_Backspace);
         QTest::keyClick(third, Qt::Key_Return);
         QTRY_COMPARE_WITH_TIMEOUT(QByteArray(c().state().foods[2]), QByteArray("jam"), 3000);
+
+        // A name the robot would refuse: the reason beside the fields as it is typed, and on
+        // sending the reason again and nothing sent.
+        auto *first = find<QLineEdit>("teach.food.1");
+        auto *hint = find<QLabel>("teach.foodHint");
+        QVERIFY(hint->isHidden());
+        QSignalSpy lines(&c(), &RobotClient::lineSent);
+        for (const auto &[name, reason] : QList<QPair<QString, QString>>{
+                 {"Stop", "\"stop\" is heard as a command"}, {"jam", "Bowl 3 has this name already"},
+                 {"--", "at least one letter"}}) {
+            first->setFocus();
+            first->selectAll();
+            QTest::keyClicks(first, name);
+            QVERIFY2(hint->isVisible() && hint->text().startsWith("Bowl 1: ") && hint->text().contains(reason),
+                     qPrintable(hint->text()));
+            QTest::mouseClick(find<QPushButton>("teach.sendFoods"), Qt::LeftButton);
+            const QString message = find<QLabel>("teach.message")->text();
+            QVERIFY2(message.startsWith("Food names not sent: Food 1: ") && message.contains(reason), qPrintable(message));
+        }
+        first->selectAll();
+        QTest::keyClick(first, Qt::Key_Delete);
+        QVERIFY(hint->text().contains("needs a name"));
+        QTest::keyClick(first, Qt::Key_Return);
+        QTest::qWait(200);
+        QCOMPARE(lines.count(), 0);
+        QCOMPARE(QByteArray(c().state().foods[0]), QByteArray("rice"));
+
+        // Bowls 1 and 2 trade names: fine once both are typed, and sent by way of a stand-in.
+        QTest::keyClicks(first, "pea soup");
+        QVERIFY(hint->text().contains("Bowl 2 has this name already"));
+        auto *second = find<QLineEdit>("teach.food.2");
+        second->setFocus();
+        second->selectAll();
+        QTest::keyClicks(second, "rice");
+        QVERIFY(hint->isHidden());
+        QTest::mouseClick(find<QPushButton>("teach.sendFoods"), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(QByteArray(c().state().foods[1]), QByteArray("rice"), 3000);
+        QCOMPARE(QByteArray(c().state().foods[0]), QByteArray("pea soup"));
+        QVERIFY2(find<QLabel>("teach.message")->text().startsWith("The robot has the food names: bowl 1 \"pea soup\""),
+                 qPrintable(find<QLabel>("teach.message")->text()));
+        QCOMPARE(ConsoleModel::of(conn_.get())->profile().foods[1], QStringLiteral("rice"));
+    }
+
+    // The robot's refusal in words: with the person at the spoon nothing moves (error:15).
+    void atTheSpoonTheTryIsRefusedInWords()
+    {
+        auto *sim = static_cast<SimLink *>(conn_->link());
+        QVERIFY(sim->setPersonScript("away; until-mouth; z 40")); // comes to the spoon and stays
+        QVERIFY(test::wait([&](auto cb) { c().goTo(proto::kSlotMouth, cb); }).ok);
+        QVERIFY(armAt(poseOf(c().state(), proto::kSlotMouth)));
+        QTRY_VERIFY_WITH_TIMEOUT(c().telemetry().flags & proto::kFlagPresent, 3000);
+        chooseSlot(proto::kSlotRest);
+        QTest::mouseClick(find<QPushButton>("teach.tryPose"), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(find<QLabel>("teach.message")->text().contains("The person is at the spoon"), 3000);
+        QVERIFY2(find<QLabel>("teach.message")->text().startsWith("The robot refused the try: "),
+                 qPrintable(find<QLabel>("teach.message")->text()));
+        QVERIFY(holdsStill(300));
+        QCOMPARE(poseOf(c().telemetry()), poseOf(c().state(), proto::kSlotMouth));
+        // A jog away from the face likewise.
+        QTest::mouseClick(find<QPushButton>("teach.jogMinus.2"), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(find<QLabel>("teach.message")->text().startsWith("The robot refused the jog: The person is at the spoon"), 3000);
+        QVERIFY(holdsStill(300));
+    }
+
+    // A jog key held while the panel goes away: the focus moves while ~QWidget deletes the
+    // children, after ~TeachPanel; the panel's focus handler must not run then (it did, on a
+    // destroyed object), and the jog ends.
+    void destroyedWhileAKeyIsHeldThenTheFocusMoves()
+    {
+        panel_.reset();
+        QWidget window;
+        auto *layout = new QVBoxLayout(&window);
+        auto *elsewhere = new QLineEdit;
+        elsewhere->setObjectName("elsewhere");
+        auto *panel = new TeachPanel(conn_.get());
+        layout->addWidget(elsewhere);
+        layout->addWidget(panel);
+        window.resize(900, 1000);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        QTRY_VERIFY_WITH_TIMEOUT(panel->findChild<QGroupBox *>("teach.joints")->isEnabled(), 2000);
+        auto *slider = panel->findChild<QSlider *>("teach.slider.1");
+        QVERIFY(slider);
+        slider->setFocus();
+        QCOMPARE(QApplication::focusWidget(), slider);
+        const int start = joint(1);
+        QTest::keyPress(slider, Qt::Key_Right); // held: the jog repeats
+        QTRY_VERIFY_WITH_TIMEOUT(joint(1) != start, 3000);
+        QSignalSpy lines(&c(), &RobotClient::lineSent);
+        QSignalSpy focus(qApp, &QApplication::focusChanged);
+        delete panel; // the slider had the focus: it moves during the deletion
+        QVERIFY(focus.count() > 0);
+        elsewhere->setFocus();
+        QTRY_VERIFY(elsewhere->hasFocus());
+        QTest::qWait(200);
+        for (const auto &args : lines)
+            QVERIFY2(!args.at(0).toByteArray().startsWith("$J"), args.at(0).toByteArray().constData());
+        QTRY_VERIFY_WITH_TIMEOUT(c().telemetry().state != proto::State::Jogging, 2000);
+        QVERIFY(holdsStill());
     }
 
     void tryAWholeCycleSlowly()

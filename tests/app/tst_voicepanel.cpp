@@ -126,12 +126,32 @@ private slots:
         QCOMPARE(history()->topLevelItemCount(), 3);
     }
 
+    // With the person at the spoon a food by voice moves nothing, and the reply says why.
+    void atTheSpoonAFoodIsRefusedInWords()
+    {
+        QVERIFY(static_cast<SimLink *>(conn_->link())->setPersonScript("away; until-mouth; z 40"));
+        QVERIFY(test::wait([&](auto cb) { c().goTo(proto::kSlotMouth, cb); }).ok);
+        QTRY_VERIFY_WITH_TIMEOUT(c().telemetry().state == proto::State::Idle && (c().telemetry().flags & proto::kFlagPresent),
+                                 5000);
+        const ServoPose at = poseOf(c().telemetry());
+        type("I want soup");
+        QTest::keyClick(input(), Qt::Key_Return);
+        QTRY_COMPARE_WITH_TIMEOUT(last()->text(VoicePanel::ReplyColumn),
+                                  QStringLiteral("error 15: The person is at the spoon: the arm waits until they "
+                                                 "have drawn back"),
+                                  3000);
+        QCOMPARE(last()->toolTip(VoicePanel::ReplyColumn), QStringLiteral("error 15: person at the spoon"));
+        QTest::qWait(300);
+        QCOMPARE(poseOf(c().telemetry()), at);
+    }
+
     void noMatchAndAmbiguous()
     {
         type("banana");
         QCOMPARE(preview(), QStringLiteral("none: no food name is close"));
         QTest::keyClick(input(), Qt::Key_Return);
-        QTRY_COMPARE_WITH_TIMEOUT(last()->text(VoicePanel::ReplyColumn), QStringLiteral("error 6: no match"), 3000);
+        QTRY_COMPARE_WITH_TIMEOUT(last()->text(VoicePanel::ReplyColumn), QStringLiteral("error 6: The robot understood no food and no command"), 3000);
+        QCOMPARE(last()->toolTip(VoicePanel::ReplyColumn), QStringLiteral("error 6: no match")); // the wire's words
         QTRY_VERIFY(last()->text(VoicePanel::FollowedColumn).contains("[voice none]"));
         QCOMPARE(c().telemetry().state, proto::State::Idle); // nothing moved
 
@@ -145,7 +165,7 @@ private slots:
         type("leas");
         QCOMPARE(preview(), QStringLiteral("ambiguous: peas or teas"));
         QTest::keyClick(input(), Qt::Key_Return);
-        QTRY_COMPARE_WITH_TIMEOUT(last()->text(VoicePanel::ReplyColumn), QStringLiteral("error 7: ambiguous"), 3000);
+        QTRY_COMPARE_WITH_TIMEOUT(last()->text(VoicePanel::ReplyColumn), QStringLiteral("error 7: The words name two foods equally well: the robot moves nothing"), 3000);
 
         // Too long for one protocol line: said, and not sent.
         QSignalSpy sent(&c(), &RobotClient::lineSent);
