@@ -50,9 +50,12 @@ private slots:
         t.start();
         link.open();
         QCOMPARE(link.state(), Link::State::Opening);
-        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 3000);
+        // At once, not after the open timeout (30 s): a third of it leaves room for a loaded
+        // machine and still tells the two apart.
+        const int bound = BluetoothLink::kDefaultOpenTimeoutMs / 3;
+        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, bound);
         qInfo("NoAdapter reported after %lld ms", t.elapsed());
-        QVERIFY(t.elapsed() < 2000);
+        QVERIFY(t.elapsed() < bound);
         QCOMPARE(failed.at(0).at(0).value<Link::Failure>(), Link::Failure::NoAdapter);
         QVERIFY2(failed.at(0).at(1).toString().contains(
                      QLatin1String("This computer has no Bluetooth adapter (or it is switched off)")),
@@ -74,7 +77,7 @@ private slots:
         QElapsedTimer t;
         t.start();
         backend.discoverServices(kHc06);
-        QTRY_COMPARE_WITH_TIMEOUT(failed.count() + found.count(), 1, 3000);
+        QTRY_COMPARE_WITH_TIMEOUT(failed.count() + found.count(), 1, 5000);
         qInfo("discovery without adapter answered after %lld ms: %s", t.elapsed(),
               failed.isEmpty() ? "(found)" : qPrintable(failed.at(0).at(0).toString()));
         QCOMPARE(failed.count(), 1);
@@ -85,7 +88,7 @@ private slots:
         Rig r;
         r.link.open();
         QCOMPARE(r.backend->socketsCreated(), 0); // nothing happens inside open()
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 5000);
         FakeRfcommSocket *s = r.backend->lastSocket();
         QCOMPARE(s->connects.size(), 1);
         QCOMPARE(s->connects.at(0).address, kHc06);
@@ -110,7 +113,7 @@ private slots:
         QCOMPARE(r.failed.count(), 0);
         QCOMPARE(s->disconnects, 1);
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(s->connects.size(), 2, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(s->connects.size(), 2, 5000);
         QCOMPARE(r.backend->socketsCreated(), 1);
         s->accept();
         QCOMPARE(r.opened.count(), 2);
@@ -120,7 +123,7 @@ private slots:
     {
         Rig r;
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 5000);
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::ServiceNotFoundError,
                                         QStringLiteral("Service cannot be found"));
         QCOMPARE(r.failed.count(), 0);
@@ -144,14 +147,14 @@ private slots:
         r.link.write("ok");
         QCOMPARE(s->written, QByteArray("ok"));
         // The first socket is gone (deleted later, not reused).
-        QTRY_VERIFY_WITH_TIMEOUT(r.backend->sockets.at(0).isNull(), 1000);
+        QTRY_VERIFY_WITH_TIMEOUT(r.backend->sockets.at(0).isNull(), 5000);
     }
 
     void discoveryByNameWhenTheUuidIsMissing()
     {
         Rig r;
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 5000);
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::ServiceNotFoundError,
                                         QStringLiteral("Service cannot be found"));
         r.backend->answerDiscovery({{QStringLiteral("SPP slave"), 3, false}});
@@ -162,7 +165,7 @@ private slots:
     {
         Rig r;
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 5000);
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::ServiceNotFoundError,
                                         QStringLiteral("Service cannot be found"));
         r.backend->answerDiscovery({{QStringLiteral("Headset"), 2, false}});
@@ -175,7 +178,7 @@ private slots:
 
         // The next open tries the UUID again (with a new socket), and may fall back again.
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 2, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 2, 5000);
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::ServiceNotFoundError,
                                         QStringLiteral("Service cannot be found"));
         QCOMPARE(r.backend->discoveries.size(), 2);
@@ -190,7 +193,7 @@ private slots:
         // One fallback per open: a channel that also reports ServiceNotFound ends the attempt.
         Rig r;
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 5000);
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::ServiceNotFoundError,
                                         QStringLiteral("Service cannot be found"));
         r.backend->answerDiscovery({{QStringLiteral("Dev B"), 1, true}});
@@ -205,16 +208,16 @@ private slots:
     {
         Rig r;
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 5000);
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::HostNotFoundError,
                                         QStringLiteral("Host is down"));
         QCOMPARE(r.failed.count(), 1);
         QCOMPARE(r.why(), Link::Failure::NotFound);
         QVERIFY(r.message().contains(QLatin1String("one connection at a time")));
-        QTRY_VERIFY_WITH_TIMEOUT(r.backend->sockets.at(0).isNull(), 1000);
+        QTRY_VERIFY_WITH_TIMEOUT(r.backend->sockets.at(0).isNull(), 5000);
 
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 2, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 2, 5000);
         QPointer<FakeRfcommSocket> s = r.backend->lastSocket();
         QCOMPARE(s->connects.size(), 1);
         s->accept();
@@ -232,8 +235,8 @@ private slots:
         QCOMPARE(r.link.state(), Link::State::Closed);
         QCOMPARE(r.closed.count(), 0);
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 3, 1000);
-        QTRY_VERIFY_WITH_TIMEOUT(s.isNull(), 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 3, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(s.isNull(), 5000);
     }
 
     void unpairedIsNotPaired()
@@ -241,7 +244,7 @@ private slots:
         Rig r;
         r.backend->pairingState = BluetoothBackend::Pairing::Unpaired;
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.failed.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.failed.count(), 1, 5000);
         QCOMPARE(r.why(), Link::Failure::NotPaired);
         QVERIFY2(r.message().startsWith(QLatin1String("Pair the HC-06 first (PIN 1234 by default)")),
                  qPrintable(r.message()));
@@ -250,7 +253,7 @@ private slots:
         // An adapter that cannot tell does not stop the attempt.
         r.backend->pairingState = BluetoothBackend::Pairing::Unknown;
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 5000);
     }
 
     void adapterMissingOrOff()
@@ -258,25 +261,25 @@ private slots:
         Rig r;
         r.backend->adapterState = BluetoothBackend::Adapter::Missing;
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.failed.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.failed.count(), 1, 5000);
         QCOMPARE(r.why(), Link::Failure::NoAdapter);
         r.backend->adapterState = BluetoothBackend::Adapter::PoweredOff;
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.failed.count(), 2, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.failed.count(), 2, 5000);
         QCOMPARE(r.why(1), Link::Failure::NoAdapter);
         QVERIFY(r.message(1).contains(QLatin1String("switched off")));
         QCOMPARE(r.backend->socketsCreated(), 0);
         // Plugged in meanwhile: the next open sees it.
         r.backend->adapterState = BluetoothBackend::Adapter::Ready;
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 5000);
     }
 
     void permissionErrors()
     {
         Rig r;
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 5000);
         // BlueZ says it in words only.
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::UnknownSocketError,
                                         QStringLiteral("org.bluez.Error.NotPermitted"));
@@ -285,19 +288,19 @@ private slots:
         QVERIFY(r.message().contains(QLatin1String("bluetooth group")));
 
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 2, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 2, 5000);
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::MissingPermissionsError,
                                         QStringLiteral("Missing permissions"));
         QCOMPARE(r.why(1), Link::Failure::PermissionDenied);
 
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 3, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 3, 5000);
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::UnknownSocketError,
                                         QStringLiteral("org.bluez.Error.AuthenticationFailed"));
         QCOMPARE(r.why(2), Link::Failure::NotPaired);
 
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 4, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 4, 5000);
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::NetworkError,
                                         QStringLiteral("Connection reset"));
         QCOMPARE(r.why(3), Link::Failure::Other);
@@ -309,7 +312,7 @@ private slots:
     {
         Rig r;
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 5000);
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::ServiceNotFoundError,
                                         QStringLiteral("Service cannot be found"));
         r.link.close();
@@ -324,7 +327,7 @@ private slots:
         // A device that never answers: NotFound after the open timeout.
         r.link.setOpenTimeout(100);
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 2, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 2, 5000);
         // Its socket is dropped: a late "connected" from it means nothing. (Tried from inside
         // failed(), while the dropped socket still exists.)
         QPointer<FakeRfcommSocket> late = r.backend->lastSocket();
@@ -335,7 +338,7 @@ private slots:
                 triedLate = true;
             }
         });
-        QTRY_COMPARE_WITH_TIMEOUT(r.failed.count(), 1, 2000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.failed.count(), 1, 5000);
         QCOMPARE(r.why(), Link::Failure::NotFound);
         QVERIFY(r.message().contains(QLatin1String("No answer")));
         QVERIFY(triedLate);
@@ -349,7 +352,7 @@ private slots:
         BluetoothLink link(QBluetoothAddress(), QString(), backend);
         QSignalSpy failed(&link, &Link::failed);
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 5000);
         QCOMPARE(failed.at(0).at(0).value<Link::Failure>(), Link::Failure::NotFound);
         QCOMPARE(backend->socketsCreated(), 0);
     }

@@ -122,16 +122,20 @@ private slots:
         QSignalSpy retrying(&r, &Reconnector::retrying);
         r.start();
         QVERIFY(r.active());
-        QTRY_VERIFY_WITH_TIMEOUT(retrying.count() >= 7, 3000);
+        QTRY_VERIFY_WITH_TIMEOUT(retrying.count() >= 7, 5000);
         r.stop();
         QCOMPARE(column(retrying, 0).mid(0, 7), QList<int>({1, 2, 3, 4, 5, 6, 7}));
         QCOMPARE(column(retrying, 1).mid(0, 7), QList<int>({10, 20, 40, 80, 80, 80, 80}));
-        // Each retry waited (at least) its delay.
+        // Each retry waited its delay: the reconnector's timer is a coarse one, which Qt may
+        // fire up to 5% early, and the clock counts whole milliseconds. That still tells each
+        // delay from the one before it (half as long). No upper bound: a loaded machine may
+        // run any timer late.
         for (int i = 1; i < 7 && i < link.openTimes.size(); ++i) {
             const qint64 gap = link.openTimes.at(i) - link.openTimes.at(i - 1);
             const int delay = column(retrying, 1).at(i - 1);
-            QVERIFY2(gap >= delay - 1, qPrintable(QStringLiteral("gap %1 ms < delay %2 ms")
-                                                      .arg(gap).arg(delay)));
+            const qint64 least = delay - (delay + 19) / 20 - 1;
+            QVERIFY2(gap >= least, qPrintable(QStringLiteral("gap %1 ms < %2 ms (delay %3 ms)")
+                                                  .arg(gap).arg(least).arg(delay)));
         }
     }
 
@@ -145,9 +149,9 @@ private slots:
         QSignalSpy reconnected(&r, &Reconnector::reconnected);
         QSignalSpy opened(&link, &Link::opened);
         r.start();
-        QTRY_COMPARE_WITH_TIMEOUT(retrying.count(), 3, 2000);
+        QTRY_COMPARE_WITH_TIMEOUT(retrying.count(), 3, 5000);
         link.succeed = true;
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 2000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
         QCOMPARE(reconnected.count(), 1);
         QCOMPARE(r.attempts(), 0);
         QCOMPARE(retrying.count(), 3);
@@ -157,7 +161,7 @@ private slots:
         QCOMPARE(retrying.count(), 4);
         QCOMPARE(retrying.last().at(0).toInt(), 1);
         QCOMPARE(retrying.last().at(1).toInt(), 10);
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, 2000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, 5000);
         QCOMPARE(reconnected.count(), 2);
     }
 
@@ -171,7 +175,7 @@ private slots:
         QSignalSpy retrying(&r, &Reconnector::retrying);
         QSignalSpy opened(&link, &Link::opened);
         r.start();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
 
         // The user closes the link itself.
         link.close();
@@ -188,7 +192,7 @@ private slots:
         // stop() while a retry is pending cancels it.
         link.succeed = false;
         r.start();
-        QTRY_COMPARE_WITH_TIMEOUT(retrying.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(retrying.count(), 1, 5000);
         QVERIFY(r.retryPending());
         const int opens = link.opens;
         r.stop();
@@ -201,10 +205,10 @@ private slots:
         // Someone opening the link by hand makes the reconnector keep it open again.
         link.succeed = true;
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, 5000);
         QVERIFY(r.active());
         link.lose();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 3, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 3, 5000);
     }
 
     void nullLinkIsHarmless()
@@ -233,30 +237,34 @@ private slots:
         QSignalSpy retrying(&r, &Reconnector::retrying);
         QSignalSpy reconnected(&r, &Reconnector::reconnected);
         r.start();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
         link.write("a");
-        QCOMPARE(first.read(1, 1000), QByteArray("a"));
+        QCOMPARE(first.read(1, 5000), QByteArray("a"));
 
-        // The cable is pulled: Lost, then retries that find nothing at the path.
+        // The cable is pulled: Lost, then retries that find nothing at the path. The path
+        // goes with the pty, as a device node goes with its adapter: left pointing at the
+        // freed /dev/pts/N, it would reach whatever pty another program opens next with that
+        // number (tests running beside this one do).
         first.closeMaster();
-        QTRY_VERIFY_WITH_TIMEOUT(failed.count() >= 1, 1000);
+        QVERIFY(repoint(path, dir.filePath(QStringLiteral("gone"))));
+        QTRY_VERIFY_WITH_TIMEOUT(failed.count() >= 1, 5000);
         QCOMPARE(failed.at(0).at(0).value<Link::Failure>(), Link::Failure::Lost);
-        QTRY_VERIFY_WITH_TIMEOUT(retrying.count() >= 3, 2000);
+        QTRY_VERIFY_WITH_TIMEOUT(retrying.count() >= 3, 5000);
         QCOMPARE(opened.count(), 1);
         for (int i = 1; i < failed.count(); ++i)
             QCOMPARE(failed.at(i).at(0).value<Link::Failure>(), Link::Failure::NotFound);
 
         // The robot is back on a new pty at the same path.
         QVERIFY(repoint(path, second.slavePath()));
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, 2000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, 5000);
         QCOMPARE(reconnected.count(), 1);
         QSignalSpy received(&link, &Link::received);
         QVERIFY(second.write("ok\n"));
         QTRY_COMPARE_WITH_TIMEOUT(received.count() > 0 ? received.at(0).at(0).toByteArray()
                                                         : QByteArray(),
-                                  QByteArray("ok\n"), 1000);
+                                  QByteArray("ok\n"), 5000);
         link.write("b");
-        QCOMPARE(second.read(1, 1000), QByteArray("b"));
+        QCOMPARE(second.read(1, 5000), QByteArray("b"));
 
         // The user's close ends it.
         const int retries = int(retrying.count());

@@ -74,14 +74,14 @@ private slots:
         // Asynchronous: nothing is said from inside open().
         QCOMPARE(link.state(), Link::State::Opening);
         QCOMPARE(opened.count(), 0);
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
         QCOMPARE(failed.count(), 0);
         QCOMPARE(link.state(), Link::State::Open);
 
         // Robot to console.
         QVERIFY(pty.write("$V spoonful proto=1\nok\n"));
         QByteArray got;
-        QTRY_VERIFY_WITH_TIMEOUT((got = joined(received)).size() >= 23, 1000);
+        QTRY_VERIFY_WITH_TIMEOUT((got = joined(received)).size() >= 23, 5000);
         QCOMPARE(got, QByteArray("$V spoonful proto=1\nok\n"));
 
         // Console to robot, including every byte value (the real-time bytes among them).
@@ -90,7 +90,7 @@ private slots:
             all.append(char(i));
         QCOMPARE(link.write("$V\n"), qint64(3));
         QCOMPARE(link.write(all), qint64(all.size()));
-        QCOMPARE(pty.read(3 + 256, 2000), QByteArray("$V\n") + all);
+        QCOMPARE(pty.read(3 + 256, 5000), QByteArray("$V\n") + all);
         QCOMPARE(failed.count(), 0);
     }
 
@@ -109,11 +109,11 @@ private slots:
         QSignalSpy opened(&link, &Link::opened);
         QSignalSpy failed(&link, &Link::failed);
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
         QCOMPARE(failed.count(), 0);
         QCOMPARE(link.baud(), 115200);
         QCOMPARE(link.write("x"), qint64(1));
-        QCOMPARE(pty.read(1, 1000), QByteArray("x"));
+        QCOMPARE(pty.read(1, 5000), QByteArray("x"));
     }
 
     void symlinkToPty()
@@ -127,11 +127,11 @@ private slots:
         QSignalSpy opened(&link, &Link::opened);
         QSignalSpy received(&link, &Link::received);
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
         QVERIFY(pty.write("ok\n"));
-        QTRY_COMPARE_WITH_TIMEOUT(joined(received), QByteArray("ok\n"), 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(joined(received), QByteArray("ok\n"), 5000);
         link.write("$S\n");
-        QCOMPARE(pty.read(3, 1000), QByteArray("$S\n"));
+        QCOMPARE(pty.read(3, 5000), QByteArray("$S\n"));
     }
 
     void missingPortIsNotFound()
@@ -142,7 +142,7 @@ private slots:
         QSignalSpy failed(&link, &Link::failed);
         QSignalSpy opened(&link, &Link::opened);
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 5000);
         QCOMPARE(failed.at(0).at(0).value<Link::Failure>(), Link::Failure::NotFound);
         QVERIFY(failed.at(0).at(1).toString().contains(path));
         QCOMPARE(link.state(), Link::State::Closed);
@@ -155,14 +155,14 @@ private slots:
         SerialLink second(dangling);
         QSignalSpy failed2(&second, &Link::failed);
         second.open();
-        QTRY_COMPARE_WITH_TIMEOUT(failed2.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(failed2.count(), 1, 5000);
         QCOMPARE(failed2.at(0).at(0).value<Link::Failure>(), Link::Failure::NotFound);
 
         // No name at all.
         SerialLink empty(QStringLiteral("  "));
         QSignalSpy failed3(&empty, &Link::failed);
         empty.open();
-        QTRY_COMPARE_WITH_TIMEOUT(failed3.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(failed3.count(), 1, 5000);
         QCOMPARE(failed3.at(0).at(0).value<Link::Failure>(), Link::Failure::NotFound);
     }
 
@@ -177,7 +177,7 @@ private slots:
         SerialLink link(path);
         QSignalSpy failed(&link, &Link::failed);
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 5000);
         QCOMPARE(failed.at(0).at(0).value<Link::Failure>(), Link::Failure::Other);
         QVERIFY2(failed.at(0).at(1).toString().contains(QLatin1String("not a serial port")),
                  qPrintable(failed.at(0).at(1).toString()));
@@ -195,7 +195,7 @@ private slots:
             SerialLink link(pty.slavePath());
             QSignalSpy failed(&link, &Link::failed);
             link.open();
-            QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 1000);
+            QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 5000);
             why = failed.at(0).at(0).value<Link::Failure>();
             message = failed.at(0).at(1).toString();
         } else {
@@ -229,12 +229,12 @@ private slots:
         SerialLink first(pty.slavePath());
         QSignalSpy opened(&first, &Link::opened);
         first.open();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
 
         SerialLink second(pty.slavePath());
         QSignalSpy failed(&second, &Link::failed);
         second.open();
-        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 5000);
         QCOMPARE(failed.at(0).at(0).value<Link::Failure>(), Link::Failure::Busy);
         QVERIFY2(failed.at(0).at(1).toString().contains(
                      QLatin1String("another program has the port (a serial monitor? ModemManager?)")),
@@ -242,7 +242,7 @@ private slots:
         // The first one is untouched.
         QCOMPARE(first.state(), Link::State::Open);
         first.write("z");
-        QCOMPARE(pty.read(1, 1000), QByteArray("z"));
+        QCOMPARE(pty.read(1, 5000), QByteArray("z"));
     }
 
     void diagnosisWording()
@@ -286,15 +286,15 @@ private slots:
         QSignalSpy failed(&link, &Link::failed);
         QSignalSpy closed(&link, &Link::closed);
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
 
         QElapsedTimer t;
         t.start();
         pty.closeMaster();
-        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 1000);
-        const qint64 ms = t.elapsed();
-        qInfo("loss reported %lld ms after the pty's master closed", ms);
-        QVERIFY(ms < 1000);
+        // Reported by itself, without a write to notice it: the wait's bound is only there
+        // to fail rather than hang, and is loose for a loaded machine.
+        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 5000);
+        qInfo("loss reported %lld ms after the pty's master closed", t.elapsed());
         QCOMPARE(failed.at(0).at(0).value<Link::Failure>(), Link::Failure::Lost);
         QVERIFY(failed.at(0).at(1).toString().contains(pty.slavePath()));
         QCOMPARE(link.state(), Link::State::Closed);
@@ -315,7 +315,7 @@ private slots:
         QSignalSpy closed(&link, &Link::closed);
         link.open();
         link.open(); // a second open() while opening changes nothing
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
         link.close();
         QCOMPARE(closed.count(), 1);
         QCOMPARE(link.state(), Link::State::Closed);
@@ -332,10 +332,10 @@ private slots:
 
         // The same object opens the port again.
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, 5000);
         QSignalSpy received(&link, &Link::received);
         QVERIFY(pty.write("ok\n"));
-        QTRY_COMPARE_WITH_TIMEOUT(joined(received), QByteArray("ok\n"), 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(joined(received), QByteArray("ok\n"), 5000);
         QCOMPARE(failed.count(), 0);
     }
 

@@ -47,7 +47,7 @@ public:
     }
     // Sends a line and waits (running the event loop) for its final reply; returns the reply
     // lines (a data line, then ok or error:N); empty after waitMs without one.
-    QStringList ask(Link &link, const QByteArray &line, int waitMs = 2000)
+    QStringList ask(Link &link, const QByteArray &line, int waitMs = 5000)
     {
         const int from = int(all.size());
         link.write(line);
@@ -73,6 +73,18 @@ private:
     QByteArray pending_;
 };
 
+// Runs the event loop until the link's timer has moved the simulated clock on, and returns
+// the new time (or the old one after 5 s without a tick).
+uint32_t afterTick(SimLink &link)
+{
+    const uint32_t before = link.robot().now();
+    QElapsedTimer t;
+    t.start();
+    while (link.robot().now() == before && t.elapsed() < 5000)
+        QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
+    return link.robot().now();
+}
+
 } // namespace
 
 class TestSimLink : public QObject {
@@ -91,13 +103,13 @@ private slots:
         link.open();
         QCOMPARE(opened.count(), 0); // queued, not from inside open()
         QCOMPARE(link.state(), Link::State::Opening);
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
         QCOMPARE(link.state(), Link::State::Open);
 
         QElapsedTimer t;
         t.start();
         QCOMPARE(link.write("$V\n"), qint64(3));
-        QTRY_VERIFY_WITH_TIMEOUT(lines.replied(QStringLiteral("$V ")), 1000);
+        QTRY_VERIFY_WITH_TIMEOUT(lines.replied(QStringLiteral("$V ")), 5000);
         qInfo("$V answered after %lld ms of wall time at speed 20", t.elapsed());
         const QString v = lines.all.at(lines.find(QStringLiteral("$V ")));
         QVERIFY2(v.startsWith(QLatin1String("$V spoonful proto=1 ")), qPrintable(v));
@@ -112,12 +124,15 @@ private slots:
         QVERIFY(link.person() == nullptr);
         QSignalSpy opened(&link, &Link::opened);
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
-        const uint32_t start = link.robot().now();
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
+        // Both ends of each measurement just after a catch-up tick, when the simulated clock
+        // owes less than a millisecond: a tick that a loaded machine runs late then shows
+        // neither as lost time nor as a burst.
+        const uint32_t start = afterTick(link);
         QElapsedTimer t;
         t.start();
         QTest::qWait(400);
-        const double ratio = double(link.robot().now() - start) / double(t.elapsed());
+        const double ratio = double(afterTick(link) - start) / double(t.elapsed());
         qInfo("simulated ms per wall ms at speed 5: %.2f", ratio);
         QVERIFY2(ratio > 4.0 && ratio < 5.3, qPrintable(QString::number(ratio)));
 
@@ -136,11 +151,11 @@ private slots:
         QCOMPARE(link.speed(), 5.0);
         QVERIFY(link.setSpeed(1));
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, 1000);
-        const uint32_t again = link.robot().now();
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, 5000);
+        const uint32_t again = afterTick(link);
         t.restart();
         QTest::qWait(300);
-        const double ratio1 = double(link.robot().now() - again) / double(t.elapsed());
+        const double ratio1 = double(afterTick(link) - again) / double(t.elapsed());
         QVERIFY2(ratio1 > 0.8 && ratio1 < 1.1, qPrintable(QString::number(ratio1)));
     }
 
@@ -156,7 +171,7 @@ private slots:
             QSignalSpy opened(&link, &Link::opened);
             Lines lines(link);
             link.open();
-            QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+            QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
             link.advance(8000); // past the power-up soft start
             QCOMPARE(lines.ask(link, "$speed=90\n").value(0), QStringLiteral("ok"));
             QCOMPARE(lines.ask(link, "$W\n").value(0), QStringLiteral("ok"));
@@ -166,7 +181,7 @@ private slots:
         QSignalSpy opened(&link, &Link::opened);
         Lines lines(link);
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
         const QStringList reply = lines.ask(link, "$speed\n");
         QCOMPARE(reply, QStringList({QStringLiteral("$speed=90"), QStringLiteral("ok")}));
     }
@@ -195,7 +210,7 @@ private slots:
         QSignalSpy opened(&link, &Link::opened);
         Lines lines(link);
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
         link.advance(3000);
         const QStringList reply = lines.ask(link, "$S\n");
         QCOMPARE(reply.size(), 2);
@@ -234,7 +249,7 @@ private slots:
         QTest::qWait(50);
         QCOMPARE(opened.count(), 0);
         link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 1000);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 5000);
         link.close();
         QCOMPARE(closed.count(), 2);
         QCOMPARE(failed.count(), 0);

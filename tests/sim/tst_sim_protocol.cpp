@@ -379,7 +379,10 @@ void TestSimProtocol::feedingCycleForEachBowl()
 
 void TestSimProtocol::stopDuringCarryHoldsAndResumes()
 {
-    START_SIM();
+    // At a tenth of the usual pace (a telemetry line every 25 ms of wall time): the stop byte
+    // must land inside the carry and the count of lines before its event must not depend on
+    // how long a loaded machine keeps this test or the simulator off the CPU.
+    START_SIM({"--speed", "2"});
     LineClient &c = *f_.client;
     Pose mouth{};
     QVERIFY(f_.readPose("mouth", mouth));
