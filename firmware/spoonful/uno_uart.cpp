@@ -32,8 +32,10 @@ volatile uint8_t txHead, txTail;   // head: the main loop, tail: the interrupt
 volatile uint16_t overruns;        // written by the interrupt only
 volatile bool rxLossPending;       // ordinary bytes were lost; the mark is not in the ring yet
 
-// The in-ring mark for "bytes were lost here": a real-time code never enters the ring.
+// In-ring marks for "bytes were lost here" and "a RESET came here": real-time codes never
+// enter the ring as data.
 constexpr uint8_t kLostMark = spoonful::proto::kRtStop;
+constexpr uint8_t kResetMark = spoonful::proto::kRtReset;
 
 } // namespace
 
@@ -55,6 +57,17 @@ ISR(USART_RX_vect)
     if (spoonful::proto::isRealtime(b)) {
         if (status & _BV(DOR0))
             rxLossPending = true; // what was lost may have been ordinary bytes
+        if (b == spoonful::proto::kRtReset) {
+            // Its place in the stream, so that what came before it is dropped with it. No room:
+            // a loss, which refuses the line under way all the same.
+            const uint8_t head = rxHead;
+            if (static_cast<uint8_t>(head - rxTail) < kRxSize) {
+                rxRing[head & (kRxSize - 1)] = kResetMark;
+                rxHead = static_cast<uint8_t>(head + 1);
+            } else {
+                rxLossPending = true;
+            }
+        }
         if (rtStopHeld) {
             ++lost; // nothing may overtake the held STOP
         } else if (static_cast<uint8_t>(rtHead - rtTail) < kRtSize) {
@@ -115,7 +128,7 @@ int16_t uartRead()
     }
     const uint8_t b = rxRing[tail & (kRxSize - 1)];
     rxTail = static_cast<uint8_t>(tail + 1);
-    return b == kLostMark ? spoonful::Hal::kLostBytes : b;
+    return b == kLostMark ? spoonful::Hal::kLostBytes : b == kResetMark ? spoonful::Hal::kResetHere : b;
 }
 
 uint8_t uartRealtime()

@@ -8,7 +8,8 @@
 //   real-time bytes after it are dropped until then, so nothing can overtake it.
 //   Data overruns (DOR), a full ring and a full queue count as overruns. A loss of ordinary
 //   bytes is also marked in the ring where it happened (a real-time code, which no ordinary
-//   byte can be, stands for it), so uartRead() reports it in its place in the stream.
+//   byte can be, stands for it), so uartRead() reports it in its place in the stream; so is the
+//   place where a RESET arrived.
 // - Transmission: a 128-byte ring drained by the data-register-empty interrupt.
 #ifndef SPOONFUL_UNO_UART_H
 #define SPOONFUL_UNO_UART_H

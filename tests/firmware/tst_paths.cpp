@@ -176,18 +176,20 @@ private slots:
         }
         QVERIFY(h.events.contains("move done"));
         QCOMPARE(h.pulses(), mouth);
-        // The approach speed (20 deg/s) is 4 tenths a frame; the fast part runs at 60 deg/s.
+        // A move to the face goes at the approach speed (20 deg/s, 4 tenths a frame), all of
+        // it: the cycle alone earns a fast part, from a lift it has path-checked.
         int slow = h.sim.robot().settings().value(proto::Setting::Approach) * 10 / 50;
         QVERIFY2(slowPart <= slow + 1, qPrintable(QString("%1 tenths a frame near the face").arg(slowPart)));
-        QVERIFY(fastest > 2 * slow);
+        QVERIFY2(fastest <= slow + 1, qPrintable(QString("%1 tenths a frame on the way").arg(fastest)));
     }
     void rule3_goToMouthStopsShortOfACloseFace()
     {
         Harness h;
         QVERIFY(h.boot());
         QVERIFY(h.command("$G mouth").ok());
-        h.run(1500);
-        h.sim.zx().setDistance(20); // closer than the taught mouth (30)
+        QVERIFY(h.sim.runUntil([&] { return nearMouth(h.sim.robot().settings(), h.sim.robot().commanded()); }, 20000));
+        h.run(200);
+        h.sim.zx().setDistance(20); // closer than the taught mouth (30), the spoon near the face
         QVERIFY(h.waitEvent("close", 2000));
         QCOMPARE(h.sim.robot().state(), proto::State::Idle);
         auto held = h.pulses();
@@ -210,6 +212,82 @@ private slots:
         QCOMPARE(h.command("$J 2 30").error(), 0);
         QVERIFY(h.waitEvent("close", 500));
         QCOMPARE(h.sim.robot().state(), proto::State::Idle);
+    }
+
+    // Found by fuzz_robot and fuzz_commands (fuzz/regressions), each its own test here.
+    void personBackWhileTheSpoonLeaves()
+    {
+        Harness h;
+        QVERIFY(personAtSpoon(h));
+        h.sim.zx().setDistance(200); // drawn back
+        QVERIFY(h.waitState(proto::State::Returning, 4000));
+        h.run(100);
+        h.sim.zx().setDistance(40); // and back for more while the spoon is still at the face
+        QVERIFY(h.waitState(proto::State::Eating, 300));
+        auto held = h.pulses();
+        h.run(800);
+        QCOMPARE(h.pulses(), held);
+        QVERIFY(nearMouth(h.sim.robot().settings(), h.sim.robot().commanded()));
+        h.sim.zx().setDistance(-1);
+        QVERIFY(h.waitEvent("cycle 2 done", 20000)); // once they have drawn back again
+    }
+    void aMovePassingTheFaceHoldsAtTheZone()
+    {
+        // Stopped on the way in, the person at the face: a move home whose path passes the
+        // face is held before the spoon enters the mouth zone, and goes no nearer.
+        Harness h;
+        QVERIFY(h.boot());
+        QVERIFY(h.command("*soup#").ok());
+        QVERIFY(h.waitState(proto::State::Approaching, 20000));
+        h.send(kStop);
+        h.run(100);
+        h.sim.zx().setDistance(40);
+        h.run(100);
+        if (nearMouth(h.sim.robot().settings(), h.sim.robot().commanded()))
+            QSKIP("the stop came inside the zone: the guard case, tested above");
+        Reply r = h.command("$G b1.approach");
+        for (int i = 0; i < 4000; ++i) {
+            h.run(1);
+            QVERIFY(!nearMouth(h.sim.robot().settings(), h.sim.robot().commanded()));
+        }
+        Q_UNUSED(r);
+    }
+    void resetDropsTheBytesBeforeIt()
+    {
+        // "$G b1.dip" RESET LF in one burst: the RESET acts at once, and the half line that came
+        // before it in the stream is dropped with it, even though its bytes were not read yet.
+        Harness h;
+        QVERIFY(h.boot());
+        auto rest = h.pulses();
+        h.send(QByteArray("$G b1.dip") + kReset + "\n");
+        h.send(QByteArray("*rice") + kReset + "\n");
+        h.run(1500);
+        QCOMPARE(h.pulses(), rest);
+        QVERIFY(!h.events.contains("move done") && !h.events.contains("cycle 1 start"));
+        QCOMPARE(countEvents(h, "reset"), 2);
+        QVERIFY(h.command("$V").ok());
+    }
+    void defaultsOrReloadNeverPutTheArmBelowTheTable()
+    {
+        Harness h;
+        QVERIFY(h.boot());
+        const auto lowAndThere = [&] {
+            // Low, but above a table plane at -10 in: taught, and gone to.
+            int done = countEvents(h, "move done");
+            return h.command("$table=-100").ok() && h.command("$P b4.dip 90 30 40 40 90 73").ok() &&
+                   h.command("$G b4.dip").ok() && h.waitEvent("move done", 20000) &&
+                   countEvents(h, "move done") == done + 1;
+        };
+        QVERIFY(lowAndThere());
+        QCOMPARE(h.command("$D").error(), int(proto::Error::BelowTable)); // table 0 is above the arm
+        QCOMPARE(h.sim.robot().settings().value(proto::Setting::Table), int16_t(-100));
+        QVERIFY(h.command("$H").ok());
+        QVERIFY(h.waitEvent("move done", 20000));
+        QVERIFY(h.command("$D").ok()); // from rest it may
+        QVERIFY(h.command("$W").ok()); // the EEPROM now says table 0
+        QVERIFY(lowAndThere());
+        QCOMPARE(h.command("$L").error(), int(proto::Error::BelowTable));
+        QCOMPARE(h.sim.robot().settings().value(proto::Setting::Table), int16_t(-100));
     }
 
     // Nothing that starts or resumes motion is a single byte.

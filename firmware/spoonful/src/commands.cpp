@@ -1,5 +1,8 @@
 // commands.cpp - see commands.h and docs/protocol.md.
 #include "commands.h"
+
+#include <string.h>
+
 #include "arm.h"
 #include "kinematics.h"
 #include "platform.h"
@@ -105,6 +108,7 @@ private:
     Error status();
     bool editable() const { return r_.feeding_.mayEditSettings(); }
     bool settingsKeepArmAbove(const Settings &s) const;
+    bool armStaysAbove(bool fromStore);
 
     Robot &r_;
     uint32_t now_;
@@ -187,32 +191,35 @@ Error CommandRun::run(const Parsed &p)
     FeedingCycle &f = r_.feeding_;
     if (n.n > 2 || p.assign)
         return setting(p);
-    bool noArgs = p.count == 0;
-    if (is(n, SF_STR("v")))
-        return noArgs ? version() : Error::Malformed;
-    if (is(n, SF_STR("s")))
-        return noArgs ? status() : Error::Malformed;
-    if (is(n, SF_STR("p")))
-        return pose(p);
-    if (is(n, SF_STR("j")) || is(n, SF_STR("jp")))
-        return jog(p);
-    if (is(n, SF_STR("x"))) {
-        if (!noArgs)
+    const char c = n.n > 0 ? lower(n.p[0]) : 0;
+    if (n.n == 2) // the only two-letter command
+        return c == 'j' && lower(n.p[1]) == 'p' ? jog(p) : Error::UnknownCommand;
+    // One switch on the letter, and one check for the commands that take no arguments: the
+    // cheapest dispatch in the Uno's flash.
+    switch (c) {
+    case 'v': case 's': case 'x': case 'r': case 'h': case 'w': case 'l': case 'd':
+        if (p.count != 0)
             return Error::Malformed;
+        break;
+    default:
+        break;
+    }
+    switch (c) {
+    case 'v': return version();
+    case 's': return status();
+    case 'p': return pose(p);
+    case 'j': return jog(p);
+    case 'x':
         r_.stop(now_);
         return Error::None;
-    }
-    if (is(n, SF_STR("r"))) {
-        if (!noArgs)
-            return Error::Malformed;
+    case 'r': {
         Error e = f.resume(now_);
         if (e == Error::None)
             r_.report_.event(Event::Resume);
         return e;
     }
-    if (is(n, SF_STR("h")))
-        return noArgs ? f.home(now_) : Error::Malformed;
-    if (is(n, SF_STR("t"))) {
+    case 'h': return f.home(now_);
+    case 't': {
         int32_t hz;
         if (p.count != 1 || !proto::parseInt(p.args[0].p, p.args[0].n, hz))
             return Error::Malformed;
@@ -221,7 +228,7 @@ Error CommandRun::run(const Parsed &p)
         r_.telemetryHz_ = static_cast<uint8_t>(hz);
         return Error::None;
     }
-    if (is(n, SF_STR("f"))) {
+    case 'f': {
         int32_t bowl;
         if (p.count != 1 || !proto::parseInt(p.args[0].p, p.args[0].n, bowl))
             return Error::Malformed;
@@ -229,15 +236,13 @@ Error CommandRun::run(const Parsed &p)
             return Error::OutOfRange;
         return f.feed(static_cast<uint8_t>(bowl - 1), now_);
     }
-    if (is(n, SF_STR("g"))) {
+    case 'g': {
         if (p.count != 1)
             return Error::Malformed;
         int8_t slot = proto::parseSlot(p.args[0].p, p.args[0].n);
         return slot < 0 ? Error::OutOfRange : f.goTo(static_cast<uint8_t>(slot), now_);
     }
-    if (is(n, SF_STR("w"))) {
-        if (!noArgs)
-            return Error::Malformed;
+    case 'w':
         // EEPROM writes take 3.4 ms a byte and block: only while the arm stands still.
         if (r_.motion_.moving())
             return Error::Busy;
@@ -246,30 +251,28 @@ Error CommandRun::run(const Parsed &p)
         r_.unsaved_ = false;
         r_.storeStatus_ = StoreStatus::Ok;
         return Error::None;
-    }
-    if (is(n, SF_STR("l"))) {
-        if (!noArgs)
-            return Error::Malformed;
+    case 'l':
         if (!editable() || r_.motion_.moving())
             return Error::Busy;
         // Check before touching the settings in RAM: a bad store must not cost the edits.
         if (storeCheck(*r_.hal_) != StoreStatus::Ok)
             return Error::StoreFailed;
+        if (!armStaysAbove(true))
+            return Error::BelowTable;
         r_.storeStatus_ = storeLoad(*r_.hal_, r_.settings_);
         r_.unsaved_ = false;
         return r_.storeStatus_ == StoreStatus::Ok ? Error::None : Error::StoreFailed;
-    }
-    if (is(n, SF_STR("d"))) {
-        if (!noArgs)
-            return Error::Malformed;
+    case 'd':
         if (!editable())
             return Error::Busy;
-        Settings &s = r_.settings_;
-        loadDefaults(s);
+        if (!armStaysAbove(false))
+            return Error::BelowTable;
+        loadDefaults(r_.settings_);
         r_.unsaved_ = true;
         return Error::None;
+    default:
+        return Error::UnknownCommand;
     }
-    return Error::UnknownCommand;
 }
 
 Error CommandRun::version()
@@ -308,6 +311,23 @@ Error CommandRun::status()
     out.addInt(t.flags);
     out.send();
     return Error::None;
+}
+
+// $L and $D bring a whole new set: would the arm, where it stands, be above the new table
+// plane under the new calibration? (Their poses are above it: the store and the defaults see to
+// that.) Only the values decide it, so they alone are tried in place and put back.
+bool CommandRun::armStaysAbove(bool fromStore)
+{
+    int16_t *values = r_.settings_.values;
+    int16_t kept[proto::kNumericSettings];
+    memcpy(kept, values, sizeof kept);
+    if (fromStore)
+        storeReadValues(*r_.hal_, values);
+    else
+        loadDefaultValues(values);
+    bool above = aboveTable(r_.settings_, r_.motion_.output());
+    memcpy(values, kept, sizeof kept);
+    return above;
 }
 
 bool CommandRun::settingsKeepArmAbove(const Settings &s) const

@@ -56,21 +56,26 @@ void FeedingCycle::endCycle(CycleEvent e)
     cycleEvent(e);
 }
 
-bool FeedingCycle::atSpoon(uint32_t now) const
+bool FeedingCycle::personNear(uint32_t now) const
 {
-    if (!atFace_ && !nearMouth(*settings_, motion_->output()))
-        return false;
     if (zx_->present(now, settings_->value(Setting::Presence)))
         return true;
     return seen_ && now - lastSeen_ < static_cast<uint32_t>(settings_->value(Setting::Drawback));
+}
+
+bool FeedingCycle::atSpoon(uint32_t now) const
+{
+    return personNear(now) && nearMouth(*settings_, motion_->output());
 }
 
 Error FeedingCycle::mayMove(uint32_t now, const int16_t *target) const
 {
     if (atSpoon(now))
         return Error::AtSpoon; // rule 3, whatever asks
-    if (target != nullptr && nearMouth(*settings_, target) && !zx_->ok())
+    if (nearMouth(*settings_, target) && !zx_->ok())
         return Error::SensorFault; // rule 4: no way to the face without the sensor
+    // A path that only passes the face is held where it would enter the mouth zone while the
+    // person is there (onFrame): no frame ever takes the spoon into it.
     return Error::None;
 }
 
@@ -107,16 +112,8 @@ Error FeedingCycle::plan()
     case State::Returning: target = settings_->pose(proto::kSlotRest); break;
     case State::Moving:
         target = settings_->pose(goal_);
-        if (goalNear_) {
-            // A move to the face comes in as the cycle does: the last part slowly.
-            if (!moveNear_ && !nearMouth(*settings_, motion_->output())) {
-                nearPoint(target, near);
-                target = near;
-            } else {
-                moveNear_ = true;
-                speed = slow;
-            }
-        }
+        if (goalNear_)
+            speed = slow; // a move to the face comes in slowly, all of it
         break;
     default: return Error::None;
     }
@@ -125,7 +122,6 @@ Error FeedingCycle::plan()
         report_->event(Event::FaultTable);
         return Error::BelowTable;
     }
-    atFace_ = false; // the gates let this motion go: the spoon is leaving, or not yet there
     motion_->moveTo(target, speed);
     return Error::None;
 }
@@ -140,9 +136,11 @@ Error FeedingCycle::feed(uint8_t bowl0, uint32_t now)
         return Error::Busy;
     if (bowl0 >= settings_->value(Setting::Bowls))
         return Error::OutOfRange;
-    Error e = mayMove(now, settings_->pose(proto::kSlotMouth));
+    Error e = mayMove(now, settings_->pose(proto::bowlSlot(bowl0, proto::Approach)));
     if (e != Error::None)
         return e;
+    if (!zx_->ok())
+        return Error::SensorFault; // the cycle ends at the mouth
     // The whole cycle's path, before anything moves.
     const int16_t *from = motion_->output();
     const uint8_t order[] = {proto::bowlSlot(bowl0, proto::Approach), proto::bowlSlot(bowl0, proto::Dip),
@@ -167,17 +165,16 @@ void FeedingCycle::startMove(uint8_t slot, uint32_t now)
     endCycle(CycleEvent::Abort);
     goal_ = slot;
     goalNear_ = nearMouth(*settings_, settings_->pose(slot));
-    moveNear_ = false;
     enter(State::Moving, now);
 }
 
-Error FeedingCycle::goTo(uint8_t slot, uint32_t now)
+Error FeedingCycle::goTo(uint8_t slot, uint32_t now, bool anyState)
 {
     if (state_ == State::Starting)
         return Error::NotReady;
     if (atSpoon(now))
         return Error::AtSpoon;
-    if (state_ != State::Idle && state_ != State::Held && state_ != State::Jogging &&
+    if (!anyState && state_ != State::Idle && state_ != State::Held && state_ != State::Jogging &&
         state_ != State::Moving)
         return Error::Busy;
     Error e = mayMove(now, settings_->pose(slot));
@@ -186,19 +183,6 @@ Error FeedingCycle::goTo(uint8_t slot, uint32_t now)
     if (!pathAboveTable(*settings_, motion_->output(), settings_->pose(slot)))
         return Error::BelowTable;
     startMove(slot, now);
-    return plan();
-}
-
-Error FeedingCycle::home(uint32_t now)
-{
-    if (state_ == State::Starting)
-        return Error::NotReady;
-    Error e = mayMove(now, settings_->pose(proto::kSlotRest));
-    if (e != Error::None)
-        return e;
-    if (!pathAboveTable(*settings_, motion_->output(), settings_->pose(proto::kSlotRest)))
-        return Error::BelowTable;
-    startMove(proto::kSlotRest, now);
     return plan();
 }
 
@@ -220,7 +204,6 @@ Error FeedingCycle::jog(const int16_t target[proto::kJoints], uint32_t now)
         jogTarget_[j] = target[j];
     lastJog_ = now;
     jogNear_ = nearMouth(*settings_, target);
-    atFace_ = false;
     enter(State::Jogging, now);
     Setting speed = jogNear_ ? Setting::Approach : Setting::Speed; // slow near the face
     motion_->track(jogTarget_, static_cast<uint16_t>(settings_->value(speed)));
@@ -258,8 +241,7 @@ Error FeedingCycle::resume(uint32_t now)
 void FeedingCycle::reset()
 {
     motion_->hold();
-    if (cycleActive())
-        endCycle(CycleEvent::Abort);
+    endCycle(CycleEvent::Abort); // if one is open
     if (state_ != State::Starting)
         state_ = State::Idle;
 }
@@ -303,7 +285,6 @@ void FeedingCycle::arrived(uint32_t now)
         plan();
         return;
     case State::Approaching:
-        atFace_ = true;
         cycleEvent(CycleEvent::Mouth);
         enter(State::AtMouth, now);
         return;
@@ -312,12 +293,6 @@ void FeedingCycle::arrived(uint32_t now)
         enter(State::Idle, now);
         return;
     case State::Moving:
-        if (goalNear_ && !moveNear_) {
-            moveNear_ = true; // the near point: now the slow part
-            plan();
-            return;
-        }
-        atFace_ = atFace_ || goal_ == proto::kSlotMouth;
         report_->event(Event::MoveDone);
         enter(State::Idle, now);
         return;
@@ -346,8 +321,7 @@ void FeedingCycle::onFrame(uint32_t now)
         int16_t mouthZ = settings_->value(Setting::MouthZ);
         if (mouthZ > 0 && z != proto::kNoDistance && z < static_cast<uint16_t>(mouthZ)) {
             motion_->hold(); // rule 3: the face is closer than the taught mouth
-            atFace_ = true;
-            if (inCycle(state_)) {
+                if (inCycle(state_)) {
                 cycleEvent(CycleEvent::Close);
                 cycleEvent(CycleEvent::Eating);
                 enter(State::Eating, now);
@@ -357,6 +331,18 @@ void FeedingCycle::onFrame(uint32_t now)
             }
             return;
         }
+    } else if (motion_->moving() && personNear(now) && nearMouth(*settings_, motion_->output())) {
+        // Rule 3 for motion already under way: the person came to the spoon while it was
+        // leaving or passing the face. It stops there; in a cycle they are eating again.
+        motion_->hold();
+        if (inCycle(state_)) {
+            cycleEvent(CycleEvent::Eating);
+            enter(State::Eating, now);
+        } else {
+            report_->event(Event::Close);
+            enter(State::Idle, now);
+        }
+        return;
     }
     switch (state_) {
     case State::Jogging:

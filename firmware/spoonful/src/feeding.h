@@ -42,8 +42,9 @@ public:
 
     // Requests from commands and voice. Error::None means accepted.
     proto::Error feed(uint8_t bowl0, uint32_t now);
-    proto::Error goTo(uint8_t slot, uint32_t now);
-    proto::Error home(uint32_t now);
+    // To a pose slot; anyState: also from a running cycle or move ($H, which abandons it).
+    proto::Error goTo(uint8_t slot, uint32_t now, bool anyState = false);
+    proto::Error home(uint32_t now) { return goTo(proto::kSlotRest, now, true); }
     proto::Error jog(const int16_t target[proto::kJoints], uint32_t now);
     proto::Error resume(uint32_t now);
     void stop();
@@ -60,6 +61,7 @@ public:
     // Rule 3's gate: the spoon is at the face and the person is at it, or was less than the
     // draw-back time ago. While true, nothing but stop is accepted that would move the arm.
     bool atSpoon(uint32_t now) const;
+    bool personNear(uint32_t now) const;      // seen now, or less than the draw-back time ago
 
 private:
     proto::Error plan();                       // starts the motion of the present state
@@ -87,10 +89,8 @@ private:
     uint8_t phase_ = 0;                       // bowl phase while Scooping
     uint8_t goal_ = 0;                        // slot of a Moving state
     bool goalNear_ = false;                   // the Moving goal is in the mouth zone
-    bool moveNear_ = false;                   // a Moving approach: on its slow last part
     bool jogNear_ = false;                    // the jog target is in the mouth zone
     bool cycleOpen_ = false;                  // a cycle started and has not reported its end
-    bool atFace_ = false;                     // arrived at the mouth (or held short of it)
     int16_t jogTarget_[proto::kJoints] = {};
     uint32_t lastJog_ = 0;
     uint32_t since_ = 0;                      // entry into AtMouth, or last presence in Eating

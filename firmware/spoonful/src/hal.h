@@ -40,6 +40,9 @@ public:
     // reception (a full buffer or a hardware overrun): the mark stands in the stream at the
     // place of the loss, so that the line it falls in, and only that one, is refused.
     static constexpr int16_t kLostBytes = 0x100;
+    // Where a RESET byte arrived: everything before it in the stream is abandoned with it, the
+    // lines already whole but not yet read included (the RESET acts at once, its mark later).
+    static constexpr int16_t kResetHere = 0x101;
     virtual int16_t serialRead() = 0;
     virtual uint8_t serialRealtime() = 0;  // next real-time byte, or 0
     virtual uint16_t serialTxFree() = 0;   // bytes serialWrite() can take now

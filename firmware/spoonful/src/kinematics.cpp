@@ -75,13 +75,21 @@ bool aboveTable(const Settings &s, const int16_t pose[proto::kJoints])
     return h.elbow >= table && h.wrist >= table && h.tip >= table;
 }
 
+namespace {
+// Point k of kPathSamples along the straight joint-space path from a to b.
+void pathPoint(const int16_t *a, const int16_t *b, uint8_t k, int16_t *p)
+{
+    for (uint8_t j = 0; j < proto::kJoints; ++j)
+        p[j] = static_cast<int16_t>(a[j] + static_cast<int16_t>((b[j] - a[j]) * k) / kPathSamples); // |b - a| <= 1800: 16 bits do
+}
+} // namespace
+
 bool pathAboveTable(const Settings &s, const int16_t a[proto::kJoints],
                     const int16_t b[proto::kJoints])
 {
     int16_t p[proto::kJoints];
     for (uint8_t k = 0; k <= kPathSamples; ++k) {
-        for (uint8_t j = 0; j < proto::kJoints; ++j)
-            p[j] = static_cast<int16_t>(a[j] + (static_cast<int32_t>(b[j] - a[j]) * k) / kPathSamples);
+        pathPoint(a, b, k, p);
         if (!aboveTable(s, p))
             return false;
     }
@@ -94,11 +102,11 @@ bool nearMouth(const Settings &s, const int16_t pose[proto::kJoints])
     ArmHeights a = armHeights(s, pose);
     ArmHeights m = armHeights(s, mouth);
     // A box around the mouth's tip rather than a ball, in the arm's own coordinates: reach,
-    // height, and the arc the base's turn sweeps at the mouth's reach (tenths of a degree to
-    // radians: / 573). It holds the ball of kMouthZone and costs the Uno no square roots,
-    // and a fraction of the flash of the law of cosines.
+    // height, and the arc the base's turn sweeps at the mouth's reach. It holds the ball of
+    // kMouthZone, and costs the Uno no square root and far less flash than the law of cosines.
+    // Tenths of a degree to radians is / 573; with the reach in eighths, / 72 (0.5% wide).
     int32_t dt = dhTenths(s, proto::Base, pose[proto::Base]) - dhTenths(s, proto::Base, mouth[proto::Base]);
-    int32_t arc = (dt < 0 ? -dt : dt) * (m.tipReach / 16) / (573 / 16 * 1); // 1/1000 in
+    int32_t arc = (dt < 0 ? -dt : dt) * (m.tipReach / 8) / 72; // 1/1000 in
     int32_t dr = a.tipReach - m.tipReach, dz = a.tip - m.tip;
     return dr < kMouthZone && -dr < kMouthZone && dz < kMouthZone && -dz < kMouthZone && arc < kMouthZone;
 }

@@ -24,6 +24,8 @@ void LineInput::endWord()
 bool LineInput::push(int16_t in, uint32_t now)
 {
     lastByte_ = now;
+    if (in == Hal::kResetHere)
+        return false; // its RESET drained up to here already (robot.cpp)
     if (in == Hal::kLostBytes) {
         // The lost bytes belong to the line under way, or to the next one if none is: its
         // start may be what went missing. Either way that line is not executed.

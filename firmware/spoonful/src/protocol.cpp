@@ -242,26 +242,24 @@ bool parseInt(const char *text, uint8_t length, int32_t &out)
 
 bool parseDeci(const char *text, uint8_t length, int16_t &out)
 {
-    uint8_t i = 0;
-    bool negative = false;
-    if (i < length && (text[i] == '-' || text[i] == '+'))
-        negative = text[i++] == '-';
-    int32_t whole = 0;
-    uint8_t digits = 0;
-    for (; i < length && isDigit(text[i]); ++i, ++digits) {
-        whole = whole * 10 + (text[i] - '0');
-        if (whole > 3276)
-            return false;
-    }
-    int32_t tenths = 0;
-    if (i < length && text[i] == '.') {
-        ++i;
-        if (i + 1 != length || !isDigit(text[i]))
-            return false; // exactly one decimal after a point
-        tenths = text[i++] - '0';
-    }
-    if (digits == 0 || i != length)
+    // The whole part is a plain integer (sign included); one decimal may follow a point.
+    uint8_t dot = 0;
+    while (dot < length && text[dot] != '.')
+        ++dot;
+    int32_t whole;
+    if (!parseInt(text, dot, whole))
         return false;
+    const bool negative = text[0] == '-';
+    if (negative)
+        whole = -whole;
+    if (whole > 3276)
+        return false;
+    int32_t tenths = 0;
+    if (dot < length) {
+        if (dot + 2 != length || !isDigit(text[dot + 1]))
+            return false; // exactly one decimal after a point
+        tenths = text[dot + 1] - '0';
+    }
     int32_t v = whole * 10 + tenths;
     if (v > 32767)
         return false;

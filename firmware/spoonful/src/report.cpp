@@ -52,11 +52,11 @@ void Report::addChar(char c)
         buf_[len_++] = c;
 }
 
-void Report::addInt(int32_t v)
+void Report::addInt(int16_t v)
 {
-    char digits[11];
+    char digits[6];
     uint8_t n = 0;
-    uint32_t u = v < 0 ? static_cast<uint32_t>(-v) : static_cast<uint32_t>(v);
+    uint16_t u = v < 0 ? static_cast<uint16_t>(-v) : static_cast<uint16_t>(v);
     if (v < 0)
         addChar('-');
     do {
@@ -69,8 +69,16 @@ void Report::addInt(int32_t v)
 
 void Report::addDeci(int16_t tenths)
 {
-    char text[8];
-    addRam(text, proto::formatDeci(tenths, text));
+    // As proto::formatDeci writes it ("-12.5", "90.0"), on top of addInt: one number printer
+    // in the Uno's flash instead of two.
+    uint16_t u = static_cast<uint16_t>(tenths);
+    if (tenths < 0) {
+        addChar('-');
+        u = static_cast<uint16_t>(-tenths);
+    }
+    addInt(static_cast<int16_t>(u / 10));
+    addChar('.');
+    addChar(static_cast<char>('0' + u % 10));
 }
 
 void Report::send() { writeLine(0); }

@@ -53,7 +53,7 @@ public:
     void add(const char *flashText);              // from flash (SF_STR)
     void addRam(const char *text, uint8_t length); // from RAM
     void addChar(char c);
-    void addInt(int32_t v);
+    void addInt(int16_t v); // every number the robot prints fits in 16 bits (cheaper on the Uno)
     void addDeci(int16_t tenths);
     void send();
 

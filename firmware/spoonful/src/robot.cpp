@@ -142,7 +142,11 @@ void Robot::realtime(uint8_t b, uint32_t now)
         catchUpFrame(now);
         feeding_.reset();
         rewriteServos();
+        // Abandon every byte that came before the RESET, whole lines included: they were sent
+        // before it, so their motion is what the RESET takes back. The mark ends the drain.
         input_.reset();
+        for (int16_t c; (c = hal_->serialRead()) >= 0 && c != Hal::kResetHere;) {
+        }
         report_.event(Event::Reset);
         break;
     default:

@@ -82,13 +82,18 @@ void loadDefaults(Settings &s)
         for (uint8_t p = 0; p < kPhases; ++p)
             setPose(s.poses[proto::bowlSlot(b, p)], flashWord(&kBowlBase[b]), kBowlPhases[p]);
 
-    for (uint8_t i = 0; i < proto::kNumericSettings; ++i)
-        s.values[i] = proto::settingRange(static_cast<Setting>(i)).def;
+    loadDefaultValues(s.values);
 
     // Whole arrays, so the bytes after the NUL are zero and the stored image is canonical.
     for (uint8_t b = 0; b < kMaxBowls; ++b)
         for (uint8_t c = 0; c <= proto::kFoodNameMax; ++c)
             s.foods[b][c] = static_cast<char>(sf_flash_byte(&kDefaultFoods[b][c]));
+}
+
+void loadDefaultValues(int16_t values[proto::kNumericSettings])
+{
+    for (uint8_t i = 0; i < proto::kNumericSettings; ++i)
+        values[i] = proto::settingRange(static_cast<Setting>(i)).def;
 }
 
 bool validPose(const int16_t pose[proto::kJoints])

@@ -21,6 +21,7 @@ struct Settings {
 
 // The factory state: default poses, proto::settingRange() defaults, rice/soup/yogurt/bread.
 void loadDefaults(Settings &s);
+void loadDefaultValues(int16_t values[proto::kNumericSettings]); // the numeric part alone
 
 // Checks one field before it is stored: the same rules serve the wire and the EEPROM.
 bool validPose(const int16_t pose[proto::kJoints]);

@@ -208,6 +208,12 @@ bool storeSave(Hal &hal, const Settings &s)
 
 StoreStatus storeCheck(Hal &hal) { return checkImage(hal); }
 
+void storeReadValues(Hal &hal, int16_t values[kNumericSettings])
+{
+    for (uint8_t i = 0; i < kNumericSettings; ++i)
+        values[i] = readWord(hal, static_cast<uint16_t>(kHeaderBytes + kPoseBytes + 2 * i));
+}
+
 uint16_t storeBytes() { return kTotalBytes; }
 
 } // namespace spoonful

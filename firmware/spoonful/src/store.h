@@ -23,6 +23,8 @@ enum class StoreStatus : uint8_t {
 StoreStatus storeLoad(Hal &hal, Settings &s);
 // Checks the header and checksum without touching any settings in RAM.
 StoreStatus storeCheck(Hal &hal);
+// The numeric settings of the stored image (call after storeCheck() said Ok).
+void storeReadValues(Hal &hal, int16_t values[proto::kNumericSettings]);
 // Writes s (only bytes that differ, to spare the cells) and reads it back. False on mismatch.
 bool storeSave(Hal &hal, const Settings &s);
 // Bytes of EEPROM the layout uses, header included.
