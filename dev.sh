@@ -1,13 +1,23 @@
 #!/usr/bin/env bash
 # dev.sh - one command for each everyday job on a fresh Debian 12 machine.
 #   ./dev.sh console  install what is missing, build, start the console on the simulated robot
-#   ./dev.sh test     install what is missing, build, run every test (what CI runs)
+#   ./dev.sh test     install what is missing, then every check CI runs (see below)
 #   ./dev.sh sim      ... start the simulated robot in this terminal instead (no window)
 #   ./dev.sh build    install what is missing and build
 # Packages come from Debian only (apt-get); run as root or with sudo available.
+#
+# `test` runs, one line per stage with its duration: the plain build in $BUILD (gcc, as shipped)
+# with the tests whose result depends on it (labels avr and bench: the Uno image's size and
+# builds, the firmware's figures), the sanitized build (clang, AddressSanitizer + UBSan) in
+# $BUILD-asan with every other test, then the fuzz targets for SPOONFUL_FUZZ_SECONDS each
+# (fuzz/run.sh, in $BUILD-fuzz). Every test runs once: running the host tests in both builds
+# would take CI past its 45 minutes on two cores. SPOONFUL_PLAIN_SUITE=all runs the whole
+# suite in the plain build too. Every stage runs even when one fails; the exit status says
+# whether all passed. Build logs go to <dir>/build.log and are shown on failure.
 set -euo pipefail
 cd "$(dirname "$0")"
 BUILD=${SPOONFUL_BUILD:-build}
+FUZZ_SECONDS=${SPOONFUL_FUZZ_SECONDS:-20}
 
 PACKAGES=(
   cmake g++ ninja-build pkg-config
@@ -16,32 +26,106 @@ PACKAGES=(
   gcc-avr avr-libc arduino-core-avr
   simavr libsimavr-dev libelf-dev
 )
+# The sanitized build and the fuzz targets use clang: its sanitizer runtimes
+# (libclang-rt-14-dev) and libFuzzer.
+TEST_PACKAGES=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
+
+# apt-get waits for another program's dpkg lock (DPkg::Lock::Timeout); the package lists
+# lock of `apt-get update` is not covered by that option, so the update is retried instead.
+APT=(apt-get -o DPkg::Lock::Timeout=600)
 
 install_missing() {
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
   echo "Installing from Debian: ${missing[*]}"
   local sudo=""
   [ "$(id -u)" -ne 0 ] && sudo=sudo
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+  local try
+  for try in $(seq 60); do
+    $sudo "${APT[@]}" update -qq && break
+    [ "$try" -eq 60 ] && return 1
+    echo "apt-get update failed (another apt holding the lists?); retrying in 10 s"
+    sleep 10
+  done
+  DEBIAN_FRONTEND=noninteractive $sudo "${APT[@]}" install -y -qq "${missing[@]}" >/dev/null
+}
+
+configure_and_build() { # DIR [cmake options...]
+  local dir=$1
+  shift
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
+  cmake --build "$dir" --parallel
 }
 
 build() {
-  install_missing
-  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-  cmake --build "$BUILD" --parallel
+  install_missing "${PACKAGES[@]}"
+  configure_and_build "$BUILD"
+}
+
+# Runs one stage of `test`: prints "== NAME: M min S s" (and FAILED) when it is over.
+FAILED=()
+stage() { # NAME COMMAND...
+  local name=$1 start=$SECONDS status=0
+  shift
+  "$@" || status=$?
+  local took=$((SECONDS - start))
+  printf '== %s: %d min %d s%s\n' "$name" $((took / 60)) $((took % 60)) \
+    "$([ $status -eq 0 ] || echo " - FAILED ($status)")"
+  [ $status -eq 0 ] || FAILED+=("$name")
+  return $status
+}
+
+# A build whose output is kept in DIR/build.log and shown (the end) only when it fails.
+quiet_build() { # DIR [cmake options...]
+  local dir=$1
+  mkdir -p "$dir"
+  if ! configure_and_build "$@" >"$dir/build.log" 2>&1; then
+    tail -n 60 "$dir/build.log"
+    echo "(whole log: $dir/build.log)"
+    return 1
+  fi
+}
+
+suite() { # DIR [ctest options...]
+  local dir=$1
+  shift
+  ctest --test-dir "$dir" --output-on-failure --parallel 2 "$@" | grep -v '^ *Start '
+  return "${PIPESTATUS[0]}"
+}
+
+fuzz() {
+  [ -f fuzz/run.sh ] || { echo "(no fuzz/run.sh: nothing to fuzz)"; return 0; }
+  bash fuzz/run.sh "$BUILD-fuzz" "$FUZZ_SECONDS"
+}
+
+run_tests() {
+  local total=$SECONDS
+  stage "packages" install_missing "${PACKAGES[@]}" "${TEST_PACKAGES[@]}" || exit 1
+  local plain=(-L '^(avr|bench)$')
+  [ "${SPOONFUL_PLAIN_SUITE:-}" = all ] && plain=()
+  if stage "plain build ($BUILD)" quiet_build "$BUILD"; then
+    stage "plain suite (${plain[*]:-all})" suite "$BUILD" "${plain[@]}" || true
+  fi
+  if stage "sanitized build ($BUILD-asan)" quiet_build "$BUILD-asan" -DSPOONFUL_SANITIZE=ON \
+      -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14; then
+    stage "sanitized suite (-LE ^(avr|bench)$)" suite "$BUILD-asan" -LE '^(avr|bench)$' || true
+  fi
+  stage "fuzzing (${FUZZ_SECONDS} s a target)" fuzz || true
+  local took=$((SECONDS - total))
+  printf '== all: %d min %d s' $((took / 60)) $((took % 60))
+  if [ ${#FAILED[@]} -gt 0 ]; then
+    printf ' - FAILED: %s\n' "$(IFS=,; echo "${FAILED[*]}")"
+    exit 1
+  fi
+  printf ' - passed\n'
 }
 
 case "${1:-}" in
   build) build ;;
-  test)
-    build
-    ctest --test-dir "$BUILD" --output-on-failure --parallel 2
-    ;;
+  test) run_tests ;;
   console)
     build
     exec "$BUILD/app/spoonful-console" --sim "${@:2}"

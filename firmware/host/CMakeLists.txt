@@ -17,4 +17,6 @@ install(TARGETS spoonful-sim RUNTIME DESTINATION bin)
 add_executable(spoonful-bench bench_main.cpp)
 target_link_libraries(spoonful-bench PRIVATE spoonful_host)
 add_test(NAME bench_firmware COMMAND ${SPOONFUL_TEST_LAUNCHER} $<TARGET_FILE:spoonful-bench> 100)
+# Labelled so that CI takes its figures from the plain build only (see dev.sh).
+set_tests_properties(bench_firmware PROPERTIES LABELS "bench")
 spoonful_sanitized_test(bench_firmware)
