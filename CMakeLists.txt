@@ -15,7 +15,7 @@ option(SPOONFUL_TESTS "Build the tests" ON)
 option(SPOONFUL_AVR "Build the Uno image with avr-gcc as a test" ON)
 
 option(SPOONFUL_SANITIZE "Build every host program with AddressSanitizer and UBSan" OFF)
-set(SPOONFUL_SANITIZE_TIMEOUT_FACTOR 3 CACHE STRING
+set(SPOONFUL_SANITIZE_TIMEOUT_FACTOR 4 CACHE STRING
     "Sanitized builds multiply every test's TIMEOUT by this")
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Test)
