@@ -24,6 +24,9 @@ public:
     explicit CycleWatcher(Session &s) : s_(s), t0_(s.robotSeconds())
     {
         connection_ = QObject::connect(&s.client(), &RobotClient::eventReceived, [this](const QString &e) {
+            // A reset, a restart or a stop may be why a cycle is abandoned: said with the abort.
+            if (e == QLatin1String("reset") || e == QLatin1String("stop") || e.startsWith(QLatin1String("boot ")))
+                cause_ = eventWords(e);
             if (!e.startsWith(QLatin1String("cycle ")))
                 return;
             events_ << Event{e, s_.robotSeconds() - t0_};
@@ -43,7 +46,11 @@ public:
         const Session::Wait w = s_.waitFor([this] { return done_ || aborted_; }, maxMs);
         if (w != Session::Wait::Done)
             return s_.waitCode(w, QStringLiteral("the cycle of bowl %1 had not ended after %2 s").arg(bowl).arg(maxMs / 1000.0));
-        return aborted_ ? fail(s_.context(), Refused, QStringLiteral("the cycle of bowl %1 was abandoned").arg(bowl)) : Ok;
+        if (!aborted_)
+            return Ok;
+        return fail(s_.context(), Refused,
+                    cause_.isEmpty() ? QStringLiteral("the cycle of bowl %1 was abandoned").arg(bowl)
+                                     : QStringLiteral("the cycle of bowl %1 was abandoned (%2)").arg(bowl).arg(cause_));
     }
 
 private:
@@ -72,6 +79,7 @@ private:
     double t0_;
     int bowl_ = 0;
     bool done_ = false, aborted_ = false;
+    QString cause_; // the last reset, restart or stop, in words
     QList<Event> events_;
     QMetaObject::Connection connection_;
 };

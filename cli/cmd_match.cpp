@@ -2,6 +2,7 @@
 #include <QJsonArray>
 
 #include "cli.h"
+#include "foodnames.h"
 #include "settings.h"
 #include "voice.h"
 
@@ -27,12 +28,15 @@ int runMatch(Context &c)
         return fail(c, Usage, QStringLiteral("at most 4 foods"));
     }
     QList<QByteArray> names;
-    for (const QString &f : foods) {
-        names << f.trimmed().toLower().toUtf8();
-        // The robot holds only names it can match: the same rule here.
-        if (!validFoodName(names.last().constData(), uint8_t(qMin(names.last().size(), 255))))
-            return fail(c, Usage, QStringLiteral("\"%1\" is no food name (0-11 of a-z, space, '-')")
-                                      .arg(f.trimmed()));
+    FoodNames all;
+    for (int i = 0; i < foods.size(); ++i)
+        all[i] = checkFoodName(foods[i].trimmed()).name;
+    for (int i = 0; i < foods.size(); ++i) {
+        // The robot holds only names it can match (foodNameProblem, error:16): the same rule here.
+        const FoodNameCheck check = checkFoodName(foods[i].trimmed(), uint8_t(i), all);
+        if (check.verdict != FoodNameCheck::Verdict::Acceptable)
+            return fail(c, Usage, QStringLiteral("\"%1\" is no food name: %2").arg(foods[i].trimmed(), check.reason));
+        names << check.name.toLatin1();
     }
     const char *ptrs[4];
     for (int i = 0; i < names.size(); ++i)

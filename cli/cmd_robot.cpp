@@ -227,8 +227,10 @@ int runSend(Context &c)
             QJsonObject o{{"line", l}, {"ok", rr.ok}, {"reply", replyText(rr)}};
             if (!rr.data.isEmpty())
                 o["data"] = QString::fromLatin1(rr.data);
-            if (!rr.ok)
+            if (!rr.ok) {
                 o["code"] = rr.error;
+                o["why"] = resultWords(rr);
+            }
             printJson(c, o);
         } else {
             if (!rr.data.isEmpty())
@@ -236,7 +238,7 @@ int runSend(Context &c)
             c.out << replyText(rr) << '\n';
         }
         if (!rr.ok)
-            return Refused;
+            return c.json ? Refused : fail(c, Refused, QStringLiteral("%1: %2").arg(l, resultWords(rr)));
     }
     return Ok;
 }

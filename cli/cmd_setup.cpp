@@ -7,8 +7,11 @@
 #include <QJsonArray>
 #include <QSaveFile>
 
+#include <algorithm>
+
 #include "commands.h"
 #include "describe.h"
+#include "foodnames.h"
 #include "profile.h"
 
 namespace spoonful {
@@ -279,7 +282,8 @@ namespace {
 struct Change {
     QString what, from, to;
     std::function<void(RobotClient &, RobotClient::Callback)> apply, undo;
-    int order = 0; // see orderOf()
+    int order = 0;      // see orderOf()
+    bool quiet = false; // a stand-in name on the way: neither printed nor counted
 };
 
 // The firmware refuses a table or calibration value that would leave a taught pose below the
@@ -302,14 +306,19 @@ QList<Change> changesFor(const Settings &robot, const Settings &want)
         ch.order = id == table ? (to < from ? 0 : 5) : id > table ? 3 : 2;
         out << ch;
     }
-    for (uint8_t b = 0; b < proto::kMaxBowls; ++b) {
-        const QString from = QString::fromLatin1(robot.foods[b]), to = QString::fromLatin1(want.foods[b]);
-        if (from == to)
-            continue;
+    // Renames in an order the robot takes, through a stand-in name where bowls trade names; each
+    // undoes to the name the bowl had just before it, so undoing in reverse order fits as well.
+    const FoodNames before = foodNamesOf(robot);
+    FoodNames now = before;
+    for (const FoodRename &step : foodRenames(now, foodNamesOf(want))) {
+        const uint8_t b = step.bowl0;
+        const QString from = now[b], to = QString::fromLatin1(step.name);
+        now[b] = to;
         Change ch;
         ch.what = QStringLiteral("food %1").arg(b + 1);
-        ch.from = from;
+        ch.from = before[b]; // as printed: the stand-in is never shown
         ch.to = to;
+        ch.quiet = step.temporary;
         ch.apply = [b, to](RobotClient &c, RobotClient::Callback cb) { c.setFood(b, to, cb); };
         ch.undo = [b, from](RobotClient &c, RobotClient::Callback cb) { c.setFood(b, from, cb); };
         ch.order = 1;
@@ -378,14 +387,24 @@ int runUpload(Context &c)
             return fail(c, No, QStringLiteral("%1: nothing sent: the cycle of bowl %2 fails: %3")
                                    .arg(args[0]).arg(b + 1).arg(pc.reason));
     }
+    // The robot refuses a name voice could not order (error:16): the same rule, before sending.
+    const FoodNames names = foodNamesOf(*want);
+    for (uint8_t b = 0; b < proto::kMaxBowls; ++b) {
+        const FoodNameCheck check = checkFoodName(names[b], b, names);
+        if (check.verdict != FoodNameCheck::Verdict::Acceptable)
+            return fail(c, No, QStringLiteral("%1: nothing sent: food %2 \"%3\": %4")
+                                   .arg(args[0]).arg(b + 1).arg(names[b], check.reason));
+    }
 
     Session s(c, lo);
     if ((r = s.open()) != Ok || (r = s.waitArm()) != Ok)
         return r;
     QList<Change> pending = changesFor(s.client().state(), *want);
     QList<Change> done;
-    const int total = pending.size();
+    const int total = int(std::count_if(pending.begin(), pending.end(), [](const Change &ch) { return !ch.quiet; }));
     auto report = [&](const Change &ch) {
+        if (ch.quiet)
+            return;
         if (c.json)
             printJson(c, QJsonObject{{"what", ch.what}, {"robot", ch.from}, {"file", ch.to}});
         else
@@ -423,7 +442,7 @@ int runUpload(Context &c)
             const RobotResult rr = s.call([&](RobotClient::Callback cb) { done[i].undo(s.client(), cb); });
             undone += rr.ok ? 1 : 0;
         }
-        QString msg = QStringLiteral("%1: the robot answered %2").arg(refused, refusal.message());
+        QString msg = QStringLiteral("%1: the robot answered %2 (%3)").arg(refused, refusal.message(), resultWords(refusal));
         if (refusal.error == int(proto::Error::BelowTable))
             msg += QStringLiteral(" (the robot checks each change on its own against the table and the "
                                   "calibration in force; these changes only fit together)");

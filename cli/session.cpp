@@ -354,7 +354,7 @@ int Session::check(const RobotResult &r, const QString &what)
         return fail(c_, LinkFailed, QStringLiteral("%1: %2").arg(what, down_.isEmpty() ? r.message() : down_));
     if (r.timedOut)
         return fail(c_, Timeout, QStringLiteral("%1: %2").arg(what, r.message()));
-    return fail(c_, Refused, QStringLiteral("%1: the robot answered %2").arg(what, r.message()));
+    return fail(c_, Refused, QStringLiteral("%1: the robot answered %2 (%3)").arg(what, r.message(), resultWords(r)));
 }
 
 double Session::robotSeconds() const

@@ -18,6 +18,7 @@
 #include "cli.h"
 #include "connection.h"
 #include "robotclient.h"
+#include "robotwords.h"
 
 namespace spoonful {
 

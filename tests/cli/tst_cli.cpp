@@ -546,6 +546,46 @@ private slots:
         RUN_OK(again);
         QVERIFY(again.out.contains("uploaded 0"));
     }
+    // Food names: a file whose names the robot would refuse is refused before anything is
+    // sent; a file in which bowls 1 and 2 trade names uploads (through a stand-in name that is
+    // neither printed nor counted); a raw $food line the robot refuses is said in words.
+    void simFoodNames()
+    {
+        const QString a = dir_.filePath("names.json");
+        RUN_OK(cli(sim({"download", a})));
+        auto writeFoods = [&](const QJsonArray &foods) {
+            QFile f(a);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
+            f.close();
+            o["foods"] = foods;
+            QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+            f.write(QJsonDocument(o).toJson());
+        };
+        writeFoods({"rice", "stop", "yogurt", "bread"});
+        Run bad = cli(sim({"upload", a}));
+        QCOMPARE(bad.code, 1);
+        QVERIFY2(bad.err.contains("nothing sent: food 2 \"stop\": \"stop\" is heard as a command"), qPrintable(bad.err));
+        writeFoods({"rice", "rice", "yogurt", "bread"});
+        bad = cli(sim({"upload", a}));
+        QCOMPARE(bad.code, 1);
+        QVERIFY2(bad.err.contains("Bowl 2 has this name already"), qPrintable(bad.err));
+
+        writeFoods({"soup", "rice", "yogurt", "bread"});
+        Run up = cli(sim({"upload", a, "--save"}));
+        RUN_OK(up);
+        QCOMPARE(up.lines(), QStringList({"food 2: soup -> rice", "food 1: rice -> soup", "uploaded 2 change(s), saved"}));
+        Run same = cli(sim({"diff", a}));
+        RUN_OK(same);
+
+        Run raw = cli(sim({"send", "$food3=halt"}));
+        QCOMPARE(raw.code, 5);
+        QCOMPARE(raw.lines(), QStringList({"error:16 bad food name"}));
+        QVERIFY2(raw.err.contains("That name cannot be a food"), qPrintable(raw.err));
+        Run match = cli({"match", "--foods", "rice,resume", "rice"});
+        QCOMPARE(match.code, 2);
+        QVERIFY2(match.err.contains("\"resume\" is heard as a command"), qPrintable(match.err));
+    }
     void simUploadNeverSendsABadFile()
     {
         const QString good = dir_.filePath("good.json"), broken = dir_.filePath("broken.json"),

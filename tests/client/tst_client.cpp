@@ -128,7 +128,14 @@ private slots:
         };
         QVERIFY(wait(c(), [&](auto cb) { c().goTo(proto::kSlotMouth, cb); }).ok);
         QVERIFY(arrivedAt(proto::kSlotMouth));
-        QVERIFY(wait(c(), [&](auto cb) { c().home(cb); }).ok);
+        // The simulated person comes to the spoon at the mouth: until they have drawn back the
+        // robot moves nothing (error:15, the person is at the spoon); then it goes home.
+        RobotResult home;
+        QVERIFY(QTest::qWaitFor([&] {
+            home = wait(c(), [&](auto cb) { c().home(cb); });
+            return home.ok || home.error != int(proto::Error::AtSpoon);
+        }, 20000));
+        QVERIFY2(home.ok, qPrintable(home.message()));
         QVERIFY(arrivedAt(proto::kSlotRest));
         QVERIFY(wait(c(), [&](auto cb) { c().save(cb); }).ok);
         QVERIFY(wait(c(), [&](auto cb) { c().setSetting(proto::Setting::Speed, 50, cb); }).ok);
