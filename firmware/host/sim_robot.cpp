@@ -175,12 +175,9 @@ void SimRobot::step()
         if (proto::isRealtime(b)) {
             if (realtime_.size() < 8)
                 realtime_.push_back(b);
-            if (b == proto::kRtReset) { // its place in the stream, as the Uno's interrupt marks it
-                if (rxRing_.size() < kRxRing)
-                    rxRing_.push_back(spoonful::Hal::kResetHere);
-                else
-                    rxLossPending_ = true;
-            }
+            // Its place in the stream, as the Uno's interrupt marks it (no room: all came before).
+            if (b == proto::kRtReset && rxRing_.size() < kRxRing)
+                rxRing_.push_back(spoonful::Hal::kResetHere);
         } else if (rxRing_.size() + (rxLossPending_ ? 2u : 1u) <= kRxRing) {
             // As the Uno's receive interrupt: the mark of a loss takes a place in the ring.
             if (rxLossPending_)

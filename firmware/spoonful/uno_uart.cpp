@@ -57,16 +57,12 @@ ISR(USART_RX_vect)
     if (spoonful::proto::isRealtime(b)) {
         if (status & _BV(DOR0))
             rxLossPending = true; // what was lost may have been ordinary bytes
-        if (b == spoonful::proto::kRtReset) {
-            // Its place in the stream, so that what came before it is dropped with it. No room:
-            // a loss, which refuses the line under way all the same.
-            const uint8_t head = rxHead;
-            if (static_cast<uint8_t>(head - rxTail) < kRxSize) {
-                rxRing[head & (kRxSize - 1)] = kResetMark;
-                rxHead = static_cast<uint8_t>(head + 1);
-            } else {
-                rxLossPending = true;
-            }
+        const uint8_t head = rxHead;
+        if (b == spoonful::proto::kRtReset && static_cast<uint8_t>(head - rxTail) < kRxSize) {
+            // Its place in the stream, so that what came before it is dropped with it. With
+            // no room, everything in the ring came before it: the drain takes it all.
+            rxRing[head & (kRxSize - 1)] = kResetMark;
+            rxHead = static_cast<uint8_t>(head + 1);
         }
         if (rtStopHeld) {
             ++lost; // nothing may overtake the held STOP

@@ -80,7 +80,7 @@ namespace {
 void pathPoint(const int16_t *a, const int16_t *b, uint8_t k, int16_t *p)
 {
     for (uint8_t j = 0; j < proto::kJoints; ++j)
-        p[j] = static_cast<int16_t>(a[j] + static_cast<int16_t>((b[j] - a[j]) * k) / kPathSamples); // |b - a| <= 1800: 16 bits do
+        p[j] = static_cast<int16_t>(a[j] + (static_cast<int32_t>(b[j] - a[j]) * k) / kPathSamples);
 }
 } // namespace
 

@@ -114,11 +114,7 @@ void Robot::poll()
         Commands::execute(*this, input_.line(), now);
         input_.consume();
     }
-    uint16_t frame = hal_->servoFrame();
-    if (frame != lastFrame_) {
-        lastFrame_ = frame;
-        onFrame(now);
-    }
+    catchUpFrame(now);
     zx_.poll(*hal_, now);
     if (zx_.takeFaultChange())
         report_.event(Event::Zx, static_cast<uint8_t>(zx_.fault()));
