@@ -29,11 +29,12 @@ void watchdogResetAndRecovery(bool optiboot)
     AvrSimFixture f_;
     START_AVRSIM(optiboot ? QStringList{"--optiboot"} : QStringList{});
     const Pose rest = poseOf(f_.client()->state().poses[spoonful::proto::kSlotRest]);
-    // Leave the arm away from rest, so that recovery has to bring it back slowly.
+    // Leave the arm away from rest: the restart must hold it there, not bring it back.
     spoonful::RobotResult r = f_.request([&](auto cb) { f_.client()->jog(1, 20.0, cb); });
     QVERIFY2(r.ok, qPrintable(r.message()));
     QVERIFY(
         waitUntil([&] { return f_.servos().still && f_.servoPose()[0] > rest[0] + 150; }, kReplyMs, &f_.sim));
+    const Pose before = f_.servoPose();
 
     const int notes = f_.sim.noteCount();
     const int events = f_.eventCount();
@@ -61,8 +62,9 @@ void watchdogResetAndRecovery(bool optiboot)
     int i = at;
     const QByteArray ramp = f_.sim.waitForNote("power ramp", kReplyMs, at, &i);
     QVERIFY(!ramp.isEmpty());
-    // Rule 7: the first pulse on every servo line after the reset is the rest pose, sent while
-    // the shield's power is still ramping, not where the arm was before the reset.
+    // Rule 7: the SRAM kept the last commanded pose, so the first pulse on every servo line
+    // after the reset is that pose (no jump, not even to rest), sent while the shield's power
+    // is still ramping.
     const QByteArray first = f_.sim.waitForNote("first pulses after reset", kReplyMs, at);
     QVERIFY2(!first.isEmpty(), "no servo pulses after the reset");
     qInfo("%s", first.constData());
@@ -73,12 +75,12 @@ void watchdogResetAndRecovery(bool optiboot)
     for (int j = 0; j < 6; ++j)
         firstPose[j] = qRound(parts[j].toDouble() * 10);
     // Single pulses: interrupt jitter (up to about 6 us) is in them.
-    QVERIFY2(maxDifference(firstPose, rest) <= 8, qPrintable(poseText(firstPose) + " vs rest " + poseText(rest)));
+    QVERIFY2(maxDifference(firstPose, before) <= 8, qPrintable(poseText(firstPose) + " vs before " + poseText(before)));
     const QByteArray full = f_.sim.waitForNote("power full", kReadyMs, i);
     QVERIFY(!full.isEmpty());
     const double rampSeconds = noteValue(full, "t") - noteValue(ramp, "t");
     QVERIFY2(rampSeconds > 3.0, qPrintable(QString("soft start took %1 s").arg(rampSeconds)));
-    QVERIFY2(maxDifference(f_.servoPose(), rest) <= kPinTolerance, qPrintable(poseText(f_.servoPose())));
+    QVERIFY2(maxDifference(f_.servoPose(), before) <= kPinTolerance, qPrintable(poseText(f_.servoPose())));
 
     // The console noticed the silence, reconnected and read the robot again.
     QVERIFY2(waitUntil([&] { return f_.lostCount() > lostBefore; }, kReadyMs, &f_.sim),

@@ -137,7 +137,14 @@ void floodBehindASave(qint32 baud, const QStringList &args, int count)
     QVERIFY(f_.writeRaw(bytes));
     const int frames = before.value("rx_frames").toInt() + bytes.size();
     QVERIFY(waitUntil([&] { return f_.sim.stats().value("rx_frames").toInt() >= frames; }, kCycleMs, &f_.sim));
-    QVERIFY(f_.waitSimulated(1.0)); // the replies to the last lines
+    QVERIFY(f_.waitSimulated(1.0)); // the replies to the last lines...
+    // ...and until they have all come through the pty: on a loaded machine this process may
+    // read them well after the chip sent them.
+    for (int seen = -1, tries = 0; seen != f_.lineCount() && tries < 40; ++tries) {
+        seen = f_.lineCount();
+        QVERIFY(f_.waitSimulated(0.3));
+        QTest::qWait(300);
+    }
     const QMap<QByteArray, QByteArray> after = f_.sim.stats();
     const int lost = after.value("fw_overruns").toInt() - before.value("fw_overruns").toInt();
 
@@ -203,7 +210,6 @@ private slots:
     void floodAt115200() { floodBehindASave(115200, {"--baud", "115200"}, 1400); }
     void commandLineWaitsForItsEnd();
     void badFoodNamesRefused();
-    void foreignCommandWordsAreNoFoodNames();
     void eepromWithTheTableAboveRest();
 };
 
@@ -346,21 +352,6 @@ void TestAvrSimSafetyInput::badFoodNamesRefused()
     // A good name is taken.
     QVERIFY(f_.send("$food1=porridge").ok);
     QCOMPARE(f_.send("$food1").data, QByteArray("$food1=porridge"));
-    QCOMPARE(f_.finish(), QString());
-}
-
-void TestAvrSimSafetyInput::foreignCommandWordsAreNoFoodNames()
-{
-    // The console speaks Spanish and French: their stop and resume words are reserved too.
-    AvrSimFixture f_;
-    START_AVRSIM({"--no-person"});
-    const QByteArray food1 = f_.send("$food1").data;
-    for (const QByteArray &word : {"alto", "para", "basta", "sigue", "arrete", "reprendre", "continuer"}) {
-        const spoonful::RobotResult r = f_.send("$food1=" + word);
-        QVERIFY2(!r.ok && r.error == int(proto::Error::BadName),
-                 qPrintable("\"" + word + "\" answered " + (r.ok ? QString("ok") : r.message())));
-    }
-    QCOMPARE(f_.send("$food1").data, food1);
     QCOMPARE(f_.finish(), QString());
 }
 

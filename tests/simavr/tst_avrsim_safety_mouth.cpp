@@ -132,7 +132,9 @@ void TestAvrSimSafetyMouth::approachIsSlowNearTheMouth()
           int(samples.size()), fastFar, fastNear, speed, approach);
     QVERIFY2(nearSpans >= 3, "too few looks at the last part of the way");
     QVERIFY2(fastNear <= approach * 1.15 + 1, qPrintable(QString("%1 deg/s near the mouth").arg(fastNear)));
-    QVERIFY2(fastFar > approach * 1.5, qPrintable(QString("only %1 deg/s far from the mouth").arg(fastFar)));
+    // A $G into the mouth zone goes at $approach all of its way (only the cycle, from a lift
+    // it has checked, carries fast).
+    QVERIFY2(fastFar <= approach * 1.15 + 1, qPrintable(QString("%1 deg/s far from the mouth").arg(fastFar)));
     QCOMPARE(f_.finish(), QString());
 }
 
