@@ -53,11 +53,12 @@ install_missing() {
   DEBIAN_FRONTEND=noninteractive $sudo "${APT[@]}" install -y -qq "${missing[@]}" >/dev/null
 }
 
-configure_and_build() { # DIR [cmake options...]
+configure_and_build() { # DIR [cmake options...]; $TARGETS: only these (default: everything)
   local dir=$1
   shift
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
-  cmake --build "$dir" --parallel
+  # shellcheck disable=SC2086 # a list of target names
+  cmake --build "$dir" --parallel ${TARGETS:+--target $TARGETS}
 }
 
 build() {
@@ -106,7 +107,11 @@ run_tests() {
   stage "packages" install_missing "${PACKAGES[@]}" "${TEST_PACKAGES[@]}" || exit 1
   local plain=(-L '^(avr|bench)$')
   [ "${SPOONFUL_PLAIN_SUITE:-}" = all ] && plain=()
-  if stage "plain build ($BUILD)" quiet_build "$BUILD"; then
+  # The plain build makes what ships (gcc, as a user builds it) and what its tests need; the
+  # test programs themselves are compiled once, in the sanitized build.
+  local shipped="spoonful-console spoonful-cli spoonful-sim spoonful-bench spoonful-avrsim"
+  [ "${SPOONFUL_PLAIN_SUITE:-}" = all ] && shipped=""
+  if TARGETS=$shipped stage "plain build ($BUILD${shipped:+: the programs})" quiet_build "$BUILD"; then
     stage "plain suite (${plain[*]:-all})" suite "$BUILD" "${plain[@]}" || true
   fi
   if stage "sanitized build ($BUILD-asan)" quiet_build "$BUILD-asan" -DSPOONFUL_SANITIZE=ON \

@@ -17,6 +17,7 @@
 #include <cstring>
 
 #include "arm.h"
+#include "foodnames.h"
 
 namespace spoonful {
 
@@ -405,11 +406,18 @@ QStringList Profile::problems() const
     for (uint8_t i = 0; i < kNumeric; ++i)
         if (!validValue(settingAt(i), values[i]))
             out << valueProblem(settingAt(i), values[i]);
-    for (uint8_t b = 0; b < proto::kMaxBowls; ++b)
-        if (!foodAccepted(foods[b]))
+    for (uint8_t b = 0; b < proto::kMaxBowls; ++b) {
+        if (!foodAccepted(foods[b])) {
             out << QStringLiteral("food %1: \"%2\" is not a food name (up to %3 of a-z, space and "
                                   "-, no space at either end)")
                        .arg(b + 1).arg(foods[b]).arg(proto::kFoodNameMax);
+            continue;
+        }
+        // The robot's own rule (foodnames.h): a name voice cannot order is refused there too.
+        const FoodNameCheck check = checkFoodName(foods[b], b, foods);
+        if (check.verdict != FoodNameCheck::Verdict::Acceptable)
+            out << QStringLiteral("food %1: \"%2\": %3").arg(b + 1).arg(foods[b], check.reason);
+    }
     return out;
 }
 

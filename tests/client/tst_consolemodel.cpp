@@ -496,7 +496,8 @@ private slots:
         const QList<QPair<QString, QString>> bad{
             {"stop", "heard as a command"}, {"Resume", "heard as a command"}, {"", "needs a name"},
             {"- -", "at least one letter"}, {"Soup", "Bowl 2 has this name already"}};
-        for (const auto &[name, reason] : bad) {
+        for (const auto &pair : bad) {
+            const QString name = pair.first, reason = pair.second; // a lambda may not capture a structured binding (C++17)
             const Outcome o = waitModel([&](auto done) { m->sendFood(0, name, done); });
             QVERIFY(o.done && !o.ok);
             QVERIFY2(o.message.startsWith("Food 1: ") && o.message.contains(reason), qPrintable(o.message));

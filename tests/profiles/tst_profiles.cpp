@@ -213,6 +213,18 @@ void TestProfiles::validationNamesTheProblem()
     QVERIFY(problems.filter(QRegularExpression("^food 3: \"Rice!\" is not a food name")).size() == 1);
     QVERIFY(problems.filter(QRegularExpression("^food 4: ")).size() == 1);
 
+    // Names voice could not order are refused as the robot refuses them: a command word, a name
+    // another bowl has, no letter at all.
+    for (const QStringList &foods : {QStringList{"stop", "soup", "yogurt", "bread"},
+                                      QStringList{"rice", "rice", "yogurt", "bread"},
+                                      QStringList{"rice", "soup", "--", "bread"}}) {
+        Profile q = Profile::defaults();
+        for (int b = 0; b < 4; ++b)
+            q.foods[size_t(b)] = foods[b];
+        QVERIFY2(q.problems().size() >= 1 && q.problems().first().startsWith("food "),
+                 qPrintable(foods.join(',') + ": " + q.problems().join('|')));
+    }
+
     // Whatever validPose() refuses, the profile refuses: every joint just past each limit.
     for (uint8_t j = 0; j < proto::kJoints; ++j) {
         for (int v : {spoonful::arm::jointMin(j) - 1, spoonful::arm::jointMax(j) + 1, 40000}) {
