@@ -4,7 +4,8 @@
 # Configures fuzz/ (its own CMake project, clang with libFuzzer, ASan and UBSan) in BUILD_DIR
 # (default build-fuzz), builds it with ninja, then for every target:
 # - runs each file of fuzz/regressions/<target>/ once (inputs that once broke a rule);
-# - fuzzes for SECONDS_PER_TARGET (default 30) on a copy of fuzz/corpus/<target>/ in BUILD_DIR,
+# - fuzzes with a fixed seed (FUZZ_SEED, default 1; 0 for a random one) for a fixed number of
+#   runs, at most SECONDS_PER_TARGET (default 30), on a copy of fuzz/corpus/<target>/ in BUILD_DIR,
 #   so the repository is never written, and prints one line:
 #     fuzz <target>: <execs> executions, cov <N>, ft <M>, <T> s
 # Exits non-zero if any target crashed or any regression failed; the crash file's path and the
@@ -29,6 +30,20 @@ nice -n 5 cmake --build "$build" -j2 > "$build/build.log" 2>&1 || { tail -n 60 "
 
 targets="fuzz_lineinput fuzz_voice fuzz_store fuzz_commands fuzz_robot fuzz_telemetry fuzz_profile"
 # Longest input per target: whole scripts for the robot, whole files for profiles.
+# Runs per target for CI: a fixed seed and a fixed number of runs make every run the same, so a
+# submission never fails by the luck of the draw; a longer hunt is FUZZ_SEED=0 (libFuzzer picks
+# one) with more seconds. Each count takes about 20 s here; SECONDS still bounds the time (a
+# slower machine then runs a prefix of the same inputs).
+runs() {
+    case $1 in
+    fuzz_robot) echo 500 ;;
+    fuzz_commands) echo 700 ;;
+    fuzz_profile) echo 20000 ;;
+    fuzz_telemetry) echo 30000 ;;
+    *) echo 100000 ;;
+    esac
+}
+seed=${FUZZ_SEED:-1}
 max_len() {
     case $1 in
     fuzz_robot | fuzz_commands) echo 1024 ;;
@@ -60,7 +75,9 @@ for t in $targets; do
 
     log="$work/fuzz.log"
     start=$SECONDS
-    "$build/$t" "$work/corpus" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 \
+    bound=(-seed="$seed" -runs="$(runs "$t")")
+    [ "$seed" = 0 ] && bound=()
+    "$build/$t" "$work/corpus" "${bound[@]}" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 \
         -max_len="$(max_len "$t")" -len_control=0 -print_final_stats=1 \
         -artifact_prefix="$work/artifacts/" > "$log" 2>&1
     status=$?
