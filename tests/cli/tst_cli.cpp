@@ -562,13 +562,14 @@ private slots:
             QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
             f.write(QJsonDocument(o).toJson());
         };
+        // Such a file is a bad file (exit 2): the profile itself refuses it on reading.
         writeFoods({"rice", "stop", "yogurt", "bread"});
         Run bad = cli(sim({"upload", a}));
-        QCOMPARE(bad.code, 1);
-        QVERIFY2(bad.err.contains("nothing sent: food 2 \"stop\": \"stop\" is heard as a command"), qPrintable(bad.err));
+        QCOMPARE(bad.code, 2);
+        QVERIFY2(bad.err.contains("food 2: \"stop\": \"stop\" is heard as a command"), qPrintable(bad.err));
         writeFoods({"rice", "rice", "yogurt", "bread"});
         bad = cli(sim({"upload", a}));
-        QCOMPARE(bad.code, 1);
+        QCOMPARE(bad.code, 2);
         QVERIFY2(bad.err.contains("Bowl 2 has this name already"), qPrintable(bad.err));
 
         writeFoods({"soup", "rice", "yogurt", "bread"});
