@@ -321,7 +321,7 @@ void FeedingCycle::onFrame(uint32_t now)
         int16_t mouthZ = settings_->value(Setting::MouthZ);
         if (mouthZ > 0 && z != proto::kNoDistance && z < static_cast<uint16_t>(mouthZ)) {
             motion_->hold(); // rule 3: the face is closer than the taught mouth
-                if (inCycle(state_)) {
+            if (inCycle(state_)) {
                 cycleEvent(CycleEvent::Close);
                 cycleEvent(CycleEvent::Eating);
                 enter(State::Eating, now);
