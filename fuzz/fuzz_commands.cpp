@@ -69,17 +69,24 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     unsigned expected = 0;
     for (const std::string &l : lines) {
-        const unsigned n = linesIn(l);
-        expected += n;
+        // A RESET drops every byte that came before it and was not read yet, whole lines too
+        // (docs/protocol.md): the lines before the last RESET of a burst may go unanswered, the
+        // ones after it may not.
+        const size_t reset = l.rfind(static_cast<char>(proto::kRtReset));
+        const unsigned maybe = reset == std::string::npos ? 0 : linesIn(l.substr(0, reset));
+        const unsigned sure = linesIn(reset == std::string::npos ? l : l.substr(reset + 1));
+        expected += sure;
         run.receive(l + "\n");
         for (uint32_t ms = 0; run.watch.finalReplies() < expected; ++ms) {
             FUZZ_CHECK(ms < 3000, "no reply in 3 s to \"%s\"; the robot said:\n%s", fuzz::shown(l).c_str(),
                        run.sent.c_str());
             run.step();
         }
-        FUZZ_CHECK(run.watch.finalReplies() == expected, "%u final replies for %u lines after \"%s\":\n%s",
-                   run.watch.finalReplies(), expected, fuzz::shown(l).c_str(), run.sent.c_str());
         run.step(100);
+        FUZZ_CHECK(run.watch.finalReplies() >= expected && run.watch.finalReplies() <= expected + maybe,
+                   "%u final replies for %u to %u lines after \"%s\":\n%s", run.watch.finalReplies(), expected,
+                   expected + maybe, fuzz::shown(l).c_str(), run.sent.c_str());
+        expected = run.watch.finalReplies();
     }
     run.step(2000); // whatever the lines started goes on under the watch
     FUZZ_CHECK(run.watch.finalReplies() == expected, "%u final replies for %u lines:\n%s", run.watch.finalReplies(),
