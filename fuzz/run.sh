@@ -30,9 +30,10 @@ nice -n 5 cmake --build "$build" -j2 > "$build/build.log" 2>&1 || { tail -n 60 "
 
 targets="fuzz_lineinput fuzz_voice fuzz_store fuzz_commands fuzz_robot fuzz_telemetry fuzz_profile"
 # Longest input per target: whole scripts for the robot, whole files for profiles.
-# Runs per target for CI: a fixed seed and a fixed number of runs make every run the same, so a
-# submission never fails by the luck of the draw; a longer hunt is FUZZ_SEED=0 (libFuzzer picks
-# one) with more seconds. Each count takes about 20 s here; SECONDS still bounds the time (a
+# Runs per target for CI: a fixed seed and a fixed number of runs make every run explore nearly
+# the same inputs (libFuzzer is not wholly deterministic: its coverage counts vary a little), so a
+# submission does not fail by the luck of a new draw; a longer hunt is FUZZ_SEED=0 (libFuzzer
+# picks one) with more seconds. Each count takes about 20 s here; SECONDS still bounds the time (a
 # slower machine then runs a prefix of the same inputs).
 runs() {
     case $1 in
