@@ -21,6 +21,16 @@ JogRepeater::JogRepeater(RobotClient *client, QObject *parent) : QObject(parent)
                 timer_.stop();
             }
         });
+    if (client_)
+        connect(client_, &RobotClient::eventReceived, this, [this](const QString &event) {
+            // A console too busy to repeat in time (a loaded machine) lets the dead-man end a
+            // followed step halfway. The caregiver asked for the whole step and nobody stopped
+            // it, so the follow goes on, within kFollowMs; a stop still ends it at once.
+            if (following_ && event == QLatin1String("jog timeout")) {
+                sawJogging_ = false;
+                sentClock_.start();
+            }
+        });
 }
 
 void JogRepeater::follow(const Pose &target)
@@ -32,6 +42,7 @@ void JogRepeater::follow(const Pose &target)
     following_ = true;
     sawJogging_ = false;
     followClock_.start();
+    sentClock_.start();
     if (inFlight_)
         pending_ = true;
     else
@@ -99,7 +110,7 @@ void JogRepeater::tick()
         // Arrived, or the jog ended on the robot's side ([close], [jog timeout], a fault): no
         // more lines. Until the first telemetry shows the jog, it is on its way.
         if (there || (sawJogging_ && t.state != proto::State::Jogging) ||
-            (!sawJogging_ && followClock_.elapsed() > 1000)) {
+            (!sawJogging_ && sentClock_.elapsed() > 1000)) {
             release();
             return;
         }

@@ -42,7 +42,8 @@ public:
     // Jogs to target now (or as soon as the jog in flight is answered).
     void setTarget(const Pose &target);
     // Jogs to target and repeats it every 150 ms until the arm is there, the jog ends
-    // otherwise (refused, held short, timed out) or kFollowMs pass; release() ends it too.
+    // otherwise (refused, held short, a fault) or kFollowMs pass; release() ends it too. A jog
+    // the dead-man timed out (the console was late) is sent again.
     void follow(const Pose &target);
     static constexpr int kFollowMs = 10000;
     bool following() const { return following_; }
@@ -72,6 +73,7 @@ private:
     bool following_ = false; // a Cartesian step is being followed to pose_
     bool sawJogging_ = false; // ... and the robot has reported jogging towards it
     QElapsedTimer followClock_;
+    QElapsedTimer sentClock_; // since the follow began, or was sent again after a timeout
     Pose pose_{};
 };
 

@@ -121,6 +121,7 @@ bool TeachPanel::ready() const
 }
 
 bool TeachPanel::coarse() const { return coarse_->isChecked(); }
+bool TeachPanel::stepping() const { return jog_ && jog_->following(); }
 
 // --- Building ------------------------------------------------------------------------------
 

@@ -53,6 +53,8 @@ public:
     // A jog held by a button or key: joint 1-6, direction -1/+1 (JogRepeater repeats it).
     void startJog(int joint, int direction, bool coarse);
     void stopJog();
+    // A clicked spoon step (Up, Toward, ...) is still being followed to its target.
+    bool stepping() const;
 
 protected:
     void changeEvent(QEvent *event) override;

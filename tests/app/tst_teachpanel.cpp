@@ -234,13 +234,13 @@ private slots:
         // as the repeats are paced for it.
         auto *sim = static_cast<SimLink *>(conn_->link());
         QVERIFY(sim->setSpeed(1));
-        QSignalSpy events(&c(), &RobotClient::eventReceived);
         QSignalSpy jogs(&c(), &RobotClient::lineSent);
         QTest::mouseClick(find<QPushButton>("teach.up"), Qt::LeftButton);
-        QTRY_VERIFY_WITH_TIMEOUT(idle() && poseOf(c().telemetry()) != mouth, 10000);
+        QVERIFY(panel_->stepping());
+        // Done when the panel stops repeating (a repeat a loaded machine sent too late for the
+        // dead-man is sent again, so the step still ends where it was going).
+        QTRY_VERIFY_WITH_TIMEOUT(!panel_->stepping() && idle(), 15000);
         QVERIFY(sim->setSpeed(20));
-        for (const auto &args : events)
-            QVERIFY2(args.at(0).toString() != "jog timeout", "the step was cut short");
         QVERIFY2(jogs.count() > 3, qPrintable(QString::number(jogs.count()))); // repeated
         QVERIFY(holdsStill(300));
         const ArmFrames after = forwardKinematics(poseOf(c().telemetry()), cal);
@@ -270,6 +270,42 @@ private slots:
         QTest::mouseClick(find<QPushButton>("teach.store"), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(find<QLabel>("teach.message")->text().startsWith("Stored"), 5000);
         QTRY_VERIFY(!(c().telemetry().flags & proto::kFlagUnsaved));
+    }
+
+    void aStepALateConsoleLetTimeOutStillEndsWhereItWasGoing()
+    {
+        // A loaded machine: the console sends its next repeat later than the 500 ms dead-man
+        // while a spoon step is followed (here the simulated robot runs 600 ms at once, with no
+        // line from the console in between), so the robot's jog times out. Nobody stopped it:
+        // the panel sends it again, and the step still ends 1 cm up with the pitch kept.
+        auto *sim = static_cast<SimLink *>(conn_->link());
+        QVERIFY(sim->setPersonScript("away"));
+        c().goTo(proto::kSlotMouth);
+        const ServoPose mouth = poseOf(c().state(), proto::kSlotMouth);
+        QVERIFY(armAt(mouth));
+        const Calibration cal = calibrationOf(c().state());
+        const ArmFrames before = forwardKinematics(poseOf(c().telemetry()), cal);
+        QVERIFY(sim->setSpeed(1));
+        QSignalSpy events(&c(), &RobotClient::eventReceived);
+        QTest::mouseClick(find<QPushButton>("teach.up"), Qt::LeftButton);
+        QSignalSpy sent(&c(), &RobotClient::lineSent);
+        QTRY_VERIFY_WITH_TIMEOUT(c().telemetry().state == proto::State::Jogging, 3000);
+        // A repeat sent after this saw the robot jogging: the follow knows the jog is under way.
+        const qsizetype seen = sent.count();
+        QTRY_VERIFY_WITH_TIMEOUT(sent.count() > seen, 3000);
+        QCOMPARE(c().telemetry().state, proto::State::Jogging);
+        sim->advance(600);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel_->stepping() && idle(), 15000);
+        QVERIFY(sim->setSpeed(20));
+        bool timedOut = false;
+        for (const auto &args : events)
+            timedOut |= args.at(0).toString() == QLatin1String("jog timeout");
+        QVERIFY2(timedOut, "the stall did not let the dead-man end the jog");
+        const ArmFrames after = forwardKinematics(poseOf(c().telemetry()), cal);
+        QVERIFY2(std::abs(after.tip.z() - before.tip.z() - 1.0 / 2.54) < 0.06,
+                 qPrintable(QString::number(after.tip.z() - before.tip.z())));
+        QVERIFY(std::abs(after.pitch - before.pitch) < 0.3);
+        QVERIFY(holdsStill(300));
     }
 
     void saveBelowTheTableIsRefused()
