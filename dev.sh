@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # dev.sh - one command for each everyday job on a fresh Debian 12 machine.
-#   ./dev.sh console  install what is missing, build, start the console on the simulated robot
+#   ./dev.sh console  install what is missing, build the console only, start it on the simulated robot
 #   ./dev.sh test     install what is missing, then every check CI runs (see below)
 #   ./dev.sh sim      ... start the simulated robot in this terminal instead (no window)
 #   ./dev.sh build    install what is missing and build
@@ -64,6 +64,24 @@ configure_and_build() { # DIR [cmake options...]; $TARGETS: only these (default:
 build() {
   install_missing "${PACKAGES[@]}"
   configure_and_build "$BUILD"
+}
+
+# Builds only TARGETS in $BUILD, showing one progress line ("step 12 of 62") instead of the
+# compiler's output; the output goes to $BUILD/build.log and its end is shown if the build fails.
+build_with_progress() { # WHAT TARGETS...
+  local what=$1
+  shift
+  install_missing "${PACKAGES[@]}"
+  mkdir -p "$BUILD"
+  echo "Building $what in $BUILD (a first build takes a few minutes; the log is $BUILD/build.log)"
+  if ! TARGETS="$*" configure_and_build "$BUILD" 2>&1 | tee "$BUILD/build.log" |
+    awk '/^\[[0-9]+\/[0-9]+\]/ { split(substr($1, 2), n, "/"); printf "\r  step %d of %d ", n[1], n[2]; fflush() }
+         END { printf "\r" }'; then
+    tail -n 40 "$BUILD/build.log"
+    echo "The build failed (whole log: $BUILD/build.log)."
+    exit 1
+  fi
+  echo "  built.          "
 }
 
 # Runs one stage of `test`: prints "== NAME: M min S s" (and FAILED) when it is over.
@@ -132,11 +150,11 @@ case "${1:-}" in
   build) build ;;
   test) run_tests ;;
   console)
-    build
+    build_with_progress "the console" spoonful-console
     exec "$BUILD/app/spoonful-console" --sim "${@:2}"
     ;;
   sim)
-    build
+    build_with_progress "the simulated robot" spoonful-sim
     echo "Simulated Spoonful robot. Type a food (rice, soup, yogurt) or a command (\$V, \$S, \$H);"
     echo "'stop' stops. Status once a second on stderr. Ctrl-D or Ctrl-C quits."
     exec "$BUILD/firmware/host/spoonful-sim" --stdio --monitor "${@:2}"
