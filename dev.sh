@@ -7,8 +7,8 @@
 # Packages come from Debian only (apt-get); run as root or with sudo available.
 #
 # `test` runs, one line per stage with its duration: the plain build in $BUILD (gcc, as shipped)
-# with the tests whose result depends on it (labels avr and bench: the Uno image's size and
-# builds, the firmware's figures), the sanitized build (clang, AddressSanitizer + UBSan) in
+# with the tests whose result depends on it (labels avr, bench and install: the Uno image's size
+# and builds, the firmware's figures, the installed layout and the .deb), the sanitized build (clang, AddressSanitizer + UBSan) in
 # $BUILD-asan with every other test, then the fuzz targets for SPOONFUL_FUZZ_SECONDS each
 # (fuzz/run.sh, in $BUILD-fuzz). Every test runs once: running the host tests in both builds
 # would take CI past its 45 minutes on two cores. SPOONFUL_PLAIN_SUITE=all runs the whole
@@ -28,7 +28,8 @@ PACKAGES=(
 )
 # The sanitized build and the fuzz targets use clang: its sanitizer runtimes
 # (libclang-rt-14-dev) and libFuzzer.
-TEST_PACKAGES=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
+# The install test validates the desktop files and makes the .deb (dpkg-shlibdeps).
+TEST_PACKAGES=(clang-14 libclang-rt-14-dev libfuzzer-14-dev appstream desktop-file-utils dpkg-dev)
 
 # apt-get waits for another program's dpkg lock (DPkg::Lock::Timeout); the package lists
 # lock of `apt-get update` is not covered by that option, so the update is retried instead.
@@ -123,7 +124,7 @@ fuzz() {
 run_tests() {
   local total=$SECONDS
   stage "packages" install_missing "${PACKAGES[@]}" "${TEST_PACKAGES[@]}" || exit 1
-  local plain=(-L '^(avr|bench)$')
+  local plain=(-L '^(avr|bench|install)$')
   [ "${SPOONFUL_PLAIN_SUITE:-}" = all ] && plain=()
   # The plain build makes what ships (gcc, as a user builds it) and what its tests need; the
   # test programs themselves are compiled once, in the sanitized build.
@@ -134,7 +135,7 @@ run_tests() {
   fi
   if stage "sanitized build ($BUILD-asan)" quiet_build "$BUILD-asan" -DSPOONFUL_SANITIZE=ON \
       -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14; then
-    stage "sanitized suite (-LE ^(avr|bench)$)" suite "$BUILD-asan" -LE '^(avr|bench)$' || true
+    stage "sanitized suite (-LE ^(avr|bench|install)$)" suite "$BUILD-asan" -LE '^(avr|bench|install)$' || true
   fi
   stage "fuzzing (${FUZZ_SECONDS} s a target)" fuzz || true
   local took=$((SECONDS - total))
