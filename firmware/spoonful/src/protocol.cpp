@@ -3,6 +3,10 @@
 #include "protocol.h"
 #include "platform.h"
 
+#if !defined(__AVR__)
+#include <string.h>
+#endif
+
 namespace spoonful {
 namespace proto {
 
@@ -10,7 +14,7 @@ namespace {
 
 // Setting names and ranges, in proto::Setting order. Kept in flash on the AVR.
 struct SettingRow {
-    char name[9];
+    char name[kSettingNameSize];
     int16_t min, max, def;
 };
 const SettingRow kSettingRows[] SF_FLASH = {
@@ -39,6 +43,45 @@ const SettingRow kSettingRows[] SF_FLASH = {
 static_assert(sizeof(kSettingRows) / sizeof(kSettingRows[0]) == kSettings, "one row per setting");
 
 const char kPhaseNames[kPhases][9] SF_FLASH = {"approach", "dip", "scoop", "lift"};
+const char kSlotRestName[] SF_FLASH = "rest";
+const char kSlotMouthName[] SF_FLASH = "mouth";
+
+// The events' words in Event order, NUL-separated.
+const char kEventWords[] SF_FLASH = "boot\0ready\0store\0zx\0voice food\0voice stop\0voice resume\0"
+                                    "voice none\0voice ambiguous\0voice empty\0cycle\0move done\0"
+                                    "stop\0resume\0reset\0jog timeout\0fault table\0gesture\0close";
+// The events' word lists, one after another, each ended by kListEnd; entry i is what argument i
+// prints. Boot: ResetCause (Software is never sent); Store: StoreStatus; Zx: ZxSensor::Fault;
+// Cycle: CycleEvent; Gesture: ZxSensor::Gesture (None is never sent).
+const char kListEnd = '\1';
+enum : uint8_t { kBootList, kStoreList, kZxList, kCycleList, kGestureList };
+const char kEventLists[] SF_FLASH = "power\0watchdog\0reset\0" "\1"
+                                    "ok\0blank\0header\0checksum\0content\0" "\1"
+                                    "fault none\0ok\0fault model\0fault data\0" "\1"
+                                    "start\0mouth\0eating\0close\0timeout\0done\0abort\0" "\1"
+                                    "\0right\0left\0up\0hover\0" "\1";
+// Each event's EventArgs (low 3 bits) and word list (the bits above).
+constexpr uint8_t row(EventArgs a, uint8_t list = 0) { return static_cast<uint8_t>(static_cast<uint8_t>(a) | list << 3); }
+const uint8_t kEventRows[kEvents] SF_FLASH = {
+    row(EventArgs::Word, kBootList), row(EventArgs::None), row(EventArgs::Word, kStoreList),
+    row(EventArgs::Word, kZxList), row(EventArgs::BowlName), row(EventArgs::None), row(EventArgs::None),
+    row(EventArgs::None), row(EventArgs::TwoBowls), row(EventArgs::None),
+    row(EventArgs::BowlWord, kCycleList), row(EventArgs::None), row(EventArgs::None), row(EventArgs::None),
+    row(EventArgs::None), row(EventArgs::None), row(EventArgs::None), row(EventArgs::Word, kGestureList),
+    row(EventArgs::None),
+};
+
+uint8_t eventRow(Event e) { return sf_flash_byte(&kEventRows[static_cast<uint8_t>(e)]); }
+
+// The start of the event's word list.
+const char *eventList(Event e)
+{
+    const char *p = kEventLists;
+    for (uint8_t list = eventRow(e) >> 3; list > 0;)
+        if (sf_flash_byte(p++) == kListEnd)
+            --list;
+    return p;
+}
 
 char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
 
@@ -89,29 +132,76 @@ bool get12(const char *p, uint16_t &v)
 
 } // namespace
 
+const char kReplyOk[] SF_FLASH = "ok";
+const char kReplyError[] SF_FLASH = "error:";
+const char kWordHere[] SF_FLASH = "here";
+const char kWordProduct[] SF_FLASH = "spoonful";
+const char kVersionFields[] SF_FLASH = "proto\0fw\0bowls\0slots";
+const char kStatusFields[] SF_FLASH = "state\0j\0z\0flags";
+
+const char *listEntry(const char *list, uint8_t i)
+{
+    while (i-- > 0)
+        while (sf_flash_byte(list++) != 0) {
+        }
+    return list;
+}
+
+const char *eventWord(Event e) { return listEntry(kEventWords, static_cast<uint8_t>(e)); }
+
+EventArgs eventArgs(Event e) { return static_cast<EventArgs>(eventRow(e) & 7); }
+
+const char *eventArgWord(Event e, uint8_t i)
+{
+    const char *first = eventList(e);
+    const char *p = first;
+    while (i-- > 0) {
+        while (sf_flash_byte(p++) != 0) {
+        }
+        if (sf_flash_byte(p) == kListEnd)
+            return first;
+    }
+    return p;
+}
+
 #if !defined(__AVR__)
+uint8_t eventArgWordCount(Event e)
+{
+    const EventArgs a = eventArgs(e);
+    if (a != EventArgs::Word && a != EventArgs::BowlWord)
+        return 0;
+    uint8_t n = 0;
+    for (const char *p = eventList(e); *p != kListEnd; p += strlen(p) + 1)
+        ++n;
+    return n;
+}
+
+const char *const *commandWords(uint8_t *n)
+{
+    static const char kVersionWord[] = {kCmdVersion, 0}, kStatusWord[] = {kCmdStatus, 0},
+                      kTelemetryWord[] = {kCmdTelemetry, 0}, kJogWord[] = {kCmdJog, 0},
+                      kJogPoseWord[] = {kCmdJog, kCmdJogPoseSecond, 0}, kPoseWord[] = {kCmdPose, 0},
+                      kGoWord[] = {kCmdGo, 0}, kHomeWord[] = {kCmdHome, 0}, kFeedWord[] = {kCmdFeed, 0},
+                      kStopWord[] = {kCmdStop, 0}, kResumeWord[] = {kCmdResume, 0},
+                      kSaveWord[] = {kCmdSave, 0}, kLoadWord[] = {kCmdLoad, 0},
+                      kDefaultsWord[] = {kCmdDefaults, 0};
+    static const char *const kWords[] = {kVersionWord, kStatusWord, kTelemetryWord, kJogWord,
+                                         kJogPoseWord, kPoseWord, kGoWord, kHomeWord, kFeedWord,
+                                         kStopWord, kResumeWord, kSaveWord, kLoadWord, kDefaultsWord};
+    *n = static_cast<uint8_t>(sizeof kWords / sizeof kWords[0]);
+    return kWords;
+}
+
+// Error names in Error order, from None.
+const char kErrorNames[] = "none\0unknown command\0malformed\0out of range\0line too long\0bad byte\0"
+                           "no match\0ambiguous\0busy\0sensor fault\0not ready\0below table\0"
+                           "store failed\0nothing to resume\0overrun\0person at the spoon\0bad food name";
+
 const char *errorName(Error e)
 {
-    switch (e) {
-    case Error::None: return "none";
-    case Error::UnknownCommand: return "unknown command";
-    case Error::Malformed: return "malformed";
-    case Error::OutOfRange: return "out of range";
-    case Error::LineTooLong: return "line too long";
-    case Error::BadByte: return "bad byte";
-    case Error::NoMatch: return "no match";
-    case Error::Ambiguous: return "ambiguous";
-    case Error::Busy: return "busy";
-    case Error::SensorFault: return "sensor fault";
-    case Error::NotReady: return "not ready";
-    case Error::BelowTable: return "below table";
-    case Error::StoreFailed: return "store failed";
-    case Error::NothingToResume: return "nothing to resume";
-    case Error::Overrun: return "overrun";
-    case Error::AtSpoon: return "person at the spoon";
-    case Error::BadName: return "bad food name";
-    }
-    return "unknown error";
+    if (static_cast<uint8_t>(e) > static_cast<uint8_t>(Error::kLast))
+        return "unknown error";
+    return listEntry(kErrorNames, static_cast<uint8_t>(e));
 }
 #endif
 
@@ -128,9 +218,9 @@ bool isState(uint8_t c)
 
 int8_t parseSlot(const char *text, uint8_t length)
 {
-    if (equalsFlash(text, length, SF_STR("rest")))
+    if (equalsFlash(text, length, kSlotRestName))
         return kSlotRest;
-    if (equalsFlash(text, length, SF_STR("mouth")))
+    if (equalsFlash(text, length, kSlotMouthName))
         return kSlotMouth;
     // bN.phase
     if (length < 4 || lower(text[0]) != 'b' || text[2] != '.')
@@ -147,9 +237,9 @@ int8_t parseSlot(const char *text, uint8_t length)
 uint8_t slotName(uint8_t slot, char *out)
 {
     if (slot == kSlotRest)
-        return copyFlash(SF_STR("rest"), out);
+        return copyFlash(kSlotRestName, out);
     if (slot == kSlotMouth)
-        return copyFlash(SF_STR("mouth"), out);
+        return copyFlash(kSlotMouthName, out);
     if (slot >= kSlots) {
         out[0] = 0;
         return 0;

@@ -62,6 +62,7 @@ enum class Error : uint8_t {
     Overrun = 14,       // bytes of the line were lost on reception: it is dropped unread
     AtSpoon = 15,       // the person is at the spoon (or drew back too recently): nothing moves
     BadName = 16,       // a food name that is empty, has no letter, is a command word or another bowl's
+    kLast = BadName,
 };
 #if !defined(__AVR__)
 const char *errorName(Error e); // a short English name, for logs and the console
@@ -96,6 +97,40 @@ enum StatusFlag : uint8_t {
 constexpr uint8_t kJoints = 6;
 enum Joint : uint8_t { Base = 0, Shoulder, Elbow, WristPitch, WristRoll, Gripper };
 
+// Replies and commands. Every line gets one final reply: kReplyOk, or kReplyError then the code.
+// A command is kCommandStart, its letter(s), then arguments separated by spaces; a setting is
+// read as "$name" and written as "$name=value". Letters are not case-sensitive on the wire;
+// these are what clients send.
+constexpr char kCommandStart = '$';
+constexpr char kAssign = '=';
+constexpr char kCmdVersion = 'V';   // handshake; data line "$V spoonful proto=.. fw=.. bowls=.. slots=.."
+constexpr char kCmdStatus = 'S';    // data line "$S state=.. j=..,.. z=.. flags=.."
+constexpr char kCmdTelemetry = 'T'; // "$T hz"
+constexpr char kCmdJog = 'J';       // "$J joint delta"; with kCmdJogPoseSecond, "$JP a1..a6"
+constexpr char kCmdJogPoseSecond = 'P';
+constexpr char kCmdPose = 'P';      // "$P slot", "$P slot a1..a6", "$P slot here"
+constexpr char kCmdGo = 'G';        // "$G slot"
+constexpr char kCmdHome = 'H';
+constexpr char kCmdFeed = 'F';      // "$F bowl"
+constexpr char kCmdStop = 'X';
+constexpr char kCmdResume = 'R';
+constexpr char kCmdSave = 'W';
+constexpr char kCmdLoad = 'L';
+constexpr char kCmdDefaults = 'D';
+// Words of replies and data lines, NUL-terminated, in flash on the AVR (sf_flash_byte).
+extern const char kReplyOk[];     // "ok"
+extern const char kReplyError[];  // "error:" followed by the code
+extern const char kWordHere[];    // "$P slot here": the arm's present pose
+extern const char kWordProduct[]; // "spoonful", the second word of the $V data line
+// The fields of the $V and $S data lines ("key=value" after the command letter), in order,
+// one NUL-separated list each (kVersionFields: "proto", "fw", "bowls", "slots").
+enum class VersionField : uint8_t { Proto, Firmware, Bowls, Slots, kCount };
+enum class StatusField : uint8_t { State, Joints, Z, Flags, kCount };
+extern const char kVersionFields[];
+extern const char kStatusFields[];
+// The i-th entry of a NUL-separated list in flash (no bounds: i is from an enum above).
+const char *listEntry(const char *list, uint8_t i);
+
 // Pose slots: rest, mouth, then four per bowl in cycle order.
 enum BowlPhase : uint8_t { Approach = 0, Dip, Scoop, Lift, kPhases };
 constexpr uint8_t kSlotRest = 0;
@@ -107,7 +142,9 @@ inline uint8_t bowlSlot(uint8_t bowl0, uint8_t phase)
 }
 // "rest", "mouth", "b1.approach" ... "b4.lift". Returns the slot or -1.
 int8_t parseSlot(const char *text, uint8_t length);
-// Writes the slot's name (NUL-terminated) into out (at least 12 bytes); returns its length.
+// The longest slot name, "b1.approach", with its NUL.
+constexpr uint8_t kSlotNameSize = 12;
+// Writes the slot's name (NUL-terminated) into out (kSlotNameSize bytes); returns its length.
 uint8_t slotName(uint8_t slot, char *out);
 
 // Telemetry, pushed kTelemetryDefaultHz times a second after "$T 20":
@@ -152,7 +189,55 @@ struct SettingRange {
 };
 SettingRange settingRange(Setting s);                  // numeric settings only
 int8_t parseSettingName(const char *text, uint8_t length); // -1 if unknown
-uint8_t settingName(Setting s, char *out);             // NUL-terminated, at most 9 bytes
+constexpr uint8_t kSettingNameSize = 9; // the longest setting name ("presence") with its NUL
+uint8_t settingName(Setting s, char *out);             // NUL-terminated, kSettingNameSize bytes
+
+// Events: pushed lines "[word args]", one per Event, in this order. What follows the word is
+// the event's EventArgs; a and b are the arguments Report::event() was given.
+enum class Event : uint8_t {
+    Boot,        // a = ResetCause: "boot power"
+    Ready,
+    Store,       // a = StoreStatus: "store blank"
+    Zx,          // a = ZxSensor::Fault: "zx ok", "zx fault model"
+    VoiceFood,   // a = bowl index: "voice food 2 soup"
+    VoiceStop,
+    VoiceResume,
+    VoiceNone,
+    VoiceAmbiguous, // a, b = bowl indices: "voice ambiguous 1 3"
+    VoiceEmpty,
+    Cycle,       // a = bowl index, b = CycleEvent: "cycle 2 start"
+    MoveDone,
+    Stop,
+    Resume,
+    Reset,
+    JogTimeout,
+    FaultTable,
+    Gesture,     // a = ZxSensor::Gesture: "gesture left"
+    Close,       // a move or jog to the mouth held short: the face is closer than the mouth
+    kCount
+};
+constexpr uint8_t kEvents = static_cast<uint8_t>(Event::kCount);
+enum class CycleEvent : uint8_t { Start, Mouth, Eating, Close, Timeout, Done, Abort, kCount };
+enum class EventArgs : uint8_t {
+    None,     // nothing: "[ready]"
+    Word,     // word a of the event's list: "[boot watchdog]"
+    BowlName, // bowl a + 1 and its food name: "[voice food 2 soup]"
+    TwoBowls, // bowls a + 1 and b + 1: "[voice ambiguous 1 3]"
+    BowlWord, // bowl a + 1, then word b of the event's list: "[cycle 2 start]"
+};
+// The event's word ("voice food", "jog timeout"), in flash on the AVR.
+const char *eventWord(Event e);
+EventArgs eventArgs(Event e);
+// Word i of the event's list (the boot causes, store states, ZX faults, cycle steps, gestures),
+// in flash on the AVR; entry 0 for an i beyond the list. An entry may be empty: a value that
+// is never sent (the gesture None).
+const char *eventArgWord(Event e, uint8_t i);
+#if !defined(__AVR__)
+uint8_t eventArgWordCount(Event e); // 0 for events without a list
+// The command words a client may send after kCommandStart ("V", "JP", ...), for the console's
+// checks and the document test; count in *n.
+const char *const *commandWords(uint8_t *n);
+#endif
 
 // Numbers: angles are written with at most one decimal ("90", "90.5", "-12.5").
 // Parses into tenths; false on anything else or beyond +/-3276.7.

@@ -2,7 +2,6 @@
 #include "report.h"
 #include "platform.h"
 #include "settings.h"
-#include "zx.h"
 
 namespace spoonful {
 
@@ -15,15 +14,15 @@ bool Report::canReply() const { return hal_->serialTxFree() >= kReplyReserve; }
 
 void Report::ok()
 {
-    start('o');
-    addChar('k');
+    len_ = 0;
+    add(proto::kReplyOk);
     writeLine(0);
 }
 
 void Report::error(proto::Error e)
 {
-    start('e');
-    add(SF_STR("rror:"));
+    len_ = 0;
+    add(proto::kReplyError);
     addInt(static_cast<uint8_t>(e));
     writeLine(0);
 }
@@ -128,67 +127,26 @@ bool Report::telemetry(const proto::Telemetry &t)
     return true;
 }
 
+// One walk of the protocol's event table: the word, then the arguments its row names.
 void Report::formatEvent(const Settings &s, Event e, uint8_t a, uint8_t b)
 {
+    using proto::EventArgs;
     start('[');
-    switch (e) {
-    case Event::Boot:
-        add(SF_STR("boot "));
-        add(a == 1 ? SF_STR("watchdog") : a == 2 ? SF_STR("reset") : a == 3 ? SF_STR("software")
-                                                                           : SF_STR("power"));
-        break;
-    case Event::Ready: add(SF_STR("ready")); break;
-    case Event::Store: {
-        add(SF_STR("store "));
-        static const char kNames[][9] SF_FLASH = {"ok", "blank", "header", "checksum", "content"};
-        add(kNames[a < 5 ? a : 0]);
-        break;
-    }
-    case Event::Zx: {
-        using F = ZxSensor::Fault;
-        F f = static_cast<F>(a);
-        add(f == F::None ? SF_STR("zx ok") : f == F::WrongModel ? SF_STR("zx fault model")
-            : f == F::BadData ? SF_STR("zx fault data") : SF_STR("zx fault none"));
-        break;
-    }
-    case Event::VoiceFood:
-        add(SF_STR("voice food "));
+    add(proto::eventWord(e));
+    const EventArgs k = proto::eventArgs(e);
+    if (k != EventArgs::None)
+        addChar(' ');
+    if (k == EventArgs::Word) {
+        add(proto::eventArgWord(e, a));
+    } else if (k != EventArgs::None) {
         addInt(a + 1);
         addChar(' ');
-        addRam(s.foods[a < proto::kMaxBowls ? a : 0], proto::kFoodNameMax);
-        break;
-    case Event::VoiceStop: add(SF_STR("voice stop")); break;
-    case Event::VoiceResume: add(SF_STR("voice resume")); break;
-    case Event::VoiceNone: add(SF_STR("voice none")); break;
-    case Event::VoiceAmbiguous:
-        add(SF_STR("voice ambiguous "));
-        addInt(a + 1);
-        addChar(' ');
-        addInt(b + 1);
-        break;
-    case Event::VoiceEmpty: add(SF_STR("voice empty")); break;
-    case Event::Cycle: {
-        static const char kNames[][8] SF_FLASH = {"start", "mouth", "eating", "close",
-                                                  "timeout", "done", "abort"};
-        add(SF_STR("cycle "));
-        addInt(a + 1);
-        addChar(' ');
-        add(kNames[b < 7 ? b : 0]);
-        break;
-    }
-    case Event::MoveDone: add(SF_STR("move done")); break;
-    case Event::Stop: add(SF_STR("stop")); break;
-    case Event::Resume: add(SF_STR("resume")); break;
-    case Event::Reset: add(SF_STR("reset")); break;
-    case Event::JogTimeout: add(SF_STR("jog timeout")); break;
-    case Event::FaultTable: add(SF_STR("fault table")); break;
-    case Event::Close: add(SF_STR("close")); break;
-    case Event::Gesture: {
-        static const char kNames[][6] SF_FLASH = {"none", "right", "left", "up", "hover"};
-        add(SF_STR("gesture "));
-        add(kNames[a < 5 ? a : 0]);
-        break;
-    }
+        if (k == EventArgs::BowlName)
+            addRam(s.foods[a < proto::kMaxBowls ? a : 0], proto::kFoodNameMax);
+        else if (k == EventArgs::TwoBowls)
+            addInt(b + 1);
+        else
+            add(proto::eventArgWord(e, b));
     }
     addChar(']');
 }

@@ -15,29 +15,9 @@ namespace spoonful {
 
 struct Settings;
 
-enum class Event : uint8_t {
-    Boot,        // a = ResetCause
-    Ready,
-    Store,       // a = StoreStatus
-    Zx,          // a = ZxSensor::Fault
-    VoiceFood,   // a = bowl index
-    VoiceStop,
-    VoiceResume,
-    VoiceNone,
-    VoiceAmbiguous, // a, b = bowl indices
-    VoiceEmpty,
-    Cycle,       // a = bowl index, b = CycleEvent
-    MoveDone,
-    Stop,
-    Resume,
-    Reset,
-    JogTimeout,
-    FaultTable,
-    Gesture,     // a = ZxSensor::Gesture
-    Close,       // a move or jog to the mouth held short: the face is closer than the mouth
-};
-
-enum class CycleEvent : uint8_t { Start, Mouth, Eating, Close, Timeout, Done, Abort };
+// The events and their words are the protocol's (protocol.h); the logic names them so.
+using Event = proto::Event;
+using CycleEvent = proto::CycleEvent;
 
 class Report {
 public:
