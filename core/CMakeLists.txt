@@ -1,7 +1,7 @@
 # The console's core (Qt, no widgets): links, the protocol client, kinematics, the pose
 # library, voice matching and recording. The wire protocol and the voice matcher are compiled
 # from the sketch folder: one definition for the robot and the console.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Bluetooth)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Bluetooth DBus)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(FW_SRC ${CMAKE_SOURCE_DIR}/firmware/spoonful/src)
@@ -16,6 +16,7 @@ add_library(spoonful_core STATIC
   seriallink.h seriallink.cpp
   bluetoothlink.h bluetoothlink.cpp
   bluetoothbackend.h bluetoothbackend.cpp
+  bluezpairing.h bluezpairing.cpp
   simlink.h simlink.cpp
   reconnector.h reconnector.cpp
   kinematics.h kinematics.cpp
@@ -24,8 +25,9 @@ add_library(spoonful_core STATIC
   consolemodel.h consolemodel.cpp
   foodnames.h foodnames.cpp
   robotwords.h robotwords.cpp
+  robotevent.h robotevent.cpp
 )
 set_target_properties(spoonful_core PROPERTIES AUTOMOC ON)
 target_include_directories(spoonful_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${FW_SRC})
-target_link_libraries(spoonful_core PUBLIC Qt6::Core Qt6::SerialPort Qt6::Bluetooth Eigen3::Eigen
+target_link_libraries(spoonful_core PUBLIC Qt6::Core Qt6::SerialPort Qt6::Bluetooth Qt6::DBus Eigen3::Eigen
   spoonful_host)

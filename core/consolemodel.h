@@ -5,7 +5,7 @@
 // the ProfileStore, compares the profile with the robot's state, uploads it on request (never on
 // its own), and teaches poses only after the taught feeding cycle passes checkPath. The free
 // functions are the rules the views need (the cycle a pose belongs to, the calibration held in
-// the settings, food-name checks, the voice preview, what an event means), so that app/ holds
+// the settings, food-name checks, the voice preview; what an event means is robotevent.h), so that app/ holds
 // views only. Messages are plain English for people, as the rest of core gives them.
 #ifndef SPOONFUL_CORE_CONSOLEMODEL_H
 #define SPOONFUL_CORE_CONSOLEMODEL_H
@@ -22,6 +22,7 @@
 #include "kinematics.h"
 #include "profile.h"
 #include "profilestore.h"
+#include "robotevent.h"
 #include "settings.h"
 #include "voice.h"
 
@@ -73,24 +74,6 @@ struct VoicePreview {
 };
 // What the robot will make of text: the firmware's matcher on the robot's foods in use.
 VoicePreview previewVoice(const QString &text, const Settings &robot);
-
-// --- Events --------------------------------------------------------------------------------
-
-struct RobotEvent {
-    // Close: a move or jog towards the mouth held short because the face was closer than the
-    // taught mouth (the arm is Idle there). Boot: the robot restarted ("power", "watchdog",
-    // "reset"); a cycle it cut short follows as "cycle N abort".
-    enum class Kind { Voice, Cycle, Move, Stop, Resume, Reset, Jog, Fault, Close, Boot, Other };
-    Kind kind = Kind::Other;
-    int bowl = 0;  // 1-based, for Cycle events
-    QString what;  // the word after the bowl or the kind: "start", "done", "food", "timeout" ...
-    QString words; // in words for people (robotwords.h eventWords), or empty
-};
-// What an event line ("cycle 2 start", without the brackets) is about.
-RobotEvent describeEvent(const QString &text);
-// A cycle that is over: done or abort (after a new order, a move, a stop and a new command, a
-// reset or a restart). Every "cycle N start" is followed by exactly one of them.
-bool endsCycle(const RobotEvent &e);
 
 // --- The model -----------------------------------------------------------------------------
 
