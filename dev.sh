@@ -28,8 +28,10 @@ PACKAGES=(
 )
 # The sanitized build and the fuzz targets use clang: its sanitizer runtimes
 # (libclang-rt-14-dev) and libFuzzer.
-# The install test validates the desktop files and makes the .deb (dpkg-shlibdeps).
-TEST_PACKAGES=(clang-14 libclang-rt-14-dev libfuzzer-14-dev appstream desktop-file-utils dpkg-dev)
+# The install test validates the desktop files and makes the .deb (dpkg-shlibdeps); the
+# pairing test runs a mock BlueZ on a private D-Bus daemon.
+TEST_PACKAGES=(clang-14 libclang-rt-14-dev libfuzzer-14-dev appstream desktop-file-utils dpkg-dev
+  python3-dbusmock dbus-daemon)
 
 # apt-get waits for another program's dpkg lock (DPkg::Lock::Timeout); the package lists
 # lock of `apt-get update` is not covered by that option, so the update is retried instead.

@@ -7,3 +7,6 @@ spoonful_add_test(NAME tst_bluetoothlink SOURCES tst_bluetoothlink.cpp fakebluet
 spoonful_add_test(NAME tst_simlink SOURCES tst_simlink.cpp LIBS spoonful_core TIMEOUT 60)
 spoonful_add_test(NAME tst_reconnector SOURCES tst_reconnector.cpp ptypair.h ptypair.cpp
   LIBS spoonful_core TIMEOUT 60)
+# Pairing through the console's own BlueZ agent, against python-dbusmock's BlueZ on a private
+# D-Bus daemon (Debian: python3-dbusmock, dbus-daemon).
+spoonful_add_test(NAME tst_bluezpairing SOURCES tst_bluezpairing.cpp LIBS spoonful_core TIMEOUT 120)
