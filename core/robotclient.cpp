@@ -1,6 +1,7 @@
 // robotclient.cpp - see robotclient.h and docs/protocol.md.
 #include "robotclient.h"
 
+#include <QCoreApplication>
 #include <QMetaEnum>
 
 namespace spoonful {
@@ -8,42 +9,19 @@ namespace spoonful {
 namespace {
 const int kSaveTimeoutMs = 5000; // a full EEPROM write takes about a second on the Uno
 
-QByteArray deci(int16_t tenths)
-{
-    char text[8];
-    return QByteArray(text, proto::formatDeci(tenths, text));
-}
-
-QByteArray poseArgs(const int16_t pose[proto::kJoints])
-{
-    QByteArray a;
-    for (int j = 0; j < proto::kJoints; ++j)
-        a += ' ' + deci(pose[j]);
-    return a;
-}
-
-QByteArray slotName(uint8_t slot)
-{
-    char name[12];
-    return QByteArray(name, proto::slotName(slot, name));
-}
-
-QByteArray settingName(int id)
-{
-    char name[10];
-    return QByteArray(name, proto::settingName(proto::Setting(id), name));
-}
+bool isSave(const QByteArray &line) { return line == wire::command(proto::kCmdSave); }
 } // namespace
 
 QString RobotResult::message() const
 {
+    // "ok" and the error's name are the protocol's own words, as the robot sends them.
     if (ok)
-        return QStringLiteral("ok");
+        return QString::fromLatin1(proto::kReplyOk);
     if (dropped)
-        return QStringLiteral("the robot went away before it answered");
+        return QCoreApplication::translate("spoonful::RobotClient", "the robot went away before it answered");
     if (timedOut)
-        return QStringLiteral("the robot did not answer in time");
-    return QStringLiteral("error %1: %2").arg(error).arg(QString::fromLatin1(proto::errorName(proto::Error(error))));
+        return QCoreApplication::translate("spoonful::RobotClient", "the robot did not answer in time");
+    return QCoreApplication::translate("spoonful::RobotClient", "error %1: %2").arg(error).arg(QString::fromLatin1(proto::errorName(proto::Error(error))));
 }
 
 RobotClient::RobotClient(QObject *parent) : QObject(parent)
@@ -103,32 +81,25 @@ void RobotClient::handshake()
     // An Uno on USB resets when its port opens and spends a second in its bootloader, and a
     // stray "error:N" may answer a leftover line: ask again a few times before giving up.
     ++handshakeTries_;
-    send("$V", [this](const RobotResult &r) {
+    send(wire::command(proto::kCmdVersion), [this](const RobotResult &r) {
         if (status_ != Status::Handshaking)
             return;
-        if (!r.ok || !r.data.startsWith("$V ")) {
+        if (!r.ok || !wire::isVersionLine(r.data)) {
             if (!r.dropped && handshakeTries_ < kHandshakeTries) {
                 handshake();
                 return;
             }
-            onDown(QStringLiteral("no handshake: %1").arg(r.message()));
+            onDown(tr("no handshake: %1").arg(r.message()));
             return;
         }
-        // "$V spoonful proto=1 fw=0.1.0 bowls=4 slots=18"
-        QList<QByteArray> words = r.data.split(' ');
-        protocol_ = 0;
-        firmware_.clear();
-        for (const QByteArray &w : words) {
-            if (w.startsWith("proto="))
-                protocol_ = w.mid(6).toInt();
-            else if (w.startsWith("fw="))
-                firmware_ = QString::fromLatin1(w.mid(3));
-        }
-        if (words.value(1) != "spoonful" || protocol_ != proto::kVersion) {
-            QString msg = QStringLiteral("This robot runs firmware %1 speaking protocol %2; this console "
-                                         "speaks protocol %3. Update the robot's firmware (or the console) "
-                                         "so that both match.")
-                              .arg(firmware_.isEmpty() ? QStringLiteral("(unknown)") : firmware_)
+        const wire::Version v = wire::decodeVersion(r.data);
+        protocol_ = v.protocol;
+        firmware_ = v.firmware;
+        if (!v.spoonful || protocol_ != proto::kVersion) {
+            QString msg = tr("This robot runs firmware %1 speaking protocol %2; this console "
+                             "speaks protocol %3. Update the robot's firmware (or the console) "
+                             "so that both match.")
+                              .arg(firmware_.isEmpty() ? tr("(unknown)") : firmware_)
                               .arg(protocol_)
                               .arg(proto::kVersion);
             dropAll();
@@ -137,10 +108,10 @@ void RobotClient::handshake()
             return;
         }
         setStatus(Status::Syncing);
-        send("$T " + QByteArray::number(proto::kTelemetryDefaultHz));
+        setTelemetryRate(proto::kTelemetryDefaultHz);
         readAll([this](const RobotResult &all) {
             if (!all.ok) {
-                onDown(QStringLiteral("could not read the robot's settings: %1").arg(all.message()));
+                onDown(tr("could not read the robot's settings: %1").arg(all.message()));
                 return;
             }
             sinceTelemetry_.start();
@@ -161,10 +132,10 @@ void RobotClient::readAll(Callback done)
             *failed = r;
     };
     for (int id = 0; id < proto::kSettings; ++id)
-        send("$" + settingName(id), track);
+        send(wire::settingRead(proto::Setting(id)), track);
     for (uint8_t slot = 0; slot < proto::kSlots; ++slot)
-        send("$P " + slotName(slot), track);
-    send("$V", [this, failed, done](const RobotResult &r) {
+        send(wire::poseRead(slot), track);
+    send(wire::command(proto::kCmdVersion), [this, failed, done](const RobotResult &r) {
         RobotResult result = failed->ok ? r : *failed;
         if (result.ok)
             emit stateChanged();
@@ -175,49 +146,14 @@ void RobotClient::readAll(Callback done)
 
 void RobotClient::resync(Callback done) { readAll(std::move(done)); }
 
-bool RobotClient::absorb(const QByteArray &data)
-{
-    if (data.startsWith("$P ")) {
-        QList<QByteArray> w = data.split(' ');
-        if (w.size() != 2 + proto::kJoints)
-            return false;
-        int8_t slot = proto::parseSlot(w[1].constData(), uint8_t(w[1].size()));
-        int16_t pose[proto::kJoints];
-        for (int j = 0; j < proto::kJoints; ++j)
-            if (!proto::parseDeci(w[2 + j].constData(), uint8_t(w[2 + j].size()), pose[j]))
-                return false;
-        if (slot < 0 || !validPose(pose))
-            return false;
-        std::copy(pose, pose + proto::kJoints, state_.poses[slot]);
-        return true;
-    }
-    int eq = data.indexOf('=');
-    if (eq < 2)
-        return false;
-    int id = proto::parseSettingName(data.constData() + 1, uint8_t(eq - 1));
-    if (id < 0)
-        return false;
-    QByteArray value = data.mid(eq + 1);
-    if (id >= proto::kNumericSettings) {
-        int bowl = id - proto::kNumericSettings;
-        if (!validFoodName(value.constData(), uint8_t(value.size())))
-            return false;
-        qstrncpy(state_.foods[bowl], value.constData(), sizeof(state_.foods[bowl]));
-        return true;
-    }
-    int32_t v;
-    if (!proto::parseInt(value.constData(), uint8_t(value.size()), v) || !validValue(proto::Setting(id), v))
-        return false;
-    state_.values[id] = int16_t(v);
-    return true;
-}
+bool RobotClient::absorb(const QByteArray &data) { return wire::absorbDataLine(data, state_); }
 
 void RobotClient::send(const QByteArray &line, Callback done) { enqueue(line, std::move(done), false); }
 void RobotClient::sendNext(const QByteArray &line, Callback done) { enqueue(line, std::move(done), true); }
 
 void RobotClient::enqueue(const QByteArray &line, Callback done, bool first)
 {
-    Request r{line, std::move(done), line == "$W" ? kSaveTimeoutMs : requestMs_};
+    Request r{line, std::move(done), isSave(line) ? kSaveTimeoutMs : requestMs_};
     // Nothing goes to a robot whose protocol we do not speak: it might move.
     if (!link_ || link_->state() != Link::State::Open || status_ == Status::Incompatible) {
         if (r.done) {
@@ -252,7 +188,7 @@ void RobotClient::finish(RobotResult r)
         return;
     requestTimer_.stop();
     inFlight_ = false;
-    if (current_.line == "$W")
+    if (isSave(current_.line))
         sinceTelemetry_.start(); // the silence of the EEPROM write is over
     r.data = currentData_;
     if (r.ok && !currentData_.isEmpty())
@@ -338,10 +274,10 @@ void RobotClient::checkSilence()
     if (sinceCheck > 4 * silenceTimer_.interval())
         return;
     // The Uno sends nothing while it writes its EEPROM (up to about a second for a first $W).
-    if (inFlight_ && current_.line == "$W")
+    if (inFlight_ && isSave(current_.line))
         return;
     if (status_ == Status::Ready && sinceTelemetry_.isValid() && sinceTelemetry_.elapsed() > silenceMs_)
-        onDown(QStringLiteral("the robot stopped sending status for %1 ms").arg(sinceTelemetry_.elapsed()));
+        onDown(tr("the robot stopped sending status for %1 ms").arg(sinceTelemetry_.elapsed()));
 }
 
 void RobotClient::stop()
@@ -352,23 +288,29 @@ void RobotClient::stop()
     }
 }
 
-void RobotClient::resumeNow(Callback done) { sendNext("$R", std::move(done)); }
+void RobotClient::resumeNow(Callback done) { sendNext(wire::command(proto::kCmdResume), std::move(done)); }
+
+void RobotClient::setTelemetryRate(int hz, Callback done)
+{
+    send(wire::command(proto::kCmdTelemetry, QByteArray::number(hz)), std::move(done));
+}
 
 void RobotClient::jog(int joint, double deltaDegrees, Callback done)
 {
-    send("$J " + QByteArray::number(joint) + ' ' + deci(int16_t(qRound(deltaDegrees * 10))), std::move(done));
+    send(wire::command(proto::kCmdJog, QByteArray::number(joint) + ' ' + wire::deci(int16_t(qRound(deltaDegrees * 10)))),
+         std::move(done));
 }
 
 void RobotClient::jogTo(const int16_t pose[proto::kJoints], Callback done)
 {
-    send("$JP" + poseArgs(pose), std::move(done));
+    send(wire::jogPose(pose), std::move(done));
 }
 
 void RobotClient::setPose(uint8_t slot, const int16_t pose[proto::kJoints], Callback done)
 {
     std::array<int16_t, proto::kJoints> copy;
     std::copy(pose, pose + proto::kJoints, copy.begin());
-    send("$P " + slotName(slot) + poseArgs(pose), [this, slot, copy, done](const RobotResult &r) {
+    send(wire::poseWrite(slot, pose), [this, slot, copy, done](const RobotResult &r) {
         if (r.ok) {
             std::copy(copy.begin(), copy.end(), state_.poses[slot]);
             emit stateChanged();
@@ -380,15 +322,15 @@ void RobotClient::setPose(uint8_t slot, const int16_t pose[proto::kJoints], Call
 
 void RobotClient::teach(uint8_t slot, Callback done)
 {
-    send("$P " + slotName(slot) + " here", [this, slot, done](const RobotResult &r) {
+    send(wire::poseTeach(slot), [this, slot, done](const RobotResult &r) {
         if (!r.ok) {
             if (done)
                 done(r);
             return;
         }
         // The robot decided the pose (and, for the mouth, mouthz): read both back.
-        send("$P " + slotName(slot));
-        send("$mouthz", [this, done](const RobotResult &back) {
+        send(wire::poseRead(slot));
+        send(wire::settingRead(proto::Setting::MouthZ), [this, done](const RobotResult &back) {
             emit stateChanged();
             if (done)
                 done(back);
@@ -399,7 +341,7 @@ void RobotClient::teach(uint8_t slot, Callback done)
 void RobotClient::setSetting(proto::Setting s, int value, Callback done)
 {
     int id = int(s);
-    send("$" + settingName(id) + '=' + QByteArray::number(value), [this, id, value, done](const RobotResult &r) {
+    send(wire::settingWrite(s, QByteArray::number(value)), [this, id, value, done](const RobotResult &r) {
         if (r.ok) {
             state_.values[id] = int16_t(value);
             emit stateChanged();
@@ -413,7 +355,7 @@ void RobotClient::setFood(uint8_t bowl0, const QString &name, Callback done)
 {
     QByteArray n = name.toLatin1();
     int id = proto::kNumericSettings + bowl0;
-    send("$" + settingName(id) + '=' + n, [this, bowl0, n, done](const RobotResult &r) {
+    send(wire::settingWrite(proto::Setting(id), n), [this, bowl0, n, done](const RobotResult &r) {
         if (r.ok) {
             qstrncpy(state_.foods[bowl0], n.toLower().constData(), sizeof(state_.foods[bowl0]));
             emit stateChanged();
@@ -423,35 +365,27 @@ void RobotClient::setFood(uint8_t bowl0, const QString &name, Callback done)
     });
 }
 
-void RobotClient::save(Callback done) { send("$W", std::move(done)); }
+void RobotClient::save(Callback done) { send(wire::command(proto::kCmdSave), std::move(done)); }
 
-void RobotClient::revert(Callback done)
+void RobotClient::revert(Callback done) { sendThenReadAll(wire::command(proto::kCmdLoad), std::move(done)); }
+void RobotClient::defaults(Callback done) { sendThenReadAll(wire::command(proto::kCmdDefaults), std::move(done)); }
+
+void RobotClient::sendThenReadAll(const QByteArray &line, Callback done)
 {
-    send("$L", [this, done](const RobotResult &r) {
-        if (!r.ok) {
-            if (done)
-                done(r);
-            return;
-        }
-        readAll(done);
+    send(line, [this, done](const RobotResult &r) {
+        if (r.ok)
+            readAll(done);
+        else if (done)
+            done(r);
     });
 }
 
-void RobotClient::defaults(Callback done)
+void RobotClient::feed(uint8_t bowl0, Callback done)
 {
-    send("$D", [this, done](const RobotResult &r) {
-        if (!r.ok) {
-            if (done)
-                done(r);
-            return;
-        }
-        readAll(done);
-    });
+    send(wire::command(proto::kCmdFeed, QByteArray::number(bowl0 + 1)), std::move(done));
 }
-
-void RobotClient::feed(uint8_t bowl0, Callback done) { send("$F " + QByteArray::number(bowl0 + 1), std::move(done)); }
-void RobotClient::goTo(uint8_t slot, Callback done) { send("$G " + slotName(slot), std::move(done)); }
-void RobotClient::home(Callback done) { send("$H", std::move(done)); }
+void RobotClient::goTo(uint8_t slot, Callback done) { send(wire::command(proto::kCmdGo, wire::slotName(slot)), std::move(done)); }
+void RobotClient::home(Callback done) { send(wire::command(proto::kCmdHome), std::move(done)); }
 
 void RobotClient::voice(const QString &text, Callback done)
 {
@@ -460,9 +394,9 @@ void RobotClient::voice(const QString &text, Callback done)
     // reply that would be taken for the next request's), and control bytes are refused.
     QByteArray t = text.toUtf8();
     for (char &c : t)
-        if (c == '#' || c == '.' || c == '*' || (uchar(c) < 0x20) || c == 0x7F)
+        if (c == proto::kPhraseEnd || c == proto::kPhraseEndDot || c == proto::kPhraseStart || (uchar(c) < 0x20) || c == 0x7F)
             c = ' ';
-    send("*" + t.simplified() + "#", std::move(done));
+    send(proto::kPhraseStart + t.simplified() + proto::kPhraseEnd, std::move(done));
 }
 
 } // namespace spoonful

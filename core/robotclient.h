@@ -68,6 +68,9 @@ public:
     // the person is at the spoon).
     void resumeNow(Callback done = {});
 
+    // "$T hz": telemetry on (the handshake asks for kTelemetryDefaultHz) or off (0).
+    void setTelemetryRate(int hz, Callback done = {});
+
     // Conveniences that keep state() in step with the robot after each "ok".
     void jog(int joint, double deltaDegrees, Callback done = {});
     void jogTo(const int16_t pose[proto::kJoints], Callback done = {});
@@ -112,6 +115,7 @@ private:
     void dropAll();
     void checkSilence();
     void readAll(Callback done);
+    void sendThenReadAll(const QByteArray &line, Callback done); // $L, $D: the robot's state changed
     bool absorb(const QByteArray &data); // updates state_ from a data line
 
     QPointer<Link> link_;

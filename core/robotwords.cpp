@@ -5,9 +5,12 @@
 #include <QStringList>
 
 #include "protocol.h"
+#include "hal.h"
 #include "robotclient.h"
+#include "robotevent.h"
 
 namespace spoonful {
+
 
 QString errorWords(int code)
 {
@@ -74,41 +77,44 @@ QString resultWords(const RobotResult &r)
     return errorWords(r.error);
 }
 
-QString eventWords(const QString &event)
+QString eventWords(const RobotEvent &e)
 {
-    const QStringList w = event.split(QLatin1Char(' '), Qt::SkipEmptyParts);
-    const QString first = w.value(0);
-    if (first == QLatin1String("close"))
+    using proto::CycleEvent;
+    using proto::Event;
+    if (!e.known)
+        return QString();
+    switch (e.event) {
+    case Event::Close:
         return QCoreApplication::translate("spoonful::RobotWords", "The arm stopped short of the mouth: the face is closer than the taught mouth");
-    if (first == QLatin1String("stop"))
+    case Event::Stop:
         return QCoreApplication::translate("spoonful::RobotWords", "The arm stopped");
-    if (first == QLatin1String("resume"))
+    case Event::Resume:
         return QCoreApplication::translate("spoonful::RobotWords", "The arm carries on");
-    if (first == QLatin1String("reset"))
+    case Event::Reset:
         return QCoreApplication::translate("spoonful::RobotWords", "The robot was reset: it holds where it is");
-    if (first == QLatin1String("fault") && w.value(1) == QLatin1String("table"))
+    case Event::FaultTable:
         return QCoreApplication::translate("spoonful::RobotWords", "The arm stopped: the spoon would have gone below the table");
-    if (first == QLatin1String("jog") && w.value(1) == QLatin1String("timeout"))
+    case Event::JogTimeout:
         return QCoreApplication::translate("spoonful::RobotWords", "Jogging stopped: the jog commands stopped coming");
-    if (first == QLatin1String("boot")) {
-        if (w.value(1) == QLatin1String("watchdog"))
+    case Event::Boot:
+        if (e.word == int(ResetCause::Watchdog))
             return QCoreApplication::translate("spoonful::RobotWords", "The robot restarted after a fault: the arm holds where it was");
-        if (w.value(1) == QLatin1String("reset"))
+        if (e.word == int(ResetCause::External))
             return QCoreApplication::translate("spoonful::RobotWords", "The robot restarted: the arm holds where it was");
         return QCoreApplication::translate("spoonful::RobotWords", "The robot was switched on");
+    case Event::Cycle:
+        if (e.word == int(CycleEvent::Close))
+            return QCoreApplication::translate("spoonful::RobotWords", "Bowl %1: the face is closer than the taught mouth, so the spoon stopped there").arg(e.bowl);
+        if (e.word == int(CycleEvent::Abort))
+            return QCoreApplication::translate("spoonful::RobotWords", "Bowl %1: the spoonful was abandoned").arg(e.bowl);
+        if (e.word == int(CycleEvent::Timeout))
+            return QCoreApplication::translate("spoonful::RobotWords", "Bowl %1: nobody came to the spoon in time; the arm goes back").arg(e.bowl);
+        return QString();
+    default:
+        return QString();
     }
-    if (first == QLatin1String("cycle") && w.size() >= 3) {
-        const QString bowl = w.value(1);
-        const QString what = w.value(2);
-        if (what == QLatin1String("close"))
-            return QCoreApplication::translate("spoonful::RobotWords", "Bowl %1: the face is closer than the taught mouth, so the spoon stopped there")
-                .arg(bowl);
-        if (what == QLatin1String("abort"))
-            return QCoreApplication::translate("spoonful::RobotWords", "Bowl %1: the spoonful was abandoned").arg(bowl);
-        if (what == QLatin1String("timeout"))
-            return QCoreApplication::translate("spoonful::RobotWords", "Bowl %1: nobody came to the spoon in time; the arm goes back").arg(bowl);
-    }
-    return QString();
 }
+
+QString eventWords(const QString &event) { return describeEvent(event).words; }
 
 } // namespace spoonful

@@ -11,6 +11,7 @@
 
 namespace spoonful {
 
+struct RobotEvent;
 struct RobotResult;
 
 // What "error:code" means, as a sentence: "The person is at the spoon: the arm waits until
@@ -18,9 +19,10 @@ struct RobotResult;
 QString errorWords(int code);
 // A reply in words: empty for ok; the error's sentence; a timeout or a link that went away.
 QString resultWords(const RobotResult &r);
-// An event line (without brackets) in words, or empty when it needs none for people
-// (telemetry-like steps of a cycle: start, mouth, eating, done).
-QString eventWords(const QString &event);
+// An event in words, or empty when it needs none for people (telemetry-like steps of a
+// cycle: start, mouth, eating, done) or is no event of the protocol's.
+QString eventWords(const RobotEvent &event);
+QString eventWords(const QString &event); // the line without brackets, read by describeEvent
 
 } // namespace spoonful
 

@@ -102,6 +102,10 @@ enum Joint : uint8_t { Base = 0, Shoulder, Elbow, WristPitch, WristRoll, Gripper
 // read as "$name" and written as "$name=value". Letters are not case-sensitive on the wire;
 // these are what clients send.
 constexpr char kCommandStart = '$';
+// A phone's phrase: "*phrase#" or "*phrase." (a '*' line also ends at either).
+constexpr char kPhraseStart = '*';
+constexpr char kPhraseEnd = '#';
+constexpr char kPhraseEndDot = '.';
 constexpr char kAssign = '=';
 constexpr char kCmdVersion = 'V';   // handshake; data line "$V spoonful proto=.. fw=.. bowls=.. slots=.."
 constexpr char kCmdStatus = 'S';    // data line "$S state=.. j=..,.. z=.. flags=.."
