@@ -16,6 +16,12 @@ set(APP_SOURCES
   armview.h armview.cpp
   traceplot.h traceplot.cpp
   teachpanel.h teachpanel.cpp
+  jointjogbox.h jointjogbox.cpp
+  spoonjogbox.h spoonjogbox.cpp
+  posesavebox.h posesavebox.cpp
+  foodnamesbox.h foodnamesbox.cpp
+  trybox.h trybox.cpp
+  foodnamefields.h foodnamefields.cpp
   settingspanel.h settingspanel.cpp
   voicepanel.h voicepanel.cpp
   jogrepeater.h jogrepeater.cpp

@@ -1,0 +1,112 @@
+// posesavebox.cpp - see posesavebox.h. Its words are the teach panel's (TeachPanel::tr).
+#include "posesavebox.h"
+
+#include <QComboBox>
+#include <QEvent>
+#include <QGridLayout>
+#include <QLabel>
+#include <QPointer>
+#include <QPushButton>
+
+#include "consolemodel.h"
+#include "profile.h"
+#include "robotclient.h"
+#include "teachpanel.h"
+
+namespace spoonful::ui {
+
+PoseSaveBox::PoseSaveBox(ConsoleModel *model, QWidget *parent) : QGroupBox(parent), model_(model)
+{
+    setObjectName(QStringLiteral("teach.saveBox"));
+    auto *sg = new QGridLayout(this);
+    slotLabel_ = new QLabel;
+    slot_ = new QComboBox;
+    slot_->setObjectName(QStringLiteral("teach.slot"));
+    for (int s = 0; s < proto::kSlots; ++s)
+        slot_->addItem(QString(), s);
+    slotLabel_->setBuddy(slot_);
+    save_ = new QPushButton;
+    save_->setObjectName(QStringLiteral("teach.save"));
+    slotPose_ = new QLabel;
+    slotPose_->setObjectName(QStringLiteral("teach.slotPose"));
+    hint_ = new QLabel;
+    hint_->setWordWrap(true);
+    connect(slot_, &QComboBox::currentIndexChanged, this, &PoseSaveBox::refreshSlotPose);
+    connect(save_, &QPushButton::clicked, this, &PoseSaveBox::save);
+    sg->addWidget(slotLabel_, 0, 0);
+    sg->addWidget(slot_, 0, 1);
+    sg->addWidget(save_, 0, 2);
+    sg->addWidget(slotPose_, 1, 0, 1, 3);
+    sg->addWidget(hint_, 2, 0, 1, 3);
+    sg->setColumnStretch(1, 1);
+    retranslate();
+}
+
+int PoseSaveBox::slot() const { return slot_->currentData().toInt(); }
+
+void PoseSaveBox::retranslate()
+{
+    setTitle(TeachPanel::tr("Save the present pose"));
+    slotLabel_->setText(TeachPanel::tr("&Pose:"));
+    const QString phases[proto::kPhases] = {TeachPanel::tr("approach"), TeachPanel::tr("dip"),
+                                            TeachPanel::tr("scoop"), TeachPanel::tr("lift")};
+    for (int s = 0; s < proto::kSlots; ++s) {
+        QString text = s == proto::kSlotRest    ? TeachPanel::tr("Rest")
+                       : s == proto::kSlotMouth ? TeachPanel::tr("Mouth")
+                                                : TeachPanel::tr("Bowl %1: %2")
+                                                      .arg((s - 2) / proto::kPhases + 1)
+                                                      .arg(phases[(s - 2) % proto::kPhases]);
+        slot_->setItemText(s, text);
+    }
+    slot_->setAccessibleName(TeachPanel::tr("Pose to save or try"));
+    save_->setText(TeachPanel::tr("&Save pose"));
+    save_->setAccessibleName(TeachPanel::tr("Save the arm's present pose to the chosen pose"));
+    save_->setToolTip(TeachPanel::tr("The feeding cycles that use this pose are checked first: reachable, within "
+                                     "the joint limits, above the table, spoon level while carrying food"));
+    hint_->setText(TeachPanel::tr("A saved pose goes to the robot's working memory and to this console's "
+                                  "profile. \"Keep on the robot\" stores everything in the robot's memory."));
+    refreshSlotPose();
+}
+
+void PoseSaveBox::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QGroupBox::changeEvent(event);
+}
+
+void PoseSaveBox::refreshSlotPose()
+{
+    if (!model_ || !model_->robotReady()) {
+        slotPose_->clear();
+        return;
+    }
+    const Profile robot = Profile::fromSettings(model_->client()->state());
+    slotPose_->setText(TeachPanel::tr("The robot holds: %1").arg(formatPose(robot.poses[slot()])));
+}
+
+void PoseSaveBox::save()
+{
+    if (!TeachPanel::canTeach(model_))
+        return;
+    const int chosen = slot();
+    const QString name = slot_->currentText();
+    save_->setEnabled(false);
+    QPointer<PoseSaveBox> self(this);
+    model_->teach(uint8_t(chosen), [self, name](bool ok, const QString &message) {
+        if (!self)
+            return;
+        self->save_->setEnabled(true);
+        if (!ok) {
+            emit self->message(TeachPanel::tr("Not saved: %1").arg(message));
+            return;
+        }
+        QString text = TeachPanel::tr("Saved the present pose as \"%1\" on the robot.").arg(name);
+        if (!message.isEmpty())
+            text += QLatin1Char(' ') + message;
+        emit self->message(text);
+        self->refreshSlotPose();
+    });
+}
+
+} // namespace spoonful::ui

@@ -1,0 +1,146 @@
+// trybox.cpp - see trybox.h. Its words are the teach panel's (TeachPanel::tr).
+#include "trybox.h"
+
+#include <QComboBox>
+#include <QEvent>
+#include <QGridLayout>
+#include <QLabel>
+#include <QPointer>
+#include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+
+#include "consolemodel.h"
+#include "foodnames.h"
+#include "robotclient.h"
+#include "robotwords.h"
+#include "slowtry.h"
+#include "teachpanel.h"
+
+namespace spoonful::ui {
+
+namespace {
+constexpr int kDefaultTrySpeed = 20;
+}
+
+TryBox::TryBox(ConsoleModel *model, std::function<int()> chosenSlot, QWidget *parent)
+    : QGroupBox(parent), model_(model), chosenSlot_(std::move(chosenSlot))
+{
+    setObjectName(QStringLiteral("teach.try"));
+    if (model_) {
+        try_ = new SlowTry(model_->client(), this);
+        connect(try_, &SlowTry::message, this, &TryBox::message);
+    }
+    auto *tg = new QGridLayout(this);
+    speedLabel_ = new QLabel;
+    speed_ = new QSpinBox;
+    speed_->setObjectName(QStringLiteral("teach.trySpeed"));
+    const proto::SettingRange speed = proto::settingRange(proto::Setting::Speed);
+    speed_->setRange(speed.min, speed.max);
+    speedLabel_->setBuddy(speed_);
+    connect(speed_, &QSpinBox::valueChanged, this,
+            [](int value) { QSettings().setValue(QStringLiteral("teach/trySpeed"), value); });
+    pose_ = new QPushButton;
+    pose_->setObjectName(QStringLiteral("teach.tryPose"));
+    bowlLabel_ = new QLabel;
+    bowl_ = new QComboBox;
+    bowl_->setObjectName(QStringLiteral("teach.tryBowl"));
+    for (int b = 0; b < proto::kMaxBowls; ++b)
+        bowl_->addItem(QString(), b);
+    bowlLabel_->setBuddy(bowl_);
+    cycle_ = new QPushButton;
+    cycle_->setObjectName(QStringLiteral("teach.tryCycle"));
+    store_ = new QPushButton;
+    store_->setObjectName(QStringLiteral("teach.store"));
+    hint_ = new QLabel;
+    hint_->setWordWrap(true);
+    connect(pose_, &QPushButton::clicked, this, &TryBox::tryPose);
+    connect(cycle_, &QPushButton::clicked, this, &TryBox::tryCycle);
+    connect(store_, &QPushButton::clicked, this, &TryBox::keepOnRobot);
+    tg->addWidget(speedLabel_, 0, 0);
+    tg->addWidget(speed_, 0, 1);
+    tg->addWidget(pose_, 0, 2);
+    tg->addWidget(bowlLabel_, 1, 0);
+    tg->addWidget(bowl_, 1, 1);
+    tg->addWidget(cycle_, 1, 2);
+    tg->addWidget(hint_, 2, 0, 1, 3);
+    tg->addWidget(store_, 3, 0, 1, 3, Qt::AlignLeft);
+    tg->setColumnStretch(1, 1);
+    speed_->setValue(QSettings().value(QStringLiteral("teach/trySpeed"), kDefaultTrySpeed).toInt());
+    retranslate();
+}
+
+void TryBox::retranslate()
+{
+    setTitle(TeachPanel::tr("Try it"));
+    speedLabel_->setText(TeachPanel::tr("Tr&y speed:"));
+    speed_->setSuffix(TeachPanel::tr(" deg/s"));
+    speed_->setAccessibleName(TeachPanel::tr("Speed for trying"));
+    pose_->setText(TeachPanel::tr("&Go to the chosen pose"));
+    pose_->setAccessibleName(TeachPanel::tr("Go slowly to the chosen pose"));
+    bowlLabel_->setText(TeachPanel::tr("&Bowl:"));
+    refreshBowls();
+    bowl_->setAccessibleName(TeachPanel::tr("Bowl to try"));
+    cycle_->setText(TeachPanel::tr("Try a &whole cycle"));
+    cycle_->setAccessibleName(TeachPanel::tr("Try a whole feeding cycle slowly"));
+    store_->setText(TeachPanel::tr("&Keep on the robot"));
+    store_->setAccessibleName(TeachPanel::tr("Store everything the robot holds now in its memory"));
+    hint_->setText(TeachPanel::tr("A try lowers the robot's speed to the try speed, runs the pose or the cycle, "
+                                  "and puts the speed back when it is over (the cycle is done, the move arrived, "
+                                  "or the arm is idle again). Stop works as always."));
+}
+
+void TryBox::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QGroupBox::changeEvent(event);
+}
+
+void TryBox::refreshBowls()
+{
+    const bool known = model_ && model_->robotReady();
+    const FoodNames foods = known ? foodNamesOf(model_->client()->state()) : FoodNames{};
+    for (int b = 0; b < proto::kMaxBowls; ++b) {
+        const QString &name = foods[b];
+        bowl_->setItemText(b, name.isEmpty() ? TeachPanel::tr("Bowl %1").arg(b + 1)
+                                             : TeachPanel::tr("Bowl %1: %2").arg(b + 1).arg(name));
+    }
+}
+
+void TryBox::tryPose()
+{
+    if (!TeachPanel::canTeach(model_))
+        return;
+    const int slot = chosenSlot_();
+    RobotClient *c = model_->client();
+    try_->start(speed_->value(), [c, slot](std::function<void(bool, const QString &)> done) {
+        c->goTo(uint8_t(slot), [done](const RobotResult &r) { done(r.ok, resultWords(r)); });
+    });
+}
+
+void TryBox::tryCycle()
+{
+    if (!TeachPanel::canTeach(model_))
+        return;
+    const int bowl0 = bowl_->currentData().toInt();
+    RobotClient *c = model_->client();
+    try_->start(speed_->value(), [c, bowl0](std::function<void(bool, const QString &)> done) {
+        c->feed(uint8_t(bowl0), [done](const RobotResult &r) { done(r.ok, resultWords(r)); });
+    });
+}
+
+void TryBox::keepOnRobot()
+{
+    if (!TeachPanel::canTeach(model_))
+        return;
+    QPointer<TryBox> self(this);
+    model_->client()->save([self](const RobotResult &r) {
+        if (!self)
+            return;
+        emit self->message(r.ok ? TeachPanel::tr("Stored: the robot keeps what it holds now after power-off.")
+                                : TeachPanel::tr("Not stored: %1").arg(resultWords(r)));
+    });
+}
+
+} // namespace spoonful::ui
