@@ -18,6 +18,7 @@ public:
     QString slavePath() const { return slave_; }
     QString error() const { return error_; }
     bool isOpen() const { return master_ >= 0; }
+    int masterFd() const { return master_; } // for termios: the baud rate the slave was set to
 
     // The robot's side: bytes to the link, and what the link sent (waits up to waitMs for at
     // least `atLeast` bytes, running the Qt event loop meanwhile; returns what came).
