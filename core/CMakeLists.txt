@@ -17,6 +17,7 @@ add_library(spoonful_core STATIC
   bluetoothlink.h bluetoothlink.cpp
   bluetoothbackend.h bluetoothbackend.cpp
   bluezpairing.h bluezpairing.cpp
+  hc06setup.h hc06setup.cpp
   simlink.h simlink.cpp
   reconnector.h reconnector.cpp
   kinematics.h kinematics.cpp

@@ -10,3 +10,6 @@ spoonful_add_test(NAME tst_reconnector SOURCES tst_reconnector.cpp ptypair.h pty
 # Pairing through the console's own BlueZ agent, against python-dbusmock's BlueZ on a private
 # D-Bus daemon (Debian: python3-dbusmock, dbus-daemon).
 spoonful_add_test(NAME tst_bluezpairing SOURCES tst_bluezpairing.cpp LIBS spoonful_core TIMEOUT 120)
+# Setting up the HC-06 (both AT dialects) through SerialLink on a pty, against a model of it.
+spoonful_add_test(NAME tst_hc06setup SOURCES tst_hc06setup.cpp ptypair.h ptypair.cpp
+  LIBS spoonful_core TIMEOUT 240)
