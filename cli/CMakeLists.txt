@@ -3,13 +3,14 @@ add_executable(spoonful-cli
   main.cpp cli.h
   session.h session.cpp
   describe.h describe.cpp
-  commands.h
+  robotcommands.h
   cmd_match.cpp
   cmd_kinematics.cpp
   cmd_robot.cpp
   cmd_jog.cpp
   cmd_cycle.cpp
   cmd_setup.cpp
+  cmd_profile.cpp
 )
 set_target_properties(spoonful-cli PROPERTIES AUTOMOC ON)
 target_compile_options(spoonful-cli PRIVATE -Wall -Wextra)

@@ -4,9 +4,10 @@
 #include <QJsonArray>
 #include <QTextStream>
 
-#include "commands.h"
+#include "robotcommands.h"
 #include "describe.h"
 #include "recorder.h"
+#include "robotevent.h"
 
 namespace spoonful {
 namespace cli {
@@ -23,13 +24,14 @@ class CycleWatcher {
 public:
     explicit CycleWatcher(Session &s) : s_(s), t0_(s.robotSeconds())
     {
-        connection_ = QObject::connect(&s.client(), &RobotClient::eventReceived, [this](const QString &e) {
+        connection_ = QObject::connect(&s.client(), &RobotClient::eventReceived, [this](const QString &text) {
+            const RobotEvent e = describeEvent(text);
             // A reset, a restart or a stop may be why a cycle is abandoned: said with the abort.
-            if (e == QLatin1String("reset") || e == QLatin1String("stop") || e.startsWith(QLatin1String("boot ")))
-                cause_ = eventWords(e);
-            if (!e.startsWith(QLatin1String("cycle ")))
+            if (e.is(proto::Event::Reset) || e.is(proto::Event::Stop) || e.is(proto::Event::Boot))
+                cause_ = e.words;
+            if (!e.is(proto::Event::Cycle))
                 return;
-            events_ << Event{e, s_.robotSeconds() - t0_};
+            events_ << Event{text, e, s_.robotSeconds() - t0_};
             if (bowl_ > 0)
                 flush();
         });
@@ -55,22 +57,22 @@ public:
 
 private:
     struct Event {
-        QString text;
+        QString text; // as the robot sent it
+        RobotEvent event;
         double t;
     };
     void flush()
     {
         Context &c = s_.context();
-        const QString prefix = QStringLiteral("cycle %1 ").arg(bowl_);
         for (const Event &e : events_) {
-            if (!e.text.startsWith(prefix))
+            if (e.event.bowl != bowl_)
                 continue;
             if (c.json)
                 printJson(c, QJsonObject{{"event", e.text}, {"t", e.t}});
             else
                 c.out << e.text << '\n' << Qt::flush;
-            done_ = done_ || e.text == prefix + QStringLiteral("done");
-            aborted_ = aborted_ || e.text == prefix + QStringLiteral("abort");
+            done_ = done_ || e.event.isCycle(proto::CycleEvent::Done);
+            aborted_ = aborted_ || e.event.isCycle(proto::CycleEvent::Abort);
         }
         events_.clear();
     }
@@ -243,9 +245,13 @@ int runVoice(Context &c)
     if ((r = s.open()) != Ok || (r = s.waitArm()) != Ok)
         return r;
     QString heard;
-    const auto events = QObject::connect(&s.client(), &RobotClient::eventReceived, [&](const QString &e) {
-        if (heard.isEmpty() && e.startsWith(QLatin1String("voice ")))
-            heard = e;
+    RobotEvent understood;
+    const auto events = QObject::connect(&s.client(), &RobotClient::eventReceived, [&](const QString &text) {
+        const RobotEvent e = describeEvent(text);
+        if (heard.isEmpty() && e.kind == RobotEvent::Kind::Voice) {
+            heard = text;
+            understood = e;
+        }
     });
     if (!co.record.isEmpty())
         csv.start(s);
@@ -269,10 +275,9 @@ int runVoice(Context &c)
     }
     if (!rr.ok)
         return (rr.error == int(proto::Error::NoMatch) || rr.error == int(proto::Error::Ambiguous)) ? No : Refused;
-    // "voice food N name": a cycle of bowl N has started.
-    const QStringList words = heard.split(' ');
-    if (co.wait && words.size() >= 3 && words[1] == QLatin1String("food")) {
-        r = cycle.wait(words[2].toInt(), co.maxMs);
+    // A food was understood: a cycle of its bowl has started.
+    if (co.wait && understood.is(proto::Event::VoiceFood)) {
+        r = cycle.wait(understood.bowl, co.maxMs);
         if (!co.record.isEmpty() && !csv.finish(why))
             return fail(c, Usage, why);
     }

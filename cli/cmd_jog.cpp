@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "commands.h"
+#include "robotcommands.h"
 #include "describe.h"
 
 namespace spoonful {

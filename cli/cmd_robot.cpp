@@ -2,10 +2,10 @@
 // resume, home, send; the connection options every robot command takes; the dispatch. All of
 // them go through core's Connection and RobotClient (session.h).
 #include <QJsonArray>
-#include <QRegularExpression>
 
-#include "commands.h"
+#include "robotcommands.h"
 #include "describe.h"
+#include "robotevent.h"
 
 namespace spoonful {
 namespace cli {
@@ -17,10 +17,14 @@ const QString kWait = QStringLiteral("wait");
 QString replyText(const RobotResult &r)
 {
     if (r.ok)
-        return QStringLiteral("ok");
+        return QString::fromLatin1(proto::kReplyOk);
     if (r.timedOut || r.dropped)
         return r.message();
-    return QStringLiteral("error:%1 %2").arg(r.error).arg(QString::fromLatin1(proto::errorName(proto::Error(r.error))));
+    // As the robot wrote it ("error:6"), then the error's name.
+    return QStringLiteral("%1%2 %3")
+        .arg(QLatin1String(proto::kReplyError))
+        .arg(r.error)
+        .arg(QString::fromLatin1(proto::errorName(proto::Error(r.error))));
 }
 
 // Prints where the arm is after a command. A sample or two more first: the state letter of the
@@ -137,8 +141,9 @@ int runStop(Context &c)
 
 namespace {
 
-// resume and home: one command line, and with --wait (home) the arrival.
-int simpleCommand(Context &c, const QByteArray &line, const QString &summary, bool canWait)
+// resume and home: one request of the client, and with --wait (home) the arrival.
+int simpleCommand(Context &c, void (RobotClient::*request)(RobotClient::Callback), const QString &what,
+                  const QString &summary, bool canWait)
 {
     QCommandLineParser p;
     if (canWait)
@@ -154,10 +159,10 @@ int simpleCommand(Context &c, const QByteArray &line, const QString &summary, bo
         return r;
     bool arrived = false;
     const auto events = QObject::connect(&s.client(), &RobotClient::eventReceived, [&](const QString &e) {
-        arrived = arrived || e == QLatin1String("move done");
+        arrived = arrived || describeEvent(e).is(proto::Event::MoveDone);
     });
-    const RobotResult rr = s.send(line);
-    if ((r = s.check(rr, QString::fromLatin1(line))) != Ok)
+    const RobotResult rr = s.call([&](RobotClient::Callback cb) { (s.client().*request)(cb); });
+    if ((r = s.check(rr, what)) != Ok)
         return r;
     if (canWait && p.isSet(kWait)) {
         s.setStopOnInterrupt(true);
@@ -174,12 +179,14 @@ int simpleCommand(Context &c, const QByteArray &line, const QString &summary, bo
 
 int runResume(Context &c)
 {
-    return simpleCommand(c, "$R", QStringLiteral("Resumes a held cycle or move ($R). Exit 5 when nothing is held."), false);
+    return simpleCommand(c, &RobotClient::resumeNow, QStringLiteral("resume"),
+                         QStringLiteral("Resumes a held cycle or move ($R). Exit 5 when nothing is held."), false);
 }
 
 int runHome(Context &c)
 {
-    return simpleCommand(c, "$H", QStringLiteral("Sends the arm to its rest pose, abandoning any cycle ($H)."), true);
+    return simpleCommand(c, &RobotClient::home, QStringLiteral("home"),
+                         QStringLiteral("Sends the arm to its rest pose, abandoning any cycle ($H)."), true);
 }
 
 // --- send ----------------------------------------------------------------------------------
@@ -208,8 +215,11 @@ int runSend(Context &c)
                 return fail(c, Usage, QStringLiteral("control characters and line breaks are not sent "
                                                      "(one line each; stop is \"spoonful-cli stop\")"));
         // "*phrase#" ends at the '#': anything after it would be a second line with a second reply.
-        if (l.startsWith('*')) {
-            const int end = l.indexOf(QRegularExpression(QStringLiteral("[#.]")));
+        if (l.startsWith(QLatin1Char(proto::kPhraseStart))) {
+            int end = -1;
+            for (int i = 0; i < l.size() && end < 0; ++i)
+                if (l[i] == QLatin1Char(proto::kPhraseEnd) || l[i] == QLatin1Char(proto::kPhraseEndDot))
+                    end = i;
             if (end >= 0 && end != l.size() - 1)
                 return fail(c, Usage, QStringLiteral("\"%1\" would be two lines (it ends at '%2')").arg(l, l[end]));
         }

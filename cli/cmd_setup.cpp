@@ -1,25 +1,35 @@
-// cmd_setup.cpp - spoonful-cli commands that teach and keep a robot's setup: teach, check,
-// download, upload, diff. Paths are checked with core's checkPath before anything is stored,
-// profiles go through core's Profile format (docs/profiles.md).
-#include <QDate>
-#include <QFile>
-#include <QFileInfo>
+// cmd_setup.cpp - spoonful-cli commands that teach and check the robot's poses: teach, check.
+// Paths are checked with core's rules before anything is stored: teach makes the check the
+// console makes (checkTaughtPose), on the pose the robot took.
 #include <QJsonArray>
-#include <QSaveFile>
 
-#include <algorithm>
-
-#include "commands.h"
+#include "robotcommands.h"
 #include "describe.h"
-#include "foodnames.h"
-#include "profile.h"
 
 namespace spoonful {
 namespace cli {
 
 namespace {
-
 const QString kTolerance = QStringLiteral("tolerance");
+
+QString slotText(int slot) { return QString::fromLatin1(wire::slotName(uint8_t(slot))); }
+
+// The console's check of a pose taught to slot (checkTaughtPose: every cycle that uses the
+// slot, with the pose in it), at the carrying tolerance given; the reason names the bowl.
+PathCheck checkTeach(const Settings &s, int slot, const ServoPose &pose, double tolerance)
+{
+    if (tolerance == PathRules().pitchTolerance)
+        return checkTaughtPose(s, uint8_t(slot), pose);
+    for (uint8_t bowl0 : bowlsUsing(s, uint8_t(slot))) {
+        PathCheck pc = checkCycle(s, bowl0, tolerance, slot, pose);
+        if (!pc.ok) {
+            pc.reason = QStringLiteral("bowl %1: %2").arg(bowl0 + 1).arg(pc.reason);
+            return pc;
+        }
+    }
+    return PathCheck();
+}
+} // namespace
 
 void addToleranceOption(QCommandLineParser &p)
 {
@@ -36,42 +46,6 @@ int readTolerance(Context &c, const QCommandLineParser &p, double &tolerance)
         return fail(c, Usage, QStringLiteral("--tolerance wants degrees from 0 to 90"));
     return -1;
 }
-
-// Reads and validates a profile file; prints every problem as "FILE: problem".
-std::optional<Profile> readProfile(Context &c, const QString &path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        fail(c, Usage, QStringLiteral("%1: %2").arg(path, f.errorString()));
-        return std::nullopt;
-    }
-    if (f.size() > kProfileMaxBytes) {
-        fail(c, Usage, QStringLiteral("%1: larger than %2 bytes, not a profile").arg(path).arg(kProfileMaxBytes));
-        return std::nullopt;
-    }
-    const ParsedProfile parsed = parseProfile(f.readAll());
-    if (parsed.profile)
-        return parsed.profile;
-    for (const QString &problem : parsed.problems)
-        fail(c, Usage, QStringLiteral("%1: %2").arg(path, problem));
-    if (parsed.problems.isEmpty())
-        fail(c, Usage, QStringLiteral("%1: not a profile").arg(path));
-    return std::nullopt;
-}
-
-QString slotText(int slot)
-{
-    char name[12];
-    return QString::fromLatin1(name, proto::slotName(uint8_t(slot), name));
-}
-
-QString settingText(int id)
-{
-    char name[10];
-    return QString::fromLatin1(name, proto::settingName(proto::Setting(id), name));
-}
-
-} // namespace
 
 // --- teach ---------------------------------------------------------------------------------
 
@@ -108,17 +82,30 @@ int runTeach(Context &c)
     }, s.options().timeoutMs);
     if (w != Session::Wait::Done)
         return s.waitCode(w, QStringLiteral("the arm kept moving"));
+    // As the console: only an arm that holds still is taught, and only a pose whose cycles pass.
+    const proto::State still = s.client().telemetry().state;
+    if (still != proto::State::Idle && still != proto::State::Held)
+        return fail(c, Refused, QStringLiteral("not taught: the arm is busy (%1): stop it first").arg(stateName(still)));
     const ServoPose here = poseOf(s.client().telemetry());
     const Settings &state = s.client().state();
-    for (uint8_t bowl0 : bowlsUsing(state, uint8_t(slot))) {
-        const PathCheck pc = checkCycle(state, bowl0, tolerance, slot, here);
-        if (!pc.ok)
-            return fail(c, No, QStringLiteral("not taught: with %1 here the cycle of bowl %2 fails: %3")
-                                   .arg(slotText(slot)).arg(bowl0 + 1).arg(pc.reason));
-    }
+    const ServoPose before = poseOf(state, uint8_t(slot));
+    const PathCheck pc = checkTeach(state, slot, here, tolerance);
+    if (!pc.ok)
+        return fail(c, No, QStringLiteral("not taught: with %1 here, %2").arg(slotText(slot), pc.reason));
     RobotResult rr = s.call([&](RobotClient::Callback cb) { s.client().teach(uint8_t(slot), cb); });
     if ((r = s.check(rr, QStringLiteral("teach %1").arg(slotText(slot)))) != Ok)
         return r;
+    // The robot took the pose it held at "here": if the arm moved after the check, that one is
+    // checked too, and put back when it fails.
+    const ServoPose taken = poseOf(state, uint8_t(slot));
+    if (taken != here) {
+        const PathCheck again = checkTeach(state, slot, taken, tolerance);
+        if (!again.ok) {
+            s.call([&](RobotClient::Callback cb) { s.client().setPose(uint8_t(slot), before.data(), cb); });
+            return fail(c, No, QStringLiteral("not taught: the arm moved before the robot took it; with %1 there, %2 "
+                                              "(the pose was put back)").arg(slotText(slot), again.reason));
+        }
+    }
     const bool save = p.isSet(QStringLiteral("save"));
     if (save) {
         rr = s.call([&](RobotClient::Callback cb) { s.client().save(cb); });
@@ -127,18 +114,19 @@ int runTeach(Context &c)
     }
     const int16_t *taught = state.poses[slot];
     const int mouthz = state.value(proto::Setting::MouthZ);
+    const QString mouthzName = QString::fromLatin1(wire::settingName(proto::Setting::MouthZ));
     if (c.json) {
         QJsonArray joints;
         for (int j = 0; j < proto::kJoints; ++j)
             joints << taught[j] / 10.0;
         QJsonObject o{{"slot", slotText(slot)}, {"joints", joints}, {"saved", save}};
         if (slot == proto::kSlotMouth)
-            o["mouthz"] = mouthz;
+            o[mouthzName] = mouthz;
         printJson(c, o);
     } else {
         c.out << "taught " << slotText(slot) << ' ' << degreesList(taught, proto::kJoints, ' ');
         if (slot == proto::kSlotMouth)
-            c.out << " mouthz=" << mouthz;
+            c.out << ' ' << mouthzName << proto::kAssign << mouthz;
         c.out << (save ? " (saved)" : " (not saved: $W or --save keeps it)") << '\n';
     }
     return Ok;
@@ -186,284 +174,6 @@ int runCheck(Context &c)
     if (!c.json && failures == 0)
         c.out << "ok\n";
     return failures ? No : Ok;
-}
-
-// --- download ------------------------------------------------------------------------------
-
-int runDownload(Context &c)
-{
-    QCommandLineParser p;
-    p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The profile file to write (replaced); - for stdout."));
-    p.addOption({QStringLiteral("name"), QStringLiteral("The profile's display name."), QStringLiteral("text")});
-    p.addOption({QStringLiteral("person"), QStringLiteral("Who it is for."), QStringLiteral("text")});
-    p.addOption({QStringLiteral("setting"), QStringLiteral("Where: wheelchair, bed, ..."), QStringLiteral("text")});
-    LinkOptions lo;
-    int r = begin(c, p, QStringLiteral("Writes the robot's whole state (18 poses, every setting, the food names)\n"
-                                       "as a profile file (schema 2, docs/profiles.md), atomically."),
-                  lo);
-    if (r >= 0)
-        return r;
-    const QStringList args = positionals(p);
-    if (args.size() != 1)
-        return fail(c, Usage, QStringLiteral("give one FILE"));
-    const QString path = args[0];
-    const bool toStdout = path == QLatin1String("-");
-    if (!toStdout && !QFileInfo(QFileInfo(path).absolutePath()).isDir())
-        return fail(c, Usage, QStringLiteral("%1: no such directory").arg(QFileInfo(path).absolutePath()));
-
-    Session s(c, lo);
-    if ((r = s.open()) != Ok)
-        return r;
-    Profile profile = Profile::fromSettings(s.client().state());
-    profile.name = p.isSet(QStringLiteral("name"))
-                       ? optionValue(p, QStringLiteral("name"))
-                       : QStringLiteral("Robot (firmware %1), %2")
-                             .arg(s.client().firmwareVersion(), QDate::currentDate().toString(Qt::ISODate));
-    profile.person = optionValue(p, QStringLiteral("person"));
-    profile.setting = optionValue(p, QStringLiteral("setting"));
-    const QByteArray json = toJson(profile);
-    if (toStdout) {
-        c.out << json;
-        return Ok;
-    }
-    QSaveFile out(path);
-    if (!out.open(QIODevice::WriteOnly) || out.write(json) != json.size() || !out.commit())
-        return fail(c, Usage, QStringLiteral("%1: %2").arg(path, out.errorString()));
-    if (c.json)
-        printJson(c, QJsonObject{{"file", path}, {"name", profile.name}});
-    else
-        c.out << "wrote " << path << " (" << profile.name << ")\n";
-    return Ok;
-}
-
-// --- diff ----------------------------------------------------------------------------------
-
-int runDiff(Context &c)
-{
-    QCommandLineParser p;
-    p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("A profile file."));
-    LinkOptions lo;
-    int r = begin(c, p, QStringLiteral("Prints each pose, setting and food name in which the profile file and\n"
-                                       "the robot differ (exit 1), or \"no differences\" (exit 0). A file that\n"
-                                       "does not parse is reported (exit 2)."),
-                  lo);
-    if (r >= 0)
-        return r;
-    const QStringList args = positionals(p);
-    if (args.size() != 1)
-        return fail(c, Usage, QStringLiteral("give one FILE"));
-    const std::optional<Profile> file = readProfile(c, args[0]);
-    if (!file)
-        return Usage;
-    Session s(c, lo);
-    if ((r = s.open()) != Ok)
-        return r;
-    const QList<Difference> d = diff(*file, Profile::fromSettings(s.client().state()));
-    for (const Difference &x : d) {
-        if (c.json)
-            printJson(c, QJsonObject{{"what", x.what}, {"file", x.console}, {"robot", x.robot}});
-        else
-            c.out << x.what << ": file " << x.console << ", robot " << x.robot << '\n';
-    }
-    if (d.isEmpty()) {
-        if (c.json)
-            printJson(c, QJsonObject{{"differences", 0}});
-        else
-            c.out << "no differences\n";
-    }
-    return d.isEmpty() ? Ok : No;
-}
-
-// --- upload --------------------------------------------------------------------------------
-
-namespace {
-
-// One field to change on the robot, and how to put it back.
-struct Change {
-    QString what, from, to;
-    std::function<void(RobotClient &, RobotClient::Callback)> apply, undo;
-    int order = 0;      // see orderOf()
-    bool quiet = false; // a stand-in name on the way: neither printed nor counted
-};
-
-// The firmware refuses a table or calibration value that would leave a taught pose below the
-// table, and a pose below the present table: lowering the table goes first, raising it last.
-QList<Change> changesFor(const Settings &robot, const Settings &want)
-{
-    QList<Change> out;
-    const int table = int(proto::Setting::Table);
-    for (int id = 0; id < proto::kNumericSettings; ++id) {
-        const int from = robot.values[id], to = want.values[id];
-        if (from == to)
-            continue;
-        Change ch;
-        ch.what = QStringLiteral("setting %1").arg(settingText(id));
-        ch.from = QString::number(from);
-        ch.to = QString::number(to);
-        const proto::Setting s = proto::Setting(id);
-        ch.apply = [s, to](RobotClient &c, RobotClient::Callback cb) { c.setSetting(s, to, cb); };
-        ch.undo = [s, from](RobotClient &c, RobotClient::Callback cb) { c.setSetting(s, from, cb); };
-        ch.order = id == table ? (to < from ? 0 : 5) : id > table ? 3 : 2;
-        out << ch;
-    }
-    // Renames in an order the robot takes, through a stand-in name where bowls trade names; each
-    // undoes to the name the bowl had just before it, so undoing in reverse order fits as well.
-    const FoodNames before = foodNamesOf(robot);
-    FoodNames now = before;
-    for (const FoodRename &step : foodRenames(now, foodNamesOf(want))) {
-        const uint8_t b = step.bowl0;
-        const QString from = now[b], to = QString::fromLatin1(step.name);
-        now[b] = to;
-        Change ch;
-        ch.what = QStringLiteral("food %1").arg(b + 1);
-        ch.from = before[b]; // as printed: the stand-in is never shown
-        ch.to = to;
-        ch.quiet = step.temporary;
-        ch.apply = [b, to](RobotClient &c, RobotClient::Callback cb) { c.setFood(b, to, cb); };
-        ch.undo = [b, from](RobotClient &c, RobotClient::Callback cb) { c.setFood(b, from, cb); };
-        ch.order = 1;
-        out << ch;
-    }
-    for (uint8_t slot = 0; slot < proto::kSlots; ++slot) {
-        const ServoPose from = poseOf(robot, slot), to = poseOf(want, slot);
-        if (from == to)
-            continue;
-        Change ch;
-        ch.what = QStringLiteral("pose %1").arg(slotText(slot));
-        ch.from = degreesList(from.data(), proto::kJoints, ' ');
-        ch.to = degreesList(to.data(), proto::kJoints, ' ');
-        ch.apply = [slot, to](RobotClient &c, RobotClient::Callback cb) { c.setPose(slot, to.data(), cb); };
-        ch.undo = [slot, from](RobotClient &c, RobotClient::Callback cb) { c.setPose(slot, from.data(), cb); };
-        ch.order = 4;
-        out << ch;
-    }
-    std::stable_sort(out.begin(), out.end(), [](const Change &a, const Change &b) { return a.order < b.order; });
-    return out;
-}
-
-} // namespace
-
-int runUpload(Context &c)
-{
-    QCommandLineParser p;
-    p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("A profile file."));
-    p.addOption({QStringLiteral("save"), QStringLiteral("Save to the robot's EEPROM afterwards ($W).")});
-    addToleranceOption(p);
-    LinkOptions lo;
-    int r = begin(c, p, QStringLiteral("Sends every pose, setting and food name in which the profile file\n"
-                                       "differs from the robot. The file must parse and validate (else exit 2)\n"
-                                       "and its feeding cycles must pass the path check (else exit 1); nothing\n"
-                                       "is sent otherwise. If the robot refuses a change, the changes already\n"
-                                       "made are put back (exit 5). Prints each change."),
-                  lo);
-    if (r >= 0)
-        return r;
-    double tolerance;
-    if ((r = readTolerance(c, p, tolerance)) >= 0)
-        return r;
-    const QStringList args = positionals(p);
-    if (args.size() != 1)
-        return fail(c, Usage, QStringLiteral("give one FILE"));
-    const std::optional<Profile> file = readProfile(c, args[0]);
-    if (!file)
-        return Usage;
-    const std::optional<Settings> want = file->toSettings();
-    if (!want)
-        return fail(c, Usage, QStringLiteral("%1: not a valid profile").arg(args[0]));
-    // The robot keeps every taught pose above its table, used or not: so does the file.
-    PathRules rules;
-    rules.tableInches = tableInchesOf(*want);
-    for (int slot = 0; slot < proto::kSlots; ++slot) {
-        PathPoint pt;
-        pt.pose = poseOf(*want, uint8_t(slot));
-        pt.name = slotText(slot);
-        const PathCheck pc = checkPath({pt}, rules, calibrationOf(*want));
-        if (!pc.ok)
-            return fail(c, No, QStringLiteral("%1: nothing sent: %2").arg(args[0], pc.reason));
-    }
-    for (int b = 0; b < want->value(proto::Setting::Bowls); ++b) {
-        const PathCheck pc = checkCycle(*want, uint8_t(b), tolerance);
-        if (!pc.ok)
-            return fail(c, No, QStringLiteral("%1: nothing sent: the cycle of bowl %2 fails: %3")
-                                   .arg(args[0]).arg(b + 1).arg(pc.reason));
-    }
-    // The robot refuses a name voice could not order (error:16): the same rule, before sending.
-    const FoodNames names = foodNamesOf(*want);
-    for (uint8_t b = 0; b < proto::kMaxBowls; ++b) {
-        const FoodNameCheck check = checkFoodName(names[b], b, names);
-        if (check.verdict != FoodNameCheck::Verdict::Acceptable)
-            return fail(c, No, QStringLiteral("%1: nothing sent: food %2 \"%3\": %4")
-                                   .arg(args[0]).arg(b + 1).arg(names[b], check.reason));
-    }
-
-    Session s(c, lo);
-    if ((r = s.open()) != Ok || (r = s.waitArm()) != Ok)
-        return r;
-    QList<Change> pending = changesFor(s.client().state(), *want);
-    QList<Change> done;
-    const int total = int(std::count_if(pending.begin(), pending.end(), [](const Change &ch) { return !ch.quiet; }));
-    auto report = [&](const Change &ch) {
-        if (ch.quiet)
-            return;
-        if (c.json)
-            printJson(c, QJsonObject{{"what", ch.what}, {"robot", ch.from}, {"file", ch.to}});
-        else
-            c.out << ch.what << ": " << ch.from << " -> " << ch.to << '\n' << Qt::flush;
-    };
-    // Passes in order; a change refused only because of the table (error 11) may go through
-    // once the others are in. Any other refusal ends the upload.
-    RobotResult refusal;
-    QString refused;
-    while (!pending.isEmpty() && refused.isEmpty()) {
-        QList<Change> again;
-        for (const Change &ch : pending) {
-            const RobotResult rr = s.call([&](RobotClient::Callback cb) { ch.apply(s.client(), cb); });
-            if (rr.ok) {
-                report(ch);
-                done << ch;
-            } else if (rr.error == int(proto::Error::BelowTable) && !rr.dropped && !rr.timedOut) {
-                again << ch;
-                refusal = rr;
-            } else {
-                refusal = rr;
-                refused = ch.what;
-                break;
-            }
-        }
-        if (refused.isEmpty() && again.size() == pending.size())
-            refused = again.first().what; // no progress: the table stands in the way
-        pending = again;
-    }
-    if (!refused.isEmpty()) {
-        if (s.interrupted() || s.down() || refusal.timedOut)
-            return s.check(refusal, refused);
-        int undone = 0;
-        for (int i = done.size() - 1; i >= 0; --i) {
-            const RobotResult rr = s.call([&](RobotClient::Callback cb) { done[i].undo(s.client(), cb); });
-            undone += rr.ok ? 1 : 0;
-        }
-        QString msg = QStringLiteral("%1: the robot answered %2 (%3)").arg(refused, refusal.message(), resultWords(refusal));
-        if (refusal.error == int(proto::Error::BelowTable))
-            msg += QStringLiteral(" (the robot checks each change on its own against the table and the "
-                                  "calibration in force; these changes only fit together)");
-        msg += done.isEmpty() ? QStringLiteral("; nothing was changed")
-               : undone == done.size()
-                   ? QStringLiteral("; the %1 change(s) already made were put back").arg(done.size())
-                   : QStringLiteral("; only %1 of the %2 change(s) already made could be put back")
-                         .arg(undone).arg(done.size());
-        return fail(c, Refused, msg);
-    }
-    const bool save = p.isSet(QStringLiteral("save"));
-    if (save) {
-        const RobotResult rr = s.call([&](RobotClient::Callback cb) { s.client().save(cb); });
-        if ((r = s.check(rr, QStringLiteral("save"))) != Ok)
-            return r;
-    }
-    if (c.json)
-        printJson(c, QJsonObject{{"changes", total}, {"saved", save}});
-    else
-        c.out << "uploaded " << total << " change(s)" << (save ? ", saved" : ", not saved (--save keeps them)") << '\n';
-    return Ok;
 }
 
 } // namespace cli

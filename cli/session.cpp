@@ -256,7 +256,7 @@ void Session::close()
     if (ready_ && !sim_ && client().status() == RobotClient::Status::Ready) {
         // Not through call(): this must happen after Ctrl-C too.
         bool done = false;
-        client().send("$T 0", [&done](const RobotResult &) { done = true; });
+        client().setTelemetryRate(0, [&done](const RobotResult &) { done = true; });
         QEventLoop loop;
         QTimer tick;
         connect(&tick, &QTimer::timeout, &loop, [&] {

@@ -1,10 +1,10 @@
-// commands.h - the robot commands of spoonful-cli (cmd_robot.cpp, cmd_jog.cpp, cmd_cycle.cpp,
-// cmd_setup.cpp) and what they share: parsing with the connection options, printing.
-#ifndef SPOONFUL_CLI_COMMANDS_H
-#define SPOONFUL_CLI_COMMANDS_H
+// robotcommands.h - the robot commands of spoonful-cli (cmd_robot.cpp, cmd_jog.cpp,
+// cmd_cycle.cpp, cmd_setup.cpp, cmd_profile.cpp) and what they share: parsing with the
+// connection options, printing. (The firmware's command handler is firmware/.../commands.h.)
+#ifndef SPOONFUL_CLI_ROBOTCOMMANDS_H
+#define SPOONFUL_CLI_ROBOTCOMMANDS_H
 
 #include "cli.h"
-#include "kinematics.h"
 #include "session.h"
 
 namespace spoonful {
@@ -17,6 +17,11 @@ int begin(Context &c, QCommandLineParser &p, const QString &summary, LinkOptions
 QString replyText(const RobotResult &r);
 // Prints where the arm is after a command (as status does), after a sample or two more.
 void printPose(Session &s, const QString &what);
+
+// The carrying tolerance of teach, check and upload (cmd_setup.cpp): --tolerance DEG.
+void addToleranceOption(QCommandLineParser &p);
+// -1 to go on with tolerance set (the path check's default without the option), else Usage.
+int readTolerance(Context &c, const QCommandLineParser &p, double &tolerance);
 
 // cmd_robot.cpp
 int runStatus(Context &c);
@@ -36,6 +41,8 @@ int runRecord(Context &c);
 // cmd_setup.cpp
 int runTeach(Context &c);
 int runCheck(Context &c);
+
+// cmd_profile.cpp
 int runDownload(Context &c);
 int runUpload(Context &c);
 int runDiff(Context &c);
