@@ -23,6 +23,9 @@ set(APP_SOURCES
   trybox.h trybox.cpp
   foodnamefields.h foodnamefields.cpp
   settingspanel.h settingspanel.cpp
+  differencebanner.h differencebanner.cpp
+  profilebox.h profilebox.cpp
+  settinggroupbox.h settinggroupbox.cpp
   voicepanel.h voicepanel.cpp
   jogrepeater.h jogrepeater.cpp
   slowtry.h slowtry.cpp

@@ -1,0 +1,267 @@
+// settinggroupbox.cpp - see settinggroupbox.h. Its words are the settings panel's
+// (SettingsPanel::tr); the profile and its checks are ConsoleModel's.
+#include "settinggroupbox.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSpinBox>
+
+#include "consolemodel.h"
+#include "foodnamefields.h"
+#include "profile.h"
+#include "robotclient.h"
+#include "settingspanel.h"
+
+namespace spoonful::ui {
+
+namespace {
+
+using proto::Setting;
+
+bool tenths(Setting s) { return s == Setting::Table || (s >= Setting::Off1 && s <= Setting::Off4); }
+bool direction(Setting s) { return s >= Setting::Dir1 && s <= Setting::Dir4; }
+
+SettingGroupBox::Group groupOf(Setting s)
+{
+    using Group = SettingGroupBox::Group;
+    switch (s) {
+    case Setting::Speed:
+    case Setting::Approach:
+    case Setting::Near: return Group::Motion;
+    case Setting::Presence:
+    case Setting::Drawback:
+    case Setting::MouthZ:
+    case Setting::Wait: return Group::Mouth;
+    case Setting::Bowls:
+    case Setting::Table: return Group::BowlsAndTable;
+    default: return Group::Calibration;
+    }
+}
+
+QString protocolName(Setting s) { return settingName(s); }
+
+QString settingLabel(Setting s)
+{
+    switch (s) {
+    case Setting::Speed: return SettingsPanel::tr("Servo &speed:");
+    case Setting::Approach: return SettingsPanel::tr("Slower &approach near the mouth:");
+    case Setting::Near: return SettingsPanel::tr("Part of the way taken slowl&y:");
+    case Setting::Presence: return SettingsPanel::tr("&Presence threshold (ZX distance):");
+    case Setting::Drawback: return SettingsPanel::tr("&Draw-back time:");
+    case Setting::MouthZ: return SettingsPanel::tr("Closest face at the &mouth (ZX distance, 0: off):");
+    case Setting::Wait: return SettingsPanel::tr("&Wait at the mouth (0: for ever):");
+    case Setting::Bowls: return SettingsPanel::tr("&Bowls in use:");
+    case Setting::Table: return SettingsPanel::tr("&Table plane (height in the base frame):");
+    case Setting::Off1: return SettingsPanel::tr("Base offset:");
+    case Setting::Off2: return SettingsPanel::tr("Shoulder offset:");
+    case Setting::Off3: return SettingsPanel::tr("Elbow offset:");
+    case Setting::Off4: return SettingsPanel::tr("Wrist offset:");
+    case Setting::Dir1: return SettingsPanel::tr("Base direction:");
+    case Setting::Dir2: return SettingsPanel::tr("Shoulder direction:");
+    case Setting::Dir3: return SettingsPanel::tr("Elbow direction:");
+    case Setting::Dir4: return SettingsPanel::tr("Wrist direction:");
+    default: return protocolName(s);
+    }
+}
+
+QString settingSuffix(Setting s)
+{
+    switch (s) {
+    case Setting::Speed:
+    case Setting::Approach: return SettingsPanel::tr(" deg/s");
+    case Setting::Near: return SettingsPanel::tr(" %");
+    case Setting::Drawback: return SettingsPanel::tr(" ms");
+    case Setting::Wait: return SettingsPanel::tr(" s");
+    case Setting::Table: return SettingsPanel::tr(" in");
+    case Setting::Off1:
+    case Setting::Off2:
+    case Setting::Off3:
+    case Setting::Off4: return SettingsPanel::tr("°");
+    default: return QString();
+    }
+}
+
+} // namespace
+
+SettingGroupBox::SettingGroupBox(ConsoleModel *model, Group group, QWidget *parent)
+    : QGroupBox(parent), model_(model), group_(group)
+{
+    setObjectName(QStringLiteral("settings.group.%1").arg(int(group) + 1));
+    auto *form = new QFormLayout(this);
+    for (int i = 0; i < proto::kNumericSettings; ++i) {
+        const Setting s = Setting(i);
+        if (groupOf(s) != group)
+            continue;
+        const proto::SettingRange range = proto::settingRange(s);
+        const int at = editors_.size();
+        Editor e;
+        e.setting = s;
+        e.label = new QLabel;
+        if (direction(s)) {
+            auto *c = new QComboBox;
+            c->addItem(QString(), 1);
+            c->addItem(QString(), -1);
+            connect(c, &QComboBox::activated, this, [this, at] { editorChanged(editors_[at]); });
+            e.widget = c;
+        } else if (tenths(s)) {
+            auto *d = new QDoubleSpinBox;
+            d->setDecimals(1);
+            d->setRange(range.min / 10.0, range.max / 10.0);
+            d->setSingleStep(0.5);
+            d->setKeyboardTracking(false);
+            connect(d, &QDoubleSpinBox::valueChanged, this, [this, at] { editorChanged(editors_[at]); });
+            e.widget = d;
+            e.scale = 10;
+        } else {
+            auto *b = new QSpinBox;
+            b->setRange(range.min, range.max);
+            if (s == Setting::Drawback)
+                b->setSingleStep(100);
+            b->setKeyboardTracking(false);
+            connect(b, &QSpinBox::valueChanged, this, [this, at] { editorChanged(editors_[at]); });
+            e.widget = b;
+        }
+        e.widget->setObjectName(QStringLiteral("settings.value.") + protocolName(s));
+        e.label->setBuddy(e.widget);
+        form->addRow(e.label, e.widget);
+        editors_ << e;
+    }
+    // The bowls' food names, with the table and the bowls: saved in the profile when all four
+    // fit together (two bowls may trade names), else the reason beside them.
+    if (group == Group::BowlsAndTable) {
+        foods_ = new FoodNameFields(QStringLiteral("settings"), FoodNameFields::Wording::Profile, this);
+        for (int b = 0; b < proto::kMaxBowls; ++b)
+            form->addRow(foods_->label(b), foods_->field(b));
+        form->addRow(foods_->hint());
+        connect(foods_, &FoodNameFields::finished, this, &SettingGroupBox::foodsChanged);
+    }
+    retranslate();
+}
+
+void SettingGroupBox::retranslate()
+{
+    const QString titles[kGroups] = {SettingsPanel::tr("Motion"), SettingsPanel::tr("At the mouth"),
+                                     SettingsPanel::tr("Bowls and table"), SettingsPanel::tr("Calibration")};
+    setTitle(titles[int(group_)]);
+    if (group_ == Group::Calibration)
+        setToolTip(SettingsPanel::tr("Servo reading at which each joint's model angle is zero, and whether the "
+                                     "servo turns the model's way (docs/kinematics.md)"));
+    for (const Editor &e : editors_) {
+        e.label->setText(settingLabel(e.setting));
+        QString plain = settingLabel(e.setting).remove(QLatin1Char('&'));
+        if (plain.endsWith(QLatin1Char(':')))
+            plain.chop(1);
+        e.widget->setAccessibleName(plain);
+        const proto::SettingRange r = proto::settingRange(e.setting);
+        e.widget->setToolTip(SettingsPanel::tr("Robot setting \"%1\", %2 to %3")
+                                 .arg(protocolName(e.setting))
+                                 .arg(r.min)
+                                 .arg(r.max));
+        if (auto *c = qobject_cast<QComboBox *>(e.widget)) {
+            c->setItemText(0, SettingsPanel::tr("+1 (turns the model's way)"));
+            c->setItemText(1, SettingsPanel::tr("-1 (mounted the other way round)"));
+        } else if (auto *d = qobject_cast<QDoubleSpinBox *>(e.widget)) {
+            d->setSuffix(settingSuffix(e.setting));
+        } else if (auto *b = qobject_cast<QSpinBox *>(e.widget)) {
+            b->setSuffix(settingSuffix(e.setting));
+        }
+    }
+    refreshDifferences();
+}
+
+void SettingGroupBox::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QGroupBox::changeEvent(event);
+}
+
+void SettingGroupBox::setEditorValue(const Editor &e, int value)
+{
+    if (auto *c = qobject_cast<QComboBox *>(e.widget))
+        c->setCurrentIndex(c->findData(value));
+    else if (auto *d = qobject_cast<QDoubleSpinBox *>(e.widget))
+        d->setValue(value / double(e.scale));
+    else if (auto *b = qobject_cast<QSpinBox *>(e.widget))
+        b->setValue(value);
+}
+
+int SettingGroupBox::editorValue(const Editor &e) const
+{
+    if (auto *c = qobject_cast<QComboBox *>(e.widget))
+        return c->currentData().toInt();
+    if (auto *d = qobject_cast<QDoubleSpinBox *>(e.widget))
+        return qRound(d->value() * e.scale);
+    if (auto *b = qobject_cast<QSpinBox *>(e.widget))
+        return b->value();
+    return 0;
+}
+
+void SettingGroupBox::refreshValues()
+{
+    if (!model_)
+        return;
+    refreshing_ = true;
+    const bool open = model_->hasProfile();
+    const Profile &p = model_->profile();
+    for (const Editor &e : editors_) {
+        e.widget->setEnabled(open);
+        if (open)
+            setEditorValue(e, p.value(e.setting));
+    }
+    if (foods_) {
+        foods_->setEnabled(open);
+        foods_->setNames(p.foods);
+    }
+    refreshing_ = false;
+}
+
+void SettingGroupBox::refreshDifferences()
+{
+    if (!model_)
+        return;
+    const Profile robot = model_->robotReady() ? Profile::fromSettings(model_->client()->state()) : Profile();
+    for (const Editor &e : editors_) {
+        const bool differs = model_->robotReady() && model_->hasProfile() &&
+                             robot.value(e.setting) != model_->profile().value(e.setting);
+        QFont f = e.label->font();
+        f.setBold(differs);
+        e.label->setFont(f);
+        const QString robotValue = e.scale == 1 ? QString::number(robot.value(e.setting))
+                                                : QString::number(robot.value(e.setting) / double(e.scale), 'f', 1);
+        e.label->setToolTip(differs ? SettingsPanel::tr("The robot has %1").arg(robotValue) : QString());
+    }
+}
+
+void SettingGroupBox::editorChanged(const Editor &e)
+{
+    if (refreshing_ || !model_)
+        return;
+    const QString error = model_->setValue(e.setting, editorValue(e));
+    if (!error.isEmpty()) {
+        emit message(SettingsPanel::tr("Not changed: %1").arg(error));
+        emit refused(); // back to the profile's value
+        return;
+    }
+    emit message(QString());
+}
+
+void SettingGroupBox::foodsChanged()
+{
+    if (refreshing_ || !model_ || !model_->hasProfile())
+        return;
+    const FoodNames names = foods_->typed();
+    if (names == model_->profile().foods)
+        return;
+    // A name that does not fit yet stays in its field with the reason beside it (the other
+    // half of a swap may still be typed); the profile keeps its names meanwhile.
+    const QString error = model_->setFoods(names);
+    emit message(error.isEmpty() ? QString() : SettingsPanel::tr("Not changed yet: %1").arg(error));
+    foods_->refreshHint();
+}
+
+} // namespace spoonful::ui
