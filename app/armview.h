@@ -13,7 +13,7 @@
 #include <QVector>
 #include <QWidget>
 
-#include "kinematics.h"
+#include "armgeometry.h"
 
 namespace spoonful {
 namespace ui {

@@ -17,7 +17,7 @@
 #include "arm.h"
 #include "armview.h"
 #include "connection.h"
-#include "kinematics.h"
+#include "armgeometry.h"
 #include "traceplot.h"
 
 namespace spoonful {

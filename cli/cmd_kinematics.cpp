@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "cli.h"
-#include "kinematics.h"
+#include "armgeometry.h"
 
 namespace spoonful {
 namespace cli {

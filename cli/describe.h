@@ -12,7 +12,7 @@
 
 #include "connection.h" // before consolemodel.h, which needs the complete type
 #include "consolemodel.h"
-#include "kinematics.h"
+#include "armgeometry.h"
 #include "protocol.h"
 #include "settings.h"
 

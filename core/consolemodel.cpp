@@ -108,33 +108,6 @@ PathCheck checkTaughtPose(const Settings &s, uint8_t slot, const ServoPose &pose
     return none;
 }
 
-JogResult jogSideways(const ServoPose &current, const ServoPose &mouth, double inches,
-                      JogPitch pitch, const Calibration &cal, double tableInches)
-{
-    JogResult res;
-    res.pose = current;
-    if (!std::isfinite(inches) || !cal.valid()) {
-        res.reason = QStringLiteral("the jog step or the calibration is not valid");
-        return res;
-    }
-    const ArmFrames now = forwardKinematics(current, cal);
-    Eigen::Vector3d ahead = forwardKinematics(mouth, cal).tip - now.tip;
-    ahead.z() = 0.0;
-    if (!ahead.allFinite() || ahead.norm() < 0.01) {
-        // Right above the mouth: "sideways" is across the arm's facing direction (x of frame 1).
-        ahead = now.toBase[0].block<3, 1>(0, 0);
-        ahead.z() = 0.0;
-    }
-    if (!ahead.allFinite() || ahead.norm() < 1e-6) {
-        res.reason = QStringLiteral("there is no horizontal direction to move sideways to");
-        return res;
-    }
-    ahead.normalize();
-    // Looking along "ahead" with z up, the left is z x ahead.
-    const Eigen::Vector3d left(-ahead.y(), ahead.x(), 0.0);
-    return jogCartesian(current, left * inches, pitch, cal, tableInches);
-}
-
 // --- Voice ---------------------------------------------------------------------------------
 
 QByteArray voicePhrase(const QString &text)

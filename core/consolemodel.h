@@ -19,7 +19,7 @@
 #include <memory>
 
 #include "foodnames.h"
-#include "kinematics.h"
+#include "armgeometry.h"
 #include "profile.h"
 #include "profilestore.h"
 #include "robotevent.h"
@@ -33,7 +33,7 @@ class RobotClient;
 
 // --- Rules taken from the settings ---------------------------------------------------------
 
-// (The calibration the settings hold is kinematics.h's calibrationOf.)
+// (The calibration the settings hold is armgeometry.h's calibrationOf.)
 // The table plane in inches (the setting is in tenths of an inch).
 double tableInchesOf(const Settings &s);
 // The rules the firmware keeps: its table plane; level within checkPath's default tolerance.
@@ -50,14 +50,6 @@ QVector<uint8_t> bowlsUsing(const Settings &s, uint8_t slot);
 // checkPath on every cycle that uses slot, with pose in it. The reason names the bowl first:
 // "bowl 1: segment 2 (b1.approach (new) -> b1.dip) at 10%: the spoon tip is 0.02 in below the table".
 PathCheck checkTaughtPose(const Settings &s, uint8_t slot, const ServoPose &pose);
-
-// Sideways jog, spoon height and pitch kept: to the robot's left (positive inches) or right,
-// at right angles to the horizontal line from the tip towards the mouth pose's tip (or, with
-// the tip right above the mouth, to the arm's facing direction).
-JogResult jogSideways(const ServoPose &current, const ServoPose &mouth, double inches,
-                      JogPitch pitch = JogPitch::Keep,
-                      const Calibration &cal = Calibration::defaults(),
-                      double tableInches = kNoTable);
 
 // --- Food names: foodnames.h (checkFoodName, foodRenames) ------------------------------------
 

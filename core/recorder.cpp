@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "kinematics.h"
+#include "armgeometry.h"
 #include "robotclient.h"
 
 namespace spoonful {

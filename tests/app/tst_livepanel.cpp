@@ -20,7 +20,7 @@
 #include "armview.h"
 #include "connection.h"
 #include "robotwait.h"
-#include "kinematics.h"
+#include "armgeometry.h"
 #include "livepanel.h"
 #include "simlink.h"
 #include "traceplot.h"

@@ -6,7 +6,7 @@
 #include <sys/resource.h>
 
 #include "connection.h"
-#include "kinematics.h"
+#include "armgeometry.h"
 #include "recorder.h"
 #include "robotclient.h"
 #include "robotwait.h"

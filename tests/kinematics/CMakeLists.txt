@@ -5,5 +5,5 @@ set(FW_SRC ${CMAKE_SOURCE_DIR}/firmware/spoonful/src)
 spoonful_add_test(NAME tst_kinematics
   SOURCES tst_kinematics.cpp ${FW_SRC}/kinematics.cpp ${FW_SRC}/settings.cpp ${FW_SRC}/protocol.cpp
   LIBS spoonful_core)
-# The firmware's kinematics.h shares its file name with core's: reach it as spoonful/src/...
+# The firmware's headers are reached as spoonful/src/... (as the firmware's own tests do).
 target_include_directories(tst_kinematics PRIVATE ${CMAKE_SOURCE_DIR}/firmware)

@@ -1,4 +1,4 @@
-// tst_kinematics.cpp - the console's arm model (core/kinematics.h) against hand-worked values,
+// tst_kinematics.cpp - the console's arm model (core/armgeometry.h) against hand-worked values,
 // against itself (IK <-> FK round trips over the whole workspace) and against the firmware's
 // planar table check (firmware/spoonful/src/kinematics.cpp, compiled into this test).
 #include <QElapsedTimer>
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <random>
 
-#include "kinematics.h" // core's (the test's include path puts core/ first)
+#include "armgeometry.h" // core's arm model
 #include "spoonful/src/kinematics.h" // the firmware's
 #include "spoonful/src/settings.h"
 

@@ -1,24 +1,15 @@
-// kinematics.cpp - see kinematics.h; the formulas are derived in docs/kinematics.md.
-#include "kinematics.h"
+// armgeometry.cpp - see armgeometry.h: calibration, forward and inverse kinematics; the
+// formulas are derived in docs/kinematics.md.
+#include "armgeometry_p.h"
+
+#include <QCoreApplication>
 
 #include <algorithm>
 #include <cmath>
 
 namespace spoonful {
 
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
-constexpr double kRadToDeg = 180.0 / kPi;
-constexpr double kD1 = kDhTable[0].d;
-constexpr double kL2 = kDhTable[2].a;
-constexpr double kL3 = kDhTable[3].a;
-constexpr double kL4 = kDhTable[4].a;
-constexpr int16_t kRollOffset = 900; // theta5 = (roll - 900) / 10, not a calibration setting
-
-// Servo poses with fractional tenths: the points of a move between two integer poses.
-using ServoPoint = std::array<double, proto::kJoints>;
+namespace geometry {
 
 double wrap180(double deg)
 {
@@ -30,21 +21,27 @@ double wrap180(double deg)
     return w;
 }
 
-const char *jointName(int j)
+QString jointName(int j)
 {
-    static const char *const names[proto::kJoints] = {"base",        "shoulder",   "elbow",
-                                                      "wrist pitch", "wrist roll", "gripper"};
-    return (j >= 0 && j < proto::kJoints) ? names[j] : "joint";
+    static const char *const names[proto::kJoints] = {
+        QT_TRANSLATE_NOOP("spoonful::ArmGeometry", "base"),
+        QT_TRANSLATE_NOOP("spoonful::ArmGeometry", "shoulder"),
+        QT_TRANSLATE_NOOP("spoonful::ArmGeometry", "elbow"),
+        QT_TRANSLATE_NOOP("spoonful::ArmGeometry", "wrist pitch"),
+        QT_TRANSLATE_NOOP("spoonful::ArmGeometry", "wrist roll"),
+        QT_TRANSLATE_NOOP("spoonful::ArmGeometry", "gripper")};
+    return QCoreApplication::translate("spoonful::ArmGeometry",
+                                       (j >= 0 && j < proto::kJoints) ? names[j] : "joint");
 }
 
 QString inches(double v) { return QString::number(v, 'f', std::fabs(v) < 0.1 ? 2 : 1); }
 QString degrees(double v) { return QString::number(v, 'f', 1) + QStringLiteral("°"); }
+QString percent(double f) { return QString::number(std::lround(f * 100.0)) + QLatin1Char('%'); }
 QString point(const Eigen::Vector3d &p)
 {
-    return QStringLiteral("(%1, %2, %3) in").arg(inches(p.x()), inches(p.y()), inches(p.z()));
+    return QCoreApplication::translate("spoonful::ArmGeometry", "(%1, %2, %3) in")
+        .arg(inches(p.x()), inches(p.y()), inches(p.z()));
 }
-
-bool finite(const Eigen::Vector3d &v) { return v.allFinite(); }
 
 DhAngles toDh(const ServoPoint &p, const Calibration &cal)
 {
@@ -71,7 +68,6 @@ ServoPoint lerp(const ServoPose &a, const ServoPose &b, double f)
     return q;
 }
 
-// Samples of the straight servo-space move a -> b, at least one per degree of the furthest joint.
 int sampleCount(const ServoPose &a, const ServoPose &b)
 {
     int travel = 0;
@@ -80,13 +76,7 @@ int sampleCount(const ServoPose &a, const ServoPose &b)
     return std::max(1, (travel + 9) / 10);
 }
 
-// Why IK found nothing, for the jog's message.
-struct IkTrouble {
-    bool geometric = false; // some base/elbow branch put the wrist within the two links' reach
-    int blockedJoint = -1;  // a joint whose limits ruled a geometric solution out
-    bool baseBlocked = false; // a geometric solution needed the base beyond its limits
-    int blocked() const { return blockedJoint >= 0 ? blockedJoint : baseBlocked ? 0 : -1; }
-};
+namespace {
 
 // Fits theta (mod 360) into joint j's servo range, allowing a tenth either side for rounding.
 // A servo spans 180 degrees and an offset at most 180, so one turn either way is enough.
@@ -115,6 +105,8 @@ void planarTip(const Calibration &cal, const double s[3], double &r, double &z, 
         + kL4 * std::sin(t234 * kDegToRad);
     pitch = t234;
 }
+
+} // namespace
 
 QVector<IkSolution> solve(const Eigen::Vector3d &tip, double pitchDeg, const Calibration &cal,
                           const ServoPose *current, IkTrouble *trouble)
@@ -201,7 +193,8 @@ QVector<IkSolution> solve(const Eigen::Vector3d &tip, double pitchDeg, const Cal
             if (!std::isfinite(bestCost)) {
                 // Only past a limit by less than a tenth, which rounding cannot mend.
                 for (int i = 0; i < 3 && trouble && trouble->blockedJoint < 0; ++i)
-                    if (std::floor(s[i]) > arm::jointMax(i + 1) || std::ceil(s[i]) < arm::jointMin(i + 1))
+                    if (std::floor(s[i]) > arm::jointMax(i + 1)
+                        || std::ceil(s[i]) < arm::jointMin(i + 1))
                         trouble->blockedJoint = i + 1;
                 continue;
             }
@@ -226,103 +219,9 @@ QVector<IkSolution> solve(const Eigen::Vector3d &tip, double pitchDeg, const Cal
     return out;
 }
 
-// What goes wrong first on the move a -> b, described where it is worst.
-struct Problem {
-    double at;
-    QString what;
-};
+} // namespace geometry
 
-std::optional<Problem> segmentProblem(const ServoPose &a, const ServoPose &b, bool carrying,
-                                      const PathRules &rules, const Calibration &cal)
-{
-    enum Kind { None, Limit, Table, Tilt };
-    const int n = sampleCount(a, b);
-    const bool table = std::isfinite(rules.tableInches);
-
-    // How far sample p breaks each rule (> 0 breaks it), and which part does.
-    struct Breach {
-        double limit = 0, table = 0, tilt = 0;
-        int limitJoint = -1;
-        double limitValue = 0;
-        const char *lowPart = "";
-        double pitch = 0;
-    };
-    auto measure = [&](const ServoPoint &p) {
-        Breach br;
-        for (int j = 0; j < proto::kJoints; ++j) {
-            const double over = std::max(arm::jointMin(j) - p[j], p[j] - arm::jointMax(j));
-            if (over > 1e-9 && over > br.limit) {
-                br.limit = over;
-                br.limitJoint = j;
-                br.limitValue = p[j];
-            }
-        }
-        const ArmFrames f = forwardKinematics(toDh(p, cal));
-        if (table) {
-            const std::pair<double, const char *> parts[3] = {
-                {f.elbow.z(), "the elbow"}, {f.wrist.z(), "the wrist"}, {f.tip.z(), "the spoon tip"}};
-            for (const auto &part : parts) {
-                const double below = rules.tableInches - part.first;
-                if (below > 1e-9 && below > br.table) {
-                    br.table = below;
-                    br.lowPart = part.second;
-                }
-            }
-        }
-        br.pitch = f.pitch;
-        if (carrying) {
-            const double tilt = std::fabs(wrap180(f.pitch - rules.levelPitch));
-            if (tilt > rules.pitchTolerance + 1e-9)
-                br.tilt = tilt;
-        }
-        return br;
-    };
-
-    Kind kind = None;
-    for (int k = 0; k <= n && kind == None; ++k) {
-        const Breach br = measure(lerp(a, b, double(k) / n));
-        kind = br.limit > 0 ? Limit : br.table > 0 ? Table : br.tilt > 0 ? Tilt : None;
-    }
-    if (kind == None)
-        return std::nullopt;
-
-    double worst = 0;
-    Breach at;
-    double atF = 0;
-    for (int k = 0; k <= n; ++k) {
-        const double f = double(k) / n;
-        const Breach br = measure(lerp(a, b, f));
-        const double amount = kind == Limit ? br.limit : kind == Table ? br.table : br.tilt;
-        if (amount > worst) {
-            worst = amount;
-            at = br;
-            atF = f;
-        }
-    }
-    Problem pr;
-    pr.at = atF;
-    switch (kind) {
-    case Limit:
-        pr.what = QStringLiteral("the %1 servo is at %2, outside its limits %3-%4")
-                      .arg(QLatin1String(jointName(at.limitJoint)), degrees(at.limitValue / 10.0),
-                           degrees(arm::jointMin(at.limitJoint) / 10.0),
-                           degrees(arm::jointMax(at.limitJoint) / 10.0));
-        break;
-    case Table:
-        pr.what = QStringLiteral("%1 is %2 in below the table")
-                      .arg(QLatin1String(at.lowPart), inches(at.table));
-        break;
-    default:
-        pr.what = QStringLiteral("the spoon tilts %1 from level while carrying food (tolerance %2)")
-                      .arg(degrees(at.tilt), degrees(rules.pitchTolerance));
-        break;
-    }
-    return pr;
-}
-
-QString percent(double f) { return QString::number(std::lround(f * 100.0)) + QLatin1Char('%'); }
-
-} // namespace
+using namespace geometry;
 
 // --- Calibration ---------------------------------------------------------------------------
 
@@ -476,149 +375,6 @@ int closestSolution(const QVector<IkSolution> &solutions, const ServoPose &pose)
         }
     }
     return best;
-}
-
-// --- Cartesian jog -------------------------------------------------------------------------
-
-JogResult jogCartesian(const ServoPose &current, const Eigen::Vector3d &delta, JogPitch pitch,
-                       const Calibration &cal, double tableInches)
-{
-    JogResult res;
-    res.pose = current;
-    if (!cal.valid()) {
-        res.reason = QStringLiteral("the calibration is not valid (each direction must be +1 or "
-                                    "-1, each offset within -180 to 180 degrees)");
-        return res;
-    }
-    if (!finite(delta) || std::isnan(tableInches)) {
-        res.reason = QStringLiteral("the jog step is not a number");
-        return res;
-    }
-    const ArmFrames now = forwardKinematics(current, cal);
-    const Eigen::Vector3d target = now.tip + delta;
-    const double targetPitch = pitch == JogPitch::Keep ? now.pitch : 0.0;
-
-    IkTrouble trouble;
-    const QVector<IkSolution> sols = solve(target, targetPitch, cal, &current, &trouble);
-    if (sols.isEmpty()) {
-        const QString where = QStringLiteral("the spoon tip cannot go to %1 with the spoon at %2")
-                                  .arg(point(target), degrees(targetPitch));
-        if (!trouble.geometric)
-            res.reason = where + QStringLiteral(": that is out of the arm's reach");
-        else if (trouble.blocked() >= 0)
-            res.reason = where + QStringLiteral(": the %1 would be outside its limits")
-                                     .arg(QLatin1String(jointName(trouble.blocked())));
-        else
-            res.reason = where + QStringLiteral(": no pose within the joint limits gets there");
-        return res;
-    }
-    const ServoPose next = sols[closestSolution(sols, current)].pose;
-
-    // The firmware drives the jog as a straight line in servo space: the tip must follow the
-    // straight line it was asked for, roughly, and the rest of the arm must not sweep far for
-    // a small step. Either happens at a branch change (elbow flip, base over the top) or near
-    // a singularity (tip near the base axis, arm nearly stretched or folded), where a small
-    // step needs a large motion. Smaller steps keep each motion small and visible.
-    const int n = sampleCount(current, next);
-    const Eigen::Vector3d seg = target - now.tip;
-    const double segLen2 = seg.squaredNorm();
-    const double turn = std::fabs(wrap180(targetPitch - now.pitch)) * kDegToRad;
-    const double tipAllowed = 0.2 + 0.1 * delta.norm() + 1.7 * turn;
-    const double bodyAllowed = 0.5 + 2.5 * delta.norm() + kL4 * turn;
-    double stray = 0, sweep = 0;
-    for (int k = 1; k <= n; ++k) {
-        const ArmFrames f = forwardKinematics(toDh(lerp(current, next, double(k) / n), cal));
-        const double u = segLen2 > 0 ? std::clamp((f.tip - now.tip).dot(seg) / segLen2, 0.0, 1.0)
-                                     : 0.0;
-        stray = std::max(stray, (f.tip - (now.tip + u * seg)).norm());
-        sweep = std::max({sweep, (f.wrist - now.wrist).norm(), (f.elbow - now.elbow).norm()});
-    }
-    if (stray > tipAllowed || sweep > bodyAllowed) {
-        const QString what =
-            stray > tipAllowed
-                ? QStringLiteral("the spoon tip strays %1 in from the straight line").arg(inches(stray))
-                : QStringLiteral("the wrist or elbow moves %1 in for a %2 in step")
-                      .arg(inches(sweep), inches(delta.norm()));
-        res.reason = QStringLiteral("the arm would have to swing to get there (%1): jog in "
-                                    "smaller steps")
-                         .arg(what);
-        return res;
-    }
-    PathRules rules;
-    rules.tableInches = tableInches;
-    if (const auto pr = segmentProblem(current, next, false, rules, cal)) {
-        res.reason = QStringLiteral("at %1 of the jog %2").arg(percent(pr->at), pr->what);
-        return res;
-    }
-    res.ok = true;
-    res.pose = next;
-    return res;
-}
-
-JogResult jogVertical(const ServoPose &current, double dzInches, JogPitch pitch,
-                      const Calibration &cal, double tableInches)
-{
-    return jogCartesian(current, Eigen::Vector3d(0.0, 0.0, dzInches), pitch, cal, tableInches);
-}
-
-JogResult jogTowardMouth(const ServoPose &current, const ServoPose &mouth, double inches,
-                         JogPitch pitch, const Calibration &cal, double tableInches)
-{
-    JogResult res;
-    res.pose = current;
-    if (!std::isfinite(inches) || !cal.valid()) {
-        res.reason = QStringLiteral("the jog step or the calibration is not valid");
-        return res;
-    }
-    Eigen::Vector3d toward = forwardKinematics(mouth, cal).tip - forwardKinematics(current, cal).tip;
-    toward.z() = 0.0;
-    if (!finite(toward) || toward.norm() < 0.01) {
-        res.reason = QStringLiteral("the spoon tip is straight above or below the mouth pose's "
-                                    "tip: there is no horizontal direction towards the mouth");
-        return res;
-    }
-    return jogCartesian(current, toward.normalized() * inches, pitch, cal, tableInches);
-}
-
-// --- Path check ----------------------------------------------------------------------------
-
-PathCheck checkPath(const QVector<PathPoint> &points, const PathRules &rules,
-                    const Calibration &cal)
-{
-    PathCheck c;
-    auto fail = [&c](int segment, double at, const QString &reason) {
-        c.ok = false;
-        c.segment = segment;
-        c.at = at;
-        c.reason = reason;
-        return c;
-    };
-    if (!cal.valid())
-        return fail(-1, 0, QStringLiteral("the calibration is not valid"));
-    if (std::isnan(rules.tableInches) || rules.tableInches == std::numeric_limits<double>::infinity()
-        || !std::isfinite(rules.pitchTolerance) || rules.pitchTolerance < 0
-        || !std::isfinite(rules.levelPitch))
-        return fail(-1, 0, QStringLiteral("the table height or the pitch tolerance is not valid"));
-    if (points.isEmpty())
-        return fail(-1, 0, QStringLiteral("there are no poses to check"));
-
-    auto name = [&points](int i) {
-        return points[i].name.isEmpty() ? QStringLiteral("pose %1").arg(i + 1) : points[i].name;
-    };
-    if (points.size() == 1) {
-        if (const auto pr = segmentProblem(points[0].pose, points[0].pose, false, rules, cal))
-            return fail(0, 0, QStringLiteral("%1: %2").arg(name(0), pr->what));
-        return c;
-    }
-    for (int i = 0; i + 1 < points.size(); ++i) {
-        const auto pr =
-            segmentProblem(points[i].pose, points[i + 1].pose, points[i].carrying, rules, cal);
-        if (pr)
-            return fail(i, pr->at, QStringLiteral("segment %1 (%2 -> %3) at %4: %5")
-                                       .arg(QString::number(i + 1), name(i), name(i + 1),
-                                            percent(pr->at), pr->what));
-    }
-    return c;
 }
 
 } // namespace spoonful

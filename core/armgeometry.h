@@ -1,13 +1,15 @@
-// kinematics.h - the console's model of the arm: the paper's Table II in Eigen.
+// armgeometry.h - the console's model of the arm: the paper's Table II in Eigen.
 //
 // Forward kinematics (Craig's modified DH, inches, frame {0} on the table under the base axis),
 // the calibration between servo tenths and DH angles, inverse kinematics for a spoon tip and
 // pitch, Cartesian jogs that keep the spoon's pitch, and the check the console runs on a taught
 // sequence before upload. The firmware keeps a planar float copy of the same geometry for its
 // own table check (firmware/spoonful/src/kinematics.h); tests hold the two in agreement.
-// docs/kinematics.md explains the frames, the formulas and the rules.
-#ifndef SPOONFUL_CORE_KINEMATICS_H
-#define SPOONFUL_CORE_KINEMATICS_H
+// docs/kinematics.md explains the frames, the formulas and the rules. (armgeometry.cpp holds
+// calibration, FK and IK, armjog.cpp the jogs, pathcheck.cpp the path check.) Reasons are
+// translated, in contexts spoonful::ArmGeometry, spoonful::Jog and spoonful::PathCheck.
+#ifndef SPOONFUL_CORE_ARMGEOMETRY_H
+#define SPOONFUL_CORE_ARMGEOMETRY_H
 
 #include <QString>
 #include <QVector>
@@ -101,7 +103,8 @@ struct ArmFrames {
 };
 
 ArmFrames forwardKinematics(const DhAngles &theta);
-ArmFrames forwardKinematics(const ServoPose &pose, const Calibration &cal = Calibration::defaults());
+ArmFrames forwardKinematics(const ServoPose &pose,
+                            const Calibration &cal = Calibration::defaults());
 
 // --- Inverse kinematics --------------------------------------------------------------------
 
@@ -139,7 +142,7 @@ enum class JogPitch {
 struct JogResult {
     bool ok = false;
     ServoPose pose{};  // the pose to jog to when ok; the current pose when not
-    QString reason;    // why not, in plain English, when !ok
+    QString reason;    // why not, for people (translated), when !ok
 };
 
 // No table plane: the jog is not checked against the table.
@@ -163,6 +166,13 @@ JogResult jogTowardMouth(const ServoPose &current, const ServoPose &mouth, doubl
                          JogPitch pitch = JogPitch::Keep,
                          const Calibration &cal = Calibration::defaults(),
                          double tableInches = kNoTable);
+// Sideways, spoon height and pitch kept: to the robot's left (positive inches) or right, at
+// right angles to the horizontal line from the tip towards the mouth pose's tip (or, with the
+// tip right above the mouth, to the arm's facing direction).
+JogResult jogSideways(const ServoPose &current, const ServoPose &mouth, double inches,
+                      JogPitch pitch = JogPitch::Keep,
+                      const Calibration &cal = Calibration::defaults(),
+                      double tableInches = kNoTable);
 
 // --- Path check ----------------------------------------------------------------------------
 
