@@ -7,3 +7,5 @@ target_include_directories(tst_client PRIVATE ${CMAKE_SOURCE_DIR}/tests/sim)
 add_dependencies(tst_client spoonful-sim)
 # The console's model of the teach, settings and voice views, against the in-process robot.
 spoonful_add_test(NAME tst_consolemodel SOURCES tst_consolemodel.cpp LIBS spoonful_core)
+# Core's one event decoder against the protocol's table and the firmware's own events.
+spoonful_add_test(NAME tst_robotevent SOURCES tst_robotevent.cpp LIBS spoonful_core)
