@@ -80,6 +80,13 @@ void Report::addDeci(int16_t tenths)
     addChar(static_cast<char>('0' + u % 10));
 }
 
+void Report::addField(const char *fieldList, uint8_t i)
+{
+    addChar(' ');
+    add(proto::listEntry(fieldList, i));
+    addChar(proto::kAssign);
+}
+
 void Report::send() { writeLine(0); }
 
 bool Report::writeLine(uint16_t reserve)

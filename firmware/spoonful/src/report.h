@@ -35,6 +35,9 @@ public:
     void addChar(char c);
     void addInt(int16_t v); // every number the robot prints fits in 16 bits (cheaper on the Uno)
     void addDeci(int16_t tenths);
+    // " key=" of a data line: entry i of one of the protocol's field lists (proto::kVersionFields,
+    // proto::kStatusFields), so that "$V" and "$S" are printed from the protocol's tables.
+    void addField(const char *fieldList, uint8_t i);
     void send();
 
     void event(Event e, uint8_t a = 0, uint8_t b = 0); // queued
