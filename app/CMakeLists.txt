@@ -6,6 +6,10 @@ set(APP_SOURCES
   main.cpp
   mainwindow.h mainwindow.cpp
   connectpanel.h connectpanel.cpp
+  connectionstatusbox.h connectionstatusbox.cpp
+  simulatedrobotbox.h simulatedrobotbox.cpp
+  serialportbox.h serialportbox.cpp
+  bluetoothbox.h bluetoothbox.cpp
   stopbar.h stopbar.cpp
   trafficview.h trafficview.cpp
   stopkeys.h stopkeys.cpp

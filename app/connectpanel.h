@@ -7,6 +7,10 @@
 // Incompatible, the countdown to the next automatic retry, and the last failure in core's
 // words, which say what to do about it.
 //
+// Each of those is its own box (ConnectionStatusBox, SimulatedRobotBox, SerialPortBox,
+// BluetoothBox), speaking in this panel's translation context (ConnectPanel::tr). The panel
+// follows the link and works out the state; every link is built in one place, makeLink().
+//
 // Preferences: "connect/startup" (simulated, last or none: what to connect to at start-up),
 // "connect/last*" (the last robot chosen), "connect/serialPath", "connect/baud".
 #ifndef SPOONFUL_APP_CONNECTPANEL_H
@@ -18,14 +22,9 @@
 #include <QTimer>
 #include <QWidget>
 
-#include "simlink.h"
+#include <memory>
 
-class QComboBox;
-class QGroupBox;
-class QLabel;
-class QLineEdit;
-class QListWidget;
-class QPushButton;
+#include "simlink.h"
 
 namespace spoonful {
 class Connection;
@@ -35,7 +34,10 @@ class Reconnector;
 
 namespace spoonful::ui {
 
-class BluetoothScan;
+class BluetoothBox;
+class ConnectionStatusBox;
+class SerialPortBox;
+class SimulatedRobotBox;
 
 class ConnectPanel : public QWidget {
     Q_OBJECT
@@ -74,23 +76,25 @@ signals:
 
 protected:
     void changeEvent(QEvent *event) override;
-    void showEvent(QShowEvent *event) override;
 
 private:
-    QGroupBox *buildStatus();
-    QGroupBox *buildSimulated();
-    QGroupBox *buildSerial();
-    QGroupBox *buildBluetooth();
-    void retranslate();
+    // The robot chosen: which kind of link, and what that kind needs.
+    struct LinkChoice {
+        enum class Kind { Simulated, Serial, Bluetooth } kind = Kind::Simulated;
+        spoonful::SimLink::Options simulator;
+        QString path;          // serial
+        qint32 baud = 9600;    // serial
+        QBluetoothAddress address; // Bluetooth
+        QString name;              // Bluetooth: the device's name
+    };
+    // The one place a link is built from the chosen options.
+    static std::unique_ptr<spoonful::Link> makeLink(const LinkChoice &choice);
+    void connectTo(const LinkChoice &choice);
+
     void watchLink();     // follows the Connection onto a new link and reconnector
     void refresh();       // state, detail, problem, buttons
     void remember(const QString &kind, const QString &target, const QString &name, qint32 baud);
     void beginConnecting();
-    void connectFromSerialFields();
-    void connectFromBluetoothFields();
-    void showBluetoothDevices();
-    void showScanButton();
-    void setBluetoothMessage(const QString &text, bool problem);
 
     spoonful::Connection *connection_;
     spoonful::SimLink::Options simOptions_;
@@ -102,44 +106,11 @@ private:
     QString problem_;
     QString lastSummary_;
     QTimer ticker_;        // the countdown, and link states that change without a signal
-    bool portsListed_ = false;
-    BluetoothScan *scan_ = nullptr;
-    QString bluetoothMessage_;
-    bool bluetoothProblem_ = false;
 
-    // Status
-    QGroupBox *statusBox_;
-    QLabel *stateLabel_;
-    QLabel *detailLabel_;
-    QLabel *problemIcon_;
-    QLabel *problemLabel_;
-    QLabel *hintLabel_;
-    QPushButton *disconnect_;
-    QLabel *startupLabel_;
-    QComboBox *startup_;
-    // Simulated robot
-    QGroupBox *simBox_;
-    QLabel *simText_;
-    QPushButton *simConnect_;
-    // Serial port
-    QGroupBox *serialBox_;
-    QListWidget *ports_;
-    QPushButton *refreshPorts_;
-    QLabel *pathLabel_;
-    QLineEdit *path_;
-    QLabel *baudLabel_;
-    QComboBox *baud_;
-    QPushButton *serialConnect_;
-    QLabel *serialStatus_;
-    // Bluetooth
-    QGroupBox *btBox_;
-    QPushButton *btScan_;
-    QListWidget *btDevices_;
-    QLabel *btAddressLabel_;
-    QLineEdit *btAddress_;
-    QPushButton *btPair_;
-    QPushButton *btConnect_;
-    QLabel *btStatus_;
+    ConnectionStatusBox *status_ = nullptr;
+    SimulatedRobotBox *simulated_ = nullptr;
+    SerialPortBox *serial_ = nullptr;
+    BluetoothBox *bluetooth_ = nullptr;
 };
 
 } // namespace spoonful::ui

@@ -1,0 +1,164 @@
+// bluetoothbox.cpp - see bluetoothbox.h. Its words are the connect panel's (ConnectPanel::tr).
+#include "bluetoothbox.h"
+
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "bluetoothscan.h"
+#include "connectpanel.h"
+
+namespace spoonful::ui {
+
+BluetoothBox::BluetoothBox(QWidget *parent) : QGroupBox(parent), scan_(new BluetoothScan(this))
+{
+    scanButton_ = new QPushButton(this);
+    scanButton_->setObjectName(QStringLiteral("bluetoothScan"));
+    devices_ = new QListWidget(this);
+    devices_->setObjectName(QStringLiteral("bluetoothDevices"));
+    devices_->setMinimumHeight(fontMetrics().lineSpacing() * 5);
+    addressLabel_ = new QLabel(this);
+    address_ = new QLineEdit(this);
+    address_->setObjectName(QStringLiteral("bluetoothAddress"));
+    addressLabel_->setBuddy(address_);
+    pair_ = new QPushButton(this);
+    pair_->setObjectName(QStringLiteral("bluetoothPair"));
+    connect_ = new QPushButton(this);
+    connect_->setObjectName(QStringLiteral("bluetoothConnect"));
+    status_ = new QLabel(this);
+    status_->setObjectName(QStringLiteral("bluetoothStatus"));
+    status_->setWordWrap(true);
+    status_->setTextFormat(Qt::PlainText);
+
+    auto *address = new QHBoxLayout;
+    address->addWidget(addressLabel_);
+    address->addWidget(address_, 1);
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(pair_);
+    buttons->addWidget(connect_);
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(scanButton_, 0, Qt::AlignLeft);
+    layout->addWidget(devices_, 1);
+    layout->addLayout(address);
+    layout->addLayout(buttons);
+    layout->addWidget(status_);
+
+    connect(scan_, &BluetoothScan::devicesChanged, this, &BluetoothBox::showDevices);
+    connect(scan_, &BluetoothScan::message, this, &BluetoothBox::setMessage);
+    connect(scan_, &BluetoothScan::runningChanged, this, &BluetoothBox::showScanButton);
+    connect(scanButton_, &QPushButton::clicked, this, &BluetoothBox::scan);
+    connect(devices_, &QListWidget::currentItemChanged, this, [this](QListWidgetItem *item) {
+        if (item)
+            address_->setText(item->data(Qt::UserRole).toString());
+    });
+    connect(devices_, &QListWidget::itemActivated, this, [this] { requestConnect(); });
+    connect(address_, &QLineEdit::returnPressed, this, &BluetoothBox::requestConnect);
+    connect(connect_, &QPushButton::clicked, this, &BluetoothBox::requestConnect);
+    connect(pair_, &QPushButton::clicked, this, [this] {
+        const QBluetoothAddress address(address_->text().trimmed());
+        if (address.isNull())
+            setMessage(ConnectPanel::tr("Type or choose the robot's Bluetooth address first "
+                                        "(six pairs of hex digits, e.g. 98:D3:31:FB:2C:11)."), true);
+        else
+            scan_->pair(address);
+    });
+    retranslate();
+}
+
+QList<QWidget *> BluetoothBox::tabChain() const { return {scanButton_, devices_, address_, pair_, connect_}; }
+
+void BluetoothBox::requestConnect()
+{
+    const QBluetoothAddress address(address_->text().trimmed());
+    QString name;
+    for (const BluetoothScan::Device &d : scan_->devices())
+        if (d.address == address)
+            name = d.name;
+    emit connectRequested(address, name);
+}
+
+void BluetoothBox::scan()
+{
+    if (scan_->running()) {
+        scan_->stop();
+        setMessage(ConnectPanel::tr("Search stopped."), false);
+        return;
+    }
+    scan_->start();
+}
+
+void BluetoothBox::stopScan() { scan_->stop(); }
+
+void BluetoothBox::setAddress(const QBluetoothAddress &address)
+{
+    if (address_->text() != address.toString())
+        address_->setText(address.toString());
+}
+
+void BluetoothBox::setMessage(const QString &text, bool problem)
+{
+    message_ = text;
+    status_->setText(text);
+    QFont f = font();
+    f.setBold(problem);
+    status_->setFont(f);
+}
+
+QString BluetoothBox::message() const { return status_->text(); }
+
+void BluetoothBox::retranslate()
+{
+    setTitle(ConnectPanel::tr("Bluetooth (HC-06)"));
+    showScanButton();
+    devices_->setAccessibleName(ConnectPanel::tr("Bluetooth devices found"));
+    addressLabel_->setText(ConnectPanel::tr("Addr&ess:"));
+    address_->setPlaceholderText(ConnectPanel::tr("98:D3:31:FB:2C:11"));
+    address_->setAccessibleName(ConnectPanel::tr("Bluetooth address"));
+    pair_->setText(ConnectPanel::tr("P&air"));
+    pair_->setAccessibleName(ConnectPanel::tr("Pair with the Bluetooth device"));
+    connect_->setText(ConnectPanel::tr("Co&nnect"));
+    connect_->setAccessibleName(ConnectPanel::tr("Connect over Bluetooth"));
+    status_->setAccessibleName(ConnectPanel::tr("Bluetooth status"));
+    if (message_.isEmpty())
+        status_->setText(ConnectPanel::tr("Pair the robot's module once (PIN 1234), then connect."));
+    showDevices();
+}
+
+void BluetoothBox::changeEvent(QEvent *event)
+{
+    QGroupBox::changeEvent(event);
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+}
+
+void BluetoothBox::showScanButton()
+{
+    const bool running = scan_->running();
+    scanButton_->setText(running ? ConnectPanel::tr("Stop sear&ching") : ConnectPanel::tr("Search for devi&ces"));
+    scanButton_->setAccessibleName(running ? ConnectPanel::tr("Stop the Bluetooth search")
+                                           : ConnectPanel::tr("Search for Bluetooth devices"));
+}
+
+void BluetoothBox::showDevices()
+{
+    const QString current = address_->text();
+    devices_->clear();
+    for (const BluetoothScan::Device &d : scan_->devices()) {
+        QString text = QStringLiteral("%1  %2").arg(d.name.isEmpty() ? ConnectPanel::tr("(no name)") : d.name,
+                                                    d.address.toString());
+        if (d.paired)
+            text += QLatin1String("  ") + ConnectPanel::tr("(paired)");
+        if (d.likelyRobot)
+            text += QLatin1String("  ") + ConnectPanel::tr("- probably the robot");
+        auto *item = new QListWidgetItem(text, devices_);
+        item->setData(Qt::UserRole, d.address.toString());
+    }
+    if (address_->text() != current)
+        address_->setText(current);
+}
+
+} // namespace spoonful::ui

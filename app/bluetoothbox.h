@@ -1,0 +1,60 @@
+// bluetoothbox.h - the Connect view's Bluetooth: search (HC-06 modules first), pair, and
+// connect by a device found or an address typed in.
+//
+// The search and pairing are BluetoothScan's; its messages, and the box's own, show under the
+// fields (a problem in bold). Until there is one, the line says how to begin.
+#ifndef SPOONFUL_APP_BLUETOOTHBOX_H
+#define SPOONFUL_APP_BLUETOOTHBOX_H
+
+#include <QBluetoothAddress>
+#include <QGroupBox>
+#include <QList>
+
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QPushButton;
+
+namespace spoonful::ui {
+
+class BluetoothScan;
+
+class BluetoothBox : public QGroupBox {
+    Q_OBJECT
+public:
+    explicit BluetoothBox(QWidget *parent = nullptr);
+
+    void scan(); // starts the search, or stops the one running
+    void stopScan();
+    void setAddress(const QBluetoothAddress &address); // what the address field shows
+    void setMessage(const QString &text, bool problem);
+    QString message() const;
+    QList<QWidget *> tabChain() const; // the controls in their tab order
+
+signals:
+    // The address field as it is (null if it is no address), with the name the search found.
+    void connectRequested(const QBluetoothAddress &address, const QString &name);
+
+protected:
+    void changeEvent(QEvent *event) override;
+
+private:
+    void retranslate();
+    void requestConnect();
+    void showDevices();
+    void showScanButton();
+
+    BluetoothScan *scan_ = nullptr;
+    QString message_;
+    QPushButton *scanButton_ = nullptr;
+    QListWidget *devices_ = nullptr;
+    QLabel *addressLabel_ = nullptr;
+    QLineEdit *address_ = nullptr;
+    QPushButton *pair_ = nullptr;
+    QPushButton *connect_ = nullptr;
+    QLabel *status_ = nullptr;
+};
+
+} // namespace spoonful::ui
+
+#endif
