@@ -23,7 +23,10 @@ add_library(spoonful_core STATIC
   armgeometry.h armgeometry_p.h armgeometry.cpp armjog.cpp pathcheck.cpp
   profile.h profile.cpp
   profilestore.h profilestore.cpp
-  consolemodel.h consolemodel.cpp
+  consolemodel.h consolemodel.cpp consolelibrary.cpp
+  taughtcycle.h taughtcycle.cpp
+  voicepreview.h voicepreview.cpp
+  profileupload.h profileupload.cpp
   foodnames.h foodnames.cpp
   robotwords.h robotwords.cpp
   robotevent.h robotevent.cpp

@@ -3,10 +3,12 @@
 // The robot is the source of truth (design.md); the console keeps a profile of its own (the one
 // open in the pose library) and shows where the two differ. ConsoleModel holds that profile and
 // the ProfileStore, compares the profile with the robot's state, uploads it on request (never on
-// its own), and teaches poses only after the taught feeding cycle passes checkPath. The free
-// functions are the rules the views need (the cycle a pose belongs to, the calibration held in
-// the settings, food-name checks, the voice preview; what an event means is robotevent.h), so that app/ holds
-// views only. Messages are plain English for people, as the rest of core gives them.
+// its own; the sequence is ProfileUpload's), and teaches poses only after the taught feeding
+// cycle passes checkPath. The rules the views need live beside it, so that app/ holds views
+// only: the cycles a pose belongs to (taughtcycle.h), the arm model and its jogs
+// (armgeometry.h), food-name checks (foodnames.h), the voice preview (voicepreview.h) and what
+// an event means (robotevent.h). consolemodel.cpp holds the model's robot side,
+// consolelibrary.cpp its pose-library side. Messages are translated (spoonful::ConsoleModel).
 #ifndef SPOONFUL_CORE_CONSOLEMODEL_H
 #define SPOONFUL_CORE_CONSOLEMODEL_H
 
@@ -18,56 +20,20 @@
 #include <functional>
 #include <memory>
 
-#include "foodnames.h"
 #include "armgeometry.h"
+#include "foodnames.h"
 #include "profile.h"
 #include "profilestore.h"
 #include "robotevent.h"
 #include "settings.h"
+#include "taughtcycle.h"
 #include "voice.h"
+#include "voicepreview.h"
 
 namespace spoonful {
 
 class Connection;
 class RobotClient;
-
-// --- Rules taken from the settings ---------------------------------------------------------
-
-// (The calibration the settings hold is armgeometry.h's calibrationOf.)
-// The table plane in inches (the setting is in tenths of an inch).
-double tableInchesOf(const Settings &s);
-// The rules the firmware keeps: its table plane; level within checkPath's default tolerance.
-PathRules pathRulesOf(const Settings &s);
-ServoPose poseOf(const Settings &s, uint8_t slot);
-ServoPose poseOf(const proto::Telemetry &t);
-
-// One bowl's feeding cycle as the firmware drives it: rest, approach, dip, scoop, lift, mouth,
-// rest; the lift -> mouth move carries food. replaceSlot (if < kSlots) takes replacement.
-QVector<PathPoint> taughtCycle(const Settings &s, uint8_t bowl0, int replaceSlot = -1,
-                               const ServoPose &replacement = {});
-// The bowls whose cycle uses the slot: rest and mouth every bowl in use, a bowl slot its bowl.
-QVector<uint8_t> bowlsUsing(const Settings &s, uint8_t slot);
-// checkPath on every cycle that uses slot, with pose in it. The reason names the bowl first:
-// "bowl 1: segment 2 (b1.approach (new) -> b1.dip) at 10%: the spoon tip is 0.02 in below the table".
-PathCheck checkTaughtPose(const Settings &s, uint8_t slot, const ServoPose &pose);
-
-// --- Food names: foodnames.h (checkFoodName, foodRenames) ------------------------------------
-
-// --- Voice ---------------------------------------------------------------------------------
-
-// The phrase bytes the robot receives for text (RobotClient::voice sends them as "*...#").
-QByteArray voicePhrase(const QString &text);
-struct VoicePreview {
-    voice::Match match{voice::Kind::Empty, 0, 0, 0};
-    bool tooLong = false; // the robot would refuse the line (error:4) before matching it
-    int bowl = 0;         // 1-based, for Food and Ambiguous
-    int otherBowl = 0;    // 1-based, for Ambiguous
-    QString food, otherFood;
-};
-// What the robot will make of text: the firmware's matcher on the robot's foods in use.
-VoicePreview previewVoice(const QString &text, const Settings &robot);
-
-// --- The model -----------------------------------------------------------------------------
 
 class ConsoleModel : public QObject {
     Q_OBJECT
@@ -151,11 +117,8 @@ signals:
     void uploadProgress(int sent, int total);
 
 private:
-    struct UploadRun;
     struct FoodRun;
     void foodNext(const std::shared_ptr<FoodRun> &run);
-    void uploadNext(const std::shared_ptr<UploadRun> &run);
-    void uploadFinish(const std::shared_ptr<UploadRun> &run, bool ok, const QString &message);
     QString saveProfile(const Profile &p);
     void setOpen(const Profile &p);
     void rememberLast();
