@@ -146,8 +146,6 @@ void RobotClient::readAll(Callback done)
 
 void RobotClient::resync(Callback done) { readAll(std::move(done)); }
 
-bool RobotClient::absorb(const QByteArray &data) { return wire::absorbDataLine(data, state_); }
-
 void RobotClient::send(const QByteArray &line, Callback done) { enqueue(line, std::move(done), false); }
 void RobotClient::sendNext(const QByteArray &line, Callback done) { enqueue(line, std::move(done), true); }
 
@@ -192,7 +190,7 @@ void RobotClient::finish(RobotResult r)
         sinceTelemetry_.start(); // the silence of the EEPROM write is over
     r.data = currentData_;
     if (r.ok && !currentData_.isEmpty())
-        absorb(currentData_);
+        wire::absorbDataLine(currentData_, state_);
     Callback done = std::move(current_.done);
     current_ = Request();
     if (done)
@@ -218,14 +216,10 @@ void RobotClient::onBytes(const QByteArray &bytes)
             if (inFlight_)
                 currentData_ = l.text;
             break;
-        case WireLine::Kind::Ok: {
-            RobotResult r;
-            r.ok = true;
-            finish(r);
-            break;
-        }
+        case WireLine::Kind::Ok:
         case WireLine::Kind::Error: {
             RobotResult r;
+            r.ok = l.kind == WireLine::Kind::Ok;
             r.error = l.error;
             finish(r);
             break;

@@ -116,7 +116,6 @@ private:
     void checkSilence();
     void readAll(Callback done);
     void sendThenReadAll(const QByteArray &line, Callback done); // $L, $D: the robot's state changed
-    bool absorb(const QByteArray &data); // updates state_ from a data line
 
     QPointer<Link> link_;
     QList<QMetaObject::Connection> linkConnections_;
