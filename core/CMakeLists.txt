@@ -20,6 +20,7 @@ add_library(spoonful_core STATIC
   hc06setup.h hc06setup.cpp
   simlink.h simlink.cpp
   reconnector.h reconnector.cpp
+  linkconfig.h linkconfig.cpp
   armgeometry.h armgeometry_p.h armgeometry.cpp armjog.cpp pathcheck.cpp
   profile.h profile.cpp
   profilestore.h profilestore.cpp
