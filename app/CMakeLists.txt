@@ -17,6 +17,7 @@ set(APP_SOURCES
   bluetoothscan.h bluetoothscan.cpp
   screenshots.h screenshots.cpp
   livepanel.h livepanel.cpp
+  livereadouts.h livereadouts.cpp
   armview.h armview.cpp
   traceplot.h traceplot.cpp
   teachpanel.h teachpanel.cpp

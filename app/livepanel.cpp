@@ -2,10 +2,8 @@
 #include "livepanel.h"
 
 #include <QEvent>
-#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QProgressBar>
 #include <QSettings>
 #include <QSpinBox>
 #include <QSplitter>
@@ -14,10 +12,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "arm.h"
+#include "armgeometry.h"
 #include "armview.h"
 #include "connection.h"
-#include "armgeometry.h"
+#include "livereadouts.h"
 #include "traceplot.h"
 
 namespace spoonful {
@@ -32,42 +30,11 @@ constexpr double kZxFarthest = 240.0; // the sensor's range; 4095 (or anything b
 
 QSettings preferences() { return QSettings(QStringLiteral("Spoonful"), QStringLiteral("Spoonful Console")); }
 
-// QLabel repaints on every setText; at 20 Hz most texts do not change.
-void setText(QLabel *label, const QString &text)
-{
-    if (label->text() != text)
-        label->setText(text);
-}
-
 // The robot's own calibration; the defaults while the mirror holds none that is usable.
 Calibration robotCalibration(const Settings &s)
 {
     Calibration c = calibrationOf(s);
     return c.valid() ? c : Calibration::defaults();
-}
-
-bool inCycle(proto::State s)
-{
-    switch (s) {
-    case proto::State::Scooping:
-    case proto::State::Carrying:
-    case proto::State::Approaching:
-    case proto::State::AtMouth:
-    case proto::State::Eating:
-    case proto::State::Returning:
-        return true;
-    default:
-        return false;
-    }
-}
-
-QLabel *display(QWidget *parent, const char *name)
-{
-    auto *l = new QLabel(parent);
-    l->setObjectName(QLatin1String(name));
-    l->setWordWrap(true);
-    l->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    return l;
 }
 
 } // namespace
@@ -77,12 +44,12 @@ LivePanel::LivePanel(Connection *connection, QWidget *parent) : QWidget(parent),
     setObjectName(QStringLiteral("livePanel"));
 
     auto *outer = new QVBoxLayout(this);
-    banner_ = display(this, "liveBanner");
+    banner_ = liveDisplay(this, "liveBanner");
     QFont big = banner_->font();
     big.setBold(true);
     big.setPointSizeF(big.pointSizeF() * 1.3);
     banner_->setFont(big);
-    bannerDetail_ = display(this, "liveBannerDetail");
+    bannerDetail_ = liveDisplay(this, "liveBannerDetail");
     outer->addWidget(banner_);
     outer->addWidget(bannerDetail_);
 
@@ -93,29 +60,8 @@ LivePanel::LivePanel(Connection *connection, QWidget *parent) : QWidget(parent),
     contentLayout->setContentsMargins(0, 0, 0, 0);
 
     // The cycle and the robot's health, always at the top.
-    auto *status = new QGridLayout;
-    stateCaption_ = display(content_, "liveStateCaption");
-    state_ = display(content_, "liveState");
-    QFont stateFont = state_->font();
-    stateFont.setBold(true);
-    stateFont.setPointSizeF(stateFont.pointSizeF() * 1.6);
-    state_->setFont(stateFont);
-    bowl_ = display(content_, "liveBowl");
-    presence_ = display(content_, "livePresence");
-    zxHealth_ = display(content_, "liveZxHealth");
-    unsaved_ = display(content_, "liveUnsaved");
-    storeFault_ = display(content_, "liveStoreFault");
-    status->addWidget(stateCaption_, 0, 0);
-    status->addWidget(state_, 1, 0);
-    status->addWidget(bowl_, 2, 0);
-    status->addWidget(presence_, 0, 1);
-    status->addWidget(zxHealth_, 1, 1);
-    status->addWidget(unsaved_, 0, 2);
-    status->addWidget(storeFault_, 1, 2);
-    status->setColumnStretch(0, 2);
-    status->setColumnStretch(1, 2);
-    status->setColumnStretch(2, 2);
-    contentLayout->addLayout(status);
+    cycle_ = new CycleReadout(content_);
+    contentLayout->addWidget(cycle_);
 
     rows_ = new QSplitter(Qt::Vertical, content_);
     rows_->setObjectName(QStringLiteral("liveRows"));
@@ -128,40 +74,9 @@ LivePanel::LivePanel(Connection *connection, QWidget *parent) : QWidget(parent),
     armSplit_->setChildrenCollapsible(false);
     armView_ = new ArmView(armSplit_);
     armView_->setObjectName(QStringLiteral("liveArmView"));
-    auto *joints = new QWidget(armSplit_);
-    joints->setObjectName(QStringLiteral("liveJoints"));
-    auto *jointGrid = new QGridLayout(joints);
-    jointGrid->setContentsMargins(fontMetrics().averageCharWidth(), 0, 0, 0);
-    jointGrid->setVerticalSpacing(fontMetrics().height() / 4);
-    jointsTitle_ = display(joints, "liveJointsTitle");
-    QFont bold = jointsTitle_->font();
-    bold.setBold(true);
-    jointsTitle_->setFont(bold);
-    jointGrid->addWidget(jointsTitle_, 0, 0, 1, 3);
-    const int valueWidth = fontMetrics().horizontalAdvance(QStringLiteral("-180.0°")) +
-                           fontMetrics().averageCharWidth();
-    for (int j = 0; j < proto::kJoints; ++j) {
-        jointNames_[j] = display(joints, "");
-        jointNames_[j]->setObjectName(QStringLiteral("liveJointName%1").arg(j));
-        jointValues_[j] = display(joints, "");
-        jointValues_[j]->setObjectName(QStringLiteral("liveJointValue%1").arg(j));
-        jointValues_[j]->setWordWrap(false);
-        jointValues_[j]->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-        jointValues_[j]->setMinimumWidth(valueWidth);
-        jointGauges_[j] = new QProgressBar(joints);
-        jointGauges_[j]->setObjectName(QStringLiteral("liveJointGauge%1").arg(j));
-        jointGauges_[j]->setRange(arm::jointMin(uint8_t(j)), arm::jointMax(uint8_t(j)));
-        jointGauges_[j]->setValue(jointGauges_[j]->minimum());
-        jointGauges_[j]->setTextVisible(false);
-        jointNames_[j]->setBuddy(jointGauges_[j]);
-        jointGrid->addWidget(jointNames_[j], j + 1, 0);
-        jointGrid->addWidget(jointValues_[j], j + 1, 1);
-        jointGrid->addWidget(jointGauges_[j], j + 1, 2);
-    }
-    jointGrid->setColumnStretch(2, 1);
-    jointGrid->setRowStretch(proto::kJoints + 1, 1);
+    joints_ = new JointReadout(armSplit_);
     armSplit_->addWidget(armView_);
-    armSplit_->addWidget(joints);
+    armSplit_->addWidget(joints_);
     armSplit_->setStretchFactor(0, 3);
     armSplit_->setStretchFactor(1, 1);
 
@@ -178,7 +93,7 @@ LivePanel::LivePanel(Connection *connection, QWidget *parent) : QWidget(parent),
     distancePlot_->setYRange(0.0, kZxFarthest);
     distancePlot_->addReference(QString()); // 0: presence threshold
     distancePlot_->addReference(QString()); // 1: the mouth pose's distance (closer stops the arm)
-    distance_ = display(distanceBox, "liveDistance");
+    distance_ = liveDisplay(distanceBox, "liveDistance");
     distanceLayout->addWidget(distancePlot_, 1);
     distanceLayout->addWidget(distance_);
     auto *spoonBox = new QWidget(plotSplit_);
@@ -189,7 +104,7 @@ LivePanel::LivePanel(Connection *connection, QWidget *parent) : QWidget(parent),
     for (int i = 0; i < 3; ++i)
         spoonPlot_->addSeries(QString());
     spoonPlot_->setAutoRange(4.0);
-    spoonPosition_ = display(spoonBox, "liveSpoonPosition");
+    spoonPosition_ = liveDisplay(spoonBox, "liveSpoonPosition");
     spoonLayout->addWidget(spoonPlot_, 1);
     spoonLayout->addWidget(spoonPosition_);
     plotSplit_->addWidget(distanceBox);
@@ -201,7 +116,7 @@ LivePanel::LivePanel(Connection *connection, QWidget *parent) : QWidget(parent),
 
     // The history length is a preference: settable with or without a robot.
     auto *footer = new QHBoxLayout;
-    windowLabel_ = display(this, "liveWindowLabel");
+    windowLabel_ = liveDisplay(this, "liveWindowLabel");
     windowLabel_->setWordWrap(false);
     window_ = new QSpinBox(this);
     window_->setObjectName(QStringLiteral("liveWindow"));
@@ -259,6 +174,21 @@ void LivePanel::setWindowSeconds(int seconds)
     distancePlot_->setWindow(seconds);
     spoonPlot_->setWindow(seconds);
     preferences().setValue(QStringLiteral("live/window"), seconds);
+}
+
+bool LivePanel::inCycle(proto::State s)
+{
+    switch (s) {
+    case proto::State::Scooping:
+    case proto::State::Carrying:
+    case proto::State::Approaching:
+    case proto::State::AtMouth:
+    case proto::State::Eating:
+    case proto::State::Returning:
+        return true;
+    default:
+        return false;
+    }
 }
 
 QString LivePanel::stateText(proto::State state)
@@ -347,9 +277,6 @@ void LivePanel::addSample(const proto::Telemetry &t, double seconds)
     spoonPlot_->append(1, seconds, tip.y());
     spoonPlot_->append(2, seconds, tip.z());
 
-    for (int j = 0; j < proto::kJoints; ++j)
-        jointGauges_[j]->setValue(std::clamp(int(t.joints[j]), jointGauges_[j]->minimum(),
-                                             jointGauges_[j]->maximum()));
     refreshReadings();
 }
 
@@ -357,64 +284,23 @@ void LivePanel::addSample(const proto::Telemetry &t, double seconds)
 void LivePanel::refreshReadings()
 {
     const QLocale loc = locale();
+    QString food;
+    if (haveSample_ && connection_ && ready_)
+        food = QString::fromLatin1(connection_->client()->state().foods[(last_.flags >> proto::kFlagBowlShift) & 0x3]);
+    cycle_->showSample(haveSample_ ? &last_ : nullptr, food, cycleSeen_);
+    joints_->showSample(haveSample_ ? &last_ : nullptr);
     if (!haveSample_) {
-        const QString none = tr("–");
-        setText(state_, none);
-        setText(bowl_, tr("No spoonful yet"));
-        setText(presence_, tr("Presence: unknown"));
-        setText(zxHealth_, tr("Distance sensor: unknown"));
-        setText(unsaved_, tr("Settings: unknown"));
-        setText(storeFault_, tr("Robot memory: unknown"));
-        for (int j = 0; j < proto::kJoints; ++j)
-            setText(jointValues_[j], none);
-        setText(distance_, tr("Distance: –"));
-        setText(spoonPosition_, tr("Spoon: –"));
+        setLiveText(distance_, tr("Distance: –"));
+        setLiveText(spoonPosition_, tr("Spoon: –"));
         return;
     }
     const proto::Telemetry &t = last_;
-    setText(state_, proto::isState(uint8_t(t.state)) ? stateText(t.state) : tr("Unknown state"));
-
-    const int bowl = (t.flags >> proto::kFlagBowlShift) & 0x3;
-    QString food;
-    if (connection_ && ready_)
-        food = QString::fromLatin1(connection_->client()->state().foods[bowl]);
-    QString bowlText;
-    if (inCycle(t.state))
-        bowlText = food.isEmpty() ? tr("Bowl %1").arg(bowl + 1) : tr("Bowl %1: %2").arg(bowl + 1).arg(food);
-    else if (cycleSeen_)
-        bowlText = food.isEmpty() ? tr("Last spoonful: bowl %1").arg(bowl + 1)
-                                  : tr("Last spoonful: bowl %1 (%2)").arg(bowl + 1).arg(food);
-    else
-        bowlText = tr("No spoonful yet");
-    setText(bowl_, bowlText);
-
-    const bool zxOk = t.flags & proto::kFlagZxOk;
-    if (!zxOk)
-        setText(presence_, tr("Presence: unknown (no sensor reading)"));
-    else
-        setText(presence_, (t.flags & proto::kFlagPresent) ? tr("Someone is at the spoon")
-                                                           : tr("Nobody at the spoon"));
-    setText(zxHealth_, zxOk ? tr("Distance sensor working")
-                            : tr("⚠ Distance sensor not answering: the arm will not go to the mouth"));
-    setText(unsaved_, (t.flags & proto::kFlagUnsaved) ? tr("⚠ Unsaved changes: not yet stored on the robot")
-                                                      : tr("Settings stored on the robot"));
-    setText(storeFault_, (t.flags & proto::kFlagStoreFault)
-                             ? tr("⚠ The robot's memory was bad at start-up: it is using defaults")
-                             : tr("Robot memory good"));
-    QFont f = zxHealth_->font();
-    f.setBold(!zxOk);
-    zxHealth_->setFont(f);
-    f.setBold(t.flags & proto::kFlagStoreFault);
-    storeFault_->setFont(f);
-
-    for (int j = 0; j < proto::kJoints; ++j)
-        setText(jointValues_[j], tr("%1°").arg(loc.toString(t.joints[j] / 10.0, 'f', 1)));
-    setText(distance_, t.z <= kZxFarthest ? tr("Distance: %1").arg(loc.toString(int(t.z)))
-                                          : tr("Distance: nothing in range"));
+    setLiveText(distance_, t.z <= kZxFarthest ? tr("Distance: %1").arg(loc.toString(int(t.z)))
+                                              : tr("Distance: nothing in range"));
     const Eigen::Vector3d tip = armView_->tipPosition();
-    setText(spoonPosition_, tr("Spoon: x %1 in, y %2 in, z %3 in")
-                                .arg(loc.toString(tip.x(), 'f', 1), loc.toString(tip.y(), 'f', 1),
-                                     loc.toString(tip.z(), 'f', 1)));
+    setLiveText(spoonPosition_, tr("Spoon: x %1 in, y %2 in, z %3 in")
+                                    .arg(loc.toString(tip.x(), 'f', 1), loc.toString(tip.y(), 'f', 1),
+                                         loc.toString(tip.z(), 'f', 1)));
 }
 
 void LivePanel::refreshBanner()
@@ -444,8 +330,8 @@ void LivePanel::refreshBanner()
             detail = tr("Connect to a robot (or the simulated robot) to watch it work.");
         break;
     }
-    setText(banner_, title);
-    setText(bannerDetail_, detail);
+    setLiveText(banner_, title);
+    setLiveText(bannerDetail_, detail);
     banner_->setVisible(!title.isEmpty());
     bannerDetail_->setVisible(!detail.isEmpty());
 }
@@ -454,30 +340,6 @@ void LivePanel::retranslate()
 {
     banner_->setAccessibleName(tr("Connection"));
     bannerDetail_->setAccessibleName(tr("Connection details"));
-    setText(stateCaption_, tr("Feeding cycle"));
-    stateCaption_->setAccessibleName(tr("Feeding cycle"));
-    state_->setAccessibleName(tr("Cycle state"));
-    bowl_->setAccessibleName(tr("Bowl and food"));
-    presence_->setAccessibleName(tr("Presence"));
-    zxHealth_->setAccessibleName(tr("Distance sensor"));
-    unsaved_->setAccessibleName(tr("Unsaved changes"));
-    storeFault_->setAccessibleName(tr("Robot memory"));
-
-    setText(jointsTitle_, tr("Joints"));
-    jointsTitle_->setAccessibleName(tr("Joints"));
-    const QString names[proto::kJoints] = {tr("Base"),        tr("Shoulder"),   tr("Elbow"),
-                                           tr("Wrist pitch"), tr("Wrist roll"), tr("Gripper")};
-    for (int j = 0; j < proto::kJoints; ++j) {
-        setText(jointNames_[j], names[j]);
-        jointNames_[j]->setAccessibleName(tr("%1 joint").arg(names[j]));
-        jointValues_[j]->setAccessibleName(tr("%1 angle").arg(names[j]));
-        jointGauges_[j]->setAccessibleName(tr("%1 angle gauge").arg(names[j]));
-        const QLocale loc = locale();
-        jointGauges_[j]->setToolTip(tr("%1: %2° to %3°")
-                                        .arg(names[j], loc.toString(jointGauges_[j]->minimum() / 10.0, 'f', 1),
-                                             loc.toString(jointGauges_[j]->maximum() / 10.0, 'f', 1)));
-    }
-
     distancePlot_->setTitle(tr("ZX distance"));
     distancePlot_->setUnit(tr("sensor units, larger is farther"));
     distancePlot_->setSeriesName(0, tr("distance"));
@@ -498,7 +360,7 @@ void LivePanel::retranslate()
     spoonPlot_->setAccessibleDescription(tr("The spoon tip's x, y and z over time, in the arm's base frame"));
     spoonPosition_->setAccessibleName(tr("Spoon position"));
 
-    setText(windowLabel_, tr("Plot &history:"));
+    setLiveText(windowLabel_, tr("Plot &history:"));
     windowLabel_->setAccessibleName(tr("Plot history"));
     window_->setSuffix(tr(" s"));
     window_->setAccessibleName(tr("Plot history in seconds"));

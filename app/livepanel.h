@@ -7,6 +7,9 @@
 // the taught poses; and the spoon's x, y, z over time (the paper's Figure 6). Each sample only
 // appends points and updates labels, so keeping up with telemetry stays cheap. Without a robot
 // everything is greyed out under a "No robot connected" banner.
+// The readings in words are their own widgets (CycleReadout, JointReadout, in livereadouts.h),
+// speaking in this panel's translation context (LivePanel::tr); the panel keeps the banner,
+// the plots, the arm drawing and the history control, and feeds them all.
 #ifndef SPOONFUL_APP_LIVEPANEL_H
 #define SPOONFUL_APP_LIVEPANEL_H
 
@@ -16,7 +19,6 @@
 #include "protocol.h"
 
 class QLabel;
-class QProgressBar;
 class QSpinBox;
 class QSplitter;
 
@@ -27,6 +29,8 @@ class Connection;
 namespace ui {
 
 class ArmView;
+class CycleReadout;
+class JointReadout;
 class TracePlot;
 
 class LivePanel : public QWidget {
@@ -52,6 +56,8 @@ public:
 
     // The cycle state in the caregiver's words.
     static QString stateText(spoonful::proto::State state);
+    // The state is part of a spoonful (scooping to returning).
+    static bool inCycle(spoonful::proto::State state);
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -78,18 +84,8 @@ private:
     QSplitter *armSplit_ = nullptr;
     QSplitter *plotSplit_ = nullptr;
 
-    QLabel *stateCaption_ = nullptr;
-    QLabel *state_ = nullptr;
-    QLabel *bowl_ = nullptr;
-    QLabel *presence_ = nullptr;
-    QLabel *zxHealth_ = nullptr;
-    QLabel *unsaved_ = nullptr;
-    QLabel *storeFault_ = nullptr;
-
-    QLabel *jointsTitle_ = nullptr;
-    QLabel *jointNames_[proto::kJoints] = {};
-    QLabel *jointValues_[proto::kJoints] = {};
-    QProgressBar *jointGauges_[proto::kJoints] = {};
+    CycleReadout *cycle_ = nullptr;
+    JointReadout *joints_ = nullptr;
 
     ArmView *armView_ = nullptr;
     TracePlot *distancePlot_ = nullptr;

@@ -2,7 +2,7 @@
 // sideways, and levelling, with the spoon kept at its angle.
 //
 // Each click is one step of the chosen size ("teach/cartStep"), worked out by core's Cartesian
-// jogs (kinematics.h) and followed to its end by the JogRepeater: near the mouth the robot
+// jogs (armgeometry.h) and followed to its end by the JogRepeater: near the mouth the robot
 // takes a jog slowly, longer than one jog line keeps it going. Steps clicked faster than the
 // arm moves go on from the last target, not from wherever the arm is half way.
 #ifndef SPOONFUL_APP_SPOONJOGBOX_H

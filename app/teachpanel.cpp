@@ -1,5 +1,5 @@
 // teachpanel.cpp - see teachpanel.h. Views and flow only: the path check, the Cartesian jogs,
-// food-name rules and what events mean all come from core (consolemodel.h, kinematics.h).
+// food-name rules and what events mean all come from core (consolemodel.h, armgeometry.h).
 #include "teachpanel.h"
 
 #include <QAbstractButton>
