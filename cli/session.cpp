@@ -11,8 +11,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "bluetoothlink.h"
-#include "seriallink.h"
+#include "linkconfig.h"
 #include "sim_person.h"
 #include "sim_robot.h"
 #include "simlink.h"
@@ -174,7 +173,7 @@ void Session::onInterrupt()
 int Session::open()
 {
     clock_.start();
-    std::unique_ptr<Link> link;
+    LinkConfig config;
     switch (options_.kind) {
     case LinkOptions::Kind::Sim: {
         SimLink::Options so;
@@ -187,18 +186,21 @@ int Session::open()
         // Small steps of simulated time, so that replies and telemetry are not bunched up and
         // the jog dead-man (500 ms of robot time) is fed in time at high speeds.
         so.tickMs = qBound(1, int(10.0 / options_.speed), 10);
-        auto s = std::make_unique<SimLink>(so);
-        sim_ = s.get();
-        link = std::move(s);
+        config = LinkConfig::simulated(so);
         break;
     }
     case LinkOptions::Kind::Serial:
-        link = std::make_unique<SerialLink>(options_.port, options_.baud);
+        config = LinkConfig::serial(options_.port, options_.baud);
         break;
     case LinkOptions::Kind::Bluetooth:
-        link = std::make_unique<BluetoothLink>(QBluetoothAddress(options_.bluetooth), QStringLiteral("HC-06"));
+        config = LinkConfig::bluetooth(options_.bluetooth, QStringLiteral("HC-06"));
         break;
     }
+    QString problem;
+    std::unique_ptr<Link> link = makeLink(config, &problem);
+    if (!link)
+        return fail(c_, LinkFailed, problem);
+    sim_ = qobject_cast<SimLink *>(link.get());
     Link *raw = link.get();
     connect(raw, &Link::failed, this, [this](Link::Failure, const QString &message) {
         if (!ready_)
