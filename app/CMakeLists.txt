@@ -19,6 +19,7 @@ set(APP_SOURCES
   livepanel.h livepanel.cpp
   livereadouts.h livereadouts.cpp
   armview.h armview.cpp
+  armdrawing.h armdrawing.cpp
   traceplot.h traceplot.cpp
   teachpanel.h teachpanel.cpp
   jointjogbox.h jointjogbox.cpp

@@ -5,7 +5,7 @@
 // Both show the links base - shoulder - elbow - wrist, the spoon (wrist to tip) drawn apart
 // from the arm, the table plane, and the taught poses as faint labelled spoon tips. Every
 // position comes from core forwardKinematics() under the robot's calibration; the view only
-// projects and scales it to fit. Colours come from the palette.
+// projects and scales it to fit (ArmDrawing). Colours come from the palette.
 #ifndef SPOONFUL_APP_ARMVIEW_H
 #define SPOONFUL_APP_ARMVIEW_H
 
@@ -13,6 +13,7 @@
 #include <QVector>
 #include <QWidget>
 
+#include "armdrawing.h"
 #include "armgeometry.h"
 
 namespace spoonful {
@@ -52,6 +53,10 @@ public:
     Eigen::Vector3d markerTip(int index) const;
     QString markerLabel(int index) const;
 
+    // A slot's name as the drawing labels it; which slots carry a label at all.
+    static QString slotLabel(uint8_t slot);
+    static bool labelled(uint8_t slot);
+
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 
@@ -62,16 +67,7 @@ protected:
     void focusOutEvent(QFocusEvent *event) override;
 
 private:
-    struct Ghost {
-        uint8_t slot;
-        ArmFrames frames;
-    };
     void retranslate();
-    void paintSide(QPainter &p, const QRectF &area) const;
-    void paintTop(QPainter &p, const QRectF &area) const;
-    void paintScale(QPainter &p, const QRectF &area, double scale) const;
-    QString slotLabel(uint8_t slot) const;
-    bool labelled(uint8_t slot) const;
 
     static constexpr int kFrameMs = 33; // up to 30 frames a second: every real sample drawn
     QTimer repaint_;
@@ -81,7 +77,7 @@ private:
     bool hasPose_ = false;
     double table_ = 0.0;
     QVector<Marker> markerPoses_;
-    QVector<Ghost> markers_;
+    QVector<ArmGhost> markers_;
 };
 
 } // namespace ui
