@@ -21,6 +21,7 @@ set(APP_SOURCES
   armview.h armview.cpp
   armdrawing.h armdrawing.cpp
   traceplot.h traceplot.cpp
+  traceplotdrawing.h traceplotdrawing.cpp
   teachpanel.h teachpanel.cpp
   jointjogbox.h jointjogbox.cpp
   spoonjogbox.h spoonjogbox.cpp

@@ -1,5 +1,7 @@
-// traceplot.cpp - see traceplot.h.
+// traceplot.cpp - see traceplot.h. Ticks and the thinned lines are drawn by traceplotdrawing.cpp.
 #include "traceplot.h"
+
+#include "traceplotdrawing.h"
 
 #include <QLocale>
 #include <QPainter>
@@ -7,34 +9,11 @@
 #include <QPaintEvent>
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
 
 namespace spoonful {
 namespace ui {
 
-namespace {
-
-// A tick step of 1, 2 or 5 times a power of ten that cuts span into about `count` pieces.
-double niceStep(double span, int count)
-{
-    if (!(span > 0) || count < 1)
-        return 1.0;
-    const double raw = span / count;
-    const double power = std::pow(10.0, std::floor(std::log10(raw)));
-    for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (raw <= m * power)
-            return m * power;
-    return 10.0 * power;
-}
-
-QString tickText(double v, double step)
-{
-    const int decimals = step >= 1.0 ? 0 : int(std::ceil(-std::log10(step)));
-    return QLocale().toString(v, 'f', decimals);
-}
-
-} // namespace
 
 TracePlot::TracePlot(QWidget *parent) : QWidget(parent)
 {
@@ -316,15 +295,14 @@ void TracePlot::paintEvent(QPaintEvent *)
 
     const double t1 = latest_;
     const double t0 = latest_ - window_;
-    auto px = [&](double t) { return plot.left() + (t - t0) / window_ * plot.width(); };
-    auto py = [&](double v) { return plot.top() + (hi - v) / (hi - lo) * plot.height(); };
+    const PlotFrame frame{plot, t0, window_, lo, hi};
 
     // Grid and tick labels.
     QColor grid = pal.color(QPalette::Text);
     grid.setAlpha(40);
     QColor tickColour = pal.color(QPalette::WindowText);
     for (double v = std::ceil(lo / yStep) * yStep; v <= hi + yStep / 1000; v += yStep) {
-        const double y = py(v);
+        const double y = frame.y(v);
         p.setPen(grid);
         p.drawLine(QPointF(plot.left(), y), QPointF(plot.right(), y));
         p.setPen(tickColour);
@@ -335,7 +313,7 @@ void TracePlot::paintEvent(QPaintEvent *)
     }
     const double tStep = std::max(1.0, niceStep(window_, 6));
     for (double ago = 0; ago <= window_ + 1e-9; ago += tStep) {
-        const double x = px(t1 - ago);
+        const double x = frame.x(t1 - ago);
         p.setPen(grid);
         p.drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
         p.setPen(tickColour);
@@ -356,7 +334,7 @@ void TracePlot::paintEvent(QPaintEvent *)
         QColor c = pal.color(QPalette::Text);
         c.setAlpha(170);
         p.setPen(QPen(c, 1.5, Qt::DashLine));
-        const double y = py(r.value);
+        const double y = frame.y(r.value);
         p.drawLine(QPointF(plot.left(), y), QPointF(plot.right(), y));
         const QString text = tr("%1 %2").arg(r.label, QLocale().toString(r.value, 'g', 4));
         const int w = fm.horizontalAdvance(text);
@@ -370,48 +348,7 @@ void TracePlot::paintEvent(QPaintEvent *)
         // Flat caps and bevel joins: round ones cost the raster engine more than twice as much.
         p.setPen(QPen(seriesColour(i), 2, Qt::PenStyle(Qt::SolidLine + i % 3), Qt::FlatCap,
                       Qt::BevelJoin));
-        QVector<QPointF> run;
-        run.reserve(plot.width() * 4);
-        int column = INT_MIN;
-        double first = 0, least = 0, most = 0, last = 0;
-        auto flushColumn = [&] {
-            if (column == INT_MIN)
-                return;
-            run << QPointF(column, py(first));
-            if (least != first)
-                run << QPointF(column, py(least));
-            if (most != least)
-                run << QPointF(column, py(most));
-            if (last != most)
-                run << QPointF(column, py(last));
-            column = INT_MIN;
-        };
-        auto flushRun = [&] {
-            flushColumn();
-            if (run.size() == 1)
-                p.drawPoint(run.front());
-            else if (run.size() > 1)
-                p.drawPolyline(run.constData(), run.size());
-            run.clear();
-        };
-        for (int k = s.head; k < s.points.size(); ++k) {
-            const QPointF &pt = s.points[k];
-            if (std::isnan(pt.y())) {
-                flushRun();
-                continue;
-            }
-            const int c = int(std::floor(px(pt.x())));
-            if (c != column) {
-                flushColumn();
-                column = c;
-                first = least = most = last = pt.y();
-            } else {
-                least = std::min(least, pt.y());
-                most = std::max(most, pt.y());
-                last = pt.y();
-            }
-        }
-        flushRun();
+        drawThinnedRuns(p, s.points.constData() + s.head, s.points.constData() + s.points.size(), frame);
     }
     p.restore();
 
