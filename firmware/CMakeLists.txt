@@ -12,6 +12,7 @@ add_library(spoonful_firmware STATIC
   ${FW_SRC}/lineinput.cpp
   ${FW_SRC}/report.cpp
   ${FW_SRC}/feeding.cpp
+  ${FW_SRC}/command_line.cpp
   ${FW_SRC}/commands.cpp
   ${FW_SRC}/robot.cpp
 )

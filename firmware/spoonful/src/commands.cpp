@@ -1,9 +1,8 @@
 // commands.cpp - see commands.h and docs/protocol.md.
 #include "commands.h"
 
-#include <string.h>
-
 #include "arm.h"
+#include "command_line.h"
 #include "kinematics.h"
 #include "platform.h"
 #include "robot.h"
@@ -17,81 +16,9 @@ using proto::Setting;
 namespace {
 
 const char kFirmwareVersion[] SF_FLASH = "0.1.0";
-const uint8_t kMaxArgs = 8;
-
-struct Token {
-    const char *p;
-    uint8_t n;
-};
-
-// Splits "name args..." (after the '$') into tokens; name ends at ' ' or '='.
-struct Parsed {
-    Token name;
-    bool assign;      // "$name=value"
-    Token value;      // after '='
-    Token args[kMaxArgs];
-    uint8_t count;
-    bool tooMany;
-};
-
-bool isSpace(char c) { return c == ' ' || c == '\t'; }
-
-Parsed parse(const char *text, uint8_t length)
-{
-    Parsed r = {};
-    uint8_t i = 1; // skip '$'
-    r.name.p = text + i;
-    while (i < length && !isSpace(text[i]) && text[i] != '=')
-        ++i;
-    r.name.n = static_cast<uint8_t>(text + i - r.name.p);
-    if (i < length && text[i] == '=') {
-        r.assign = true;
-        r.value.p = text + i + 1;
-        r.value.n = static_cast<uint8_t>(length - i - 1);
-        return r;
-    }
-    while (i < length) {
-        while (i < length && isSpace(text[i]))
-            ++i;
-        if (i == length)
-            break;
-        Token t = {text + i, 0};
-        while (i < length && !isSpace(text[i]))
-            ++i;
-        t.n = static_cast<uint8_t>(text + i - t.p);
-        if (r.count == kMaxArgs) {
-            r.tooMany = true;
-            break;
-        }
-        r.args[r.count++] = t;
-    }
-    return r;
-}
-
-char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
-
-bool is(const Token &t, const char *flashWord)
-{
-    uint8_t i = 0;
-    for (; i < t.n; ++i) {
-        char w = static_cast<char>(sf_flash_byte(flashWord + i));
-        if (w == 0 || lower(t.p[i]) != w)
-            return false;
-    }
-    return sf_flash_byte(flashWord + i) == 0;
-}
-
-bool parsePose(const Token *args, int16_t pose[proto::kJoints])
-{
-    for (uint8_t j = 0; j < proto::kJoints; ++j)
-        if (!proto::parseDeci(args[j].p, args[j].n, pose[j]))
-            return false;
-    return true;
-}
-
 } // namespace
 
-// The handlers are members of this local class so they can reach Robot's internals.
+// One line's run: the handlers share the robot and the time the line was taken.
 class CommandRun {
 public:
     CommandRun(Robot &r, uint32_t now) : r_(r), now_(now) {}
@@ -106,9 +33,8 @@ private:
     Error jog(const Parsed &p);
     Error version();
     Error status();
-    bool editable() const { return r_.feeding_.mayEditSettings(); }
+    bool editable() const { return r_.feeding().mayEditSettings(); }
     bool settingsKeepArmAbove(const Settings &s) const;
-    bool armStaysAbove(bool fromStore);
 
     Robot &r_;
     uint32_t now_;
@@ -120,10 +46,10 @@ void Commands::execute(Robot &robot, const LineInput::Line &line, uint32_t now)
     if (line.error != Error::None) {
         // A damaged line is never executed, but a stop word in it still stops (rule 9).
         if (line.stopWord) {
-            robot.report_.event(Event::VoiceStop);
+            robot.report().event(Event::VoiceStop);
             robot.stop(now);
         }
-        robot.report_.error(line.error);
+        robot.report().error(line.error);
     }
     else if (line.kind == LineInput::Kind::Voice)
         run.voice(line);
@@ -134,11 +60,12 @@ void Commands::execute(Robot &robot, const LineInput::Line &line, uint32_t now)
 void CommandRun::voice(const LineInput::Line &line)
 {
     const char *foods[proto::kMaxBowls];
-    uint8_t bowls = static_cast<uint8_t>(r_.settings_.value(Setting::Bowls));
+    const Settings &s = r_.settings();
+    uint8_t bowls = static_cast<uint8_t>(s.value(Setting::Bowls));
     for (uint8_t i = 0; i < proto::kMaxBowls; ++i)
-        foods[i] = i < bowls ? r_.settings_.foods[i] : "";
+        foods[i] = i < bowls ? s.foods[i] : "";
     voice::Match m = voice::match(line.text, line.length, foods, proto::kMaxBowls);
-    Report &out = r_.report_;
+    Report &out = r_.report();
     Error e = Error::None;
     switch (m.kind) {
     case voice::Kind::Stop:
@@ -147,13 +74,13 @@ void CommandRun::voice(const LineInput::Line &line)
         break;
     case voice::Kind::Resume:
         out.event(Event::VoiceResume);
-        e = r_.feeding_.resume(now_);
+        e = r_.feeding().resume(now_);
         if (e == Error::None)
             out.event(Event::Resume);
         break;
     case voice::Kind::Food:
         out.event(Event::VoiceFood, m.food);
-        e = r_.feeding_.feed(m.food, now_);
+        e = r_.feeding().feed(m.food, now_);
         break;
     case voice::Kind::Ambiguous:
         out.event(Event::VoiceAmbiguous, m.food, m.other);
@@ -180,15 +107,15 @@ void CommandRun::command(const LineInput::Line &line)
     Parsed p = parse(line.text, line.length);
     Error e = p.tooMany ? Error::Malformed : run(p);
     if (e == Error::None)
-        r_.report_.ok();
+        r_.report().ok();
     else
-        r_.report_.error(e);
+        r_.report().error(e);
 }
 
 Error CommandRun::run(const Parsed &p)
 {
     const Token &n = p.name;
-    FeedingCycle &f = r_.feeding_;
+    FeedingCycle &f = r_.feeding();
     if (n.n > 2 || p.assign)
         return setting(p);
     const char c = n.n > 0 ? lower(n.p[0]) : 0;
@@ -215,7 +142,7 @@ Error CommandRun::run(const Parsed &p)
     case 'r': {
         Error e = f.resume(now_);
         if (e == Error::None)
-            r_.report_.event(Event::Resume);
+            r_.report().event(Event::Resume);
         return e;
     }
     case 'h': return f.home(now_);
@@ -225,7 +152,7 @@ Error CommandRun::run(const Parsed &p)
             return Error::Malformed;
         if (hz < 0 || hz > proto::kTelemetryMaxHz)
             return Error::OutOfRange;
-        r_.telemetryHz_ = static_cast<uint8_t>(hz);
+        r_.setTelemetryRate(static_cast<uint8_t>(hz));
         return Error::None;
     }
     case 'f': {
@@ -244,31 +171,24 @@ Error CommandRun::run(const Parsed &p)
     }
     case 'w':
         // EEPROM writes take 3.4 ms a byte and block: only while the arm stands still.
-        if (r_.motion_.moving())
+        if (r_.motion().moving())
             return Error::Busy;
-        if (!storeSave(*r_.hal_, r_.settings_))
-            return Error::StoreFailed;
-        r_.unsaved_ = false;
-        r_.storeStatus_ = StoreStatus::Ok;
-        return Error::None;
+        return r_.store().save(r_.hal()) ? Error::None : Error::StoreFailed;
     case 'l':
-        if (!editable() || r_.motion_.moving())
+        if (!editable() || r_.motion().moving())
             return Error::Busy;
         // Check before touching the settings in RAM: a bad store must not cost the edits.
-        if (storeCheck(*r_.hal_) != StoreStatus::Ok)
+        if (storeCheck(r_.hal()) != StoreStatus::Ok)
             return Error::StoreFailed;
-        if (!armStaysAbove(true))
+        if (!r_.store().keepsAbove(r_.hal(), true, r_.motion().output()))
             return Error::BelowTable;
-        r_.storeStatus_ = storeLoad(*r_.hal_, r_.settings_);
-        r_.unsaved_ = false;
-        return r_.storeStatus_ == StoreStatus::Ok ? Error::None : Error::StoreFailed;
+        return r_.store().load(r_.hal()) == StoreStatus::Ok ? Error::None : Error::StoreFailed;
     case 'd':
         if (!editable())
             return Error::Busy;
-        if (!armStaysAbove(false))
+        if (!r_.store().keepsAbove(r_.hal(), false, r_.motion().output()))
             return Error::BelowTable;
-        loadDefaults(r_.settings_);
-        r_.unsaved_ = true;
+        r_.store().defaults();
         return Error::None;
     default:
         return Error::UnknownCommand;
@@ -277,7 +197,7 @@ Error CommandRun::run(const Parsed &p)
 
 Error CommandRun::version()
 {
-    Report &out = r_.report_;
+    Report &out = r_.report();
     out.start('$');
     out.add(SF_STR("V spoonful proto="));
     out.addInt(proto::kVersion);
@@ -295,7 +215,7 @@ Error CommandRun::status()
 {
     proto::Telemetry t;
     r_.telemetry(t, now_);
-    Report &out = r_.report_;
+    Report &out = r_.report();
     out.start('$');
     out.add(SF_STR("S state="));
     out.addChar(static_cast<char>(t.state));
@@ -313,26 +233,9 @@ Error CommandRun::status()
     return Error::None;
 }
 
-// $L and $D bring a whole new set: would the arm, where it stands, be above the new table
-// plane under the new calibration? (Their poses are above it: the store and the defaults see to
-// that.) Only the values decide it, so they alone are tried in place and put back.
-bool CommandRun::armStaysAbove(bool fromStore)
-{
-    int16_t *values = r_.settings_.values;
-    int16_t kept[proto::kNumericSettings];
-    memcpy(kept, values, sizeof kept);
-    if (fromStore)
-        storeReadValues(*r_.hal_, values);
-    else
-        loadDefaultValues(values);
-    bool above = aboveTable(r_.settings_, r_.motion_.output());
-    memcpy(values, kept, sizeof kept);
-    return above;
-}
-
 bool CommandRun::settingsKeepArmAbove(const Settings &s) const
 {
-    if (!aboveTable(s, r_.motion_.output()))
+    if (!aboveTable(s, r_.motion().output()))
         return false;
     for (uint8_t slot = 0; slot < proto::kSlots; ++slot)
         if (!aboveTable(s, s.pose(slot)))
@@ -345,11 +248,12 @@ Error CommandRun::setting(const Parsed &p)
     int8_t id = proto::parseSettingName(p.name.p, p.name.n);
     if (id < 0)
         return Error::UnknownCommand;
-    Settings &s = r_.settings_;
+    SettingsStore &store = r_.store();
+    Settings &s = store.edit();
     Setting which = static_cast<Setting>(id);
     bool food = id >= proto::kNumericSettings;
     uint8_t bowl = static_cast<uint8_t>(id - proto::kNumericSettings);
-    Report &out = r_.report_;
+    Report &out = r_.report();
     if (!p.assign) {
         if (p.count != 0)
             return Error::Malformed;
@@ -379,7 +283,7 @@ Error CommandRun::setting(const Parsed &p)
             return Error::Busy;
         for (uint8_t i = 0; i <= proto::kFoodNameMax; ++i)
             s.foods[bowl][i] = i < p.value.n ? name[i] : 0;
-        r_.unsaved_ = true;
+        store.edited();
         return Error::None;
     }
     int32_t v;
@@ -398,7 +302,7 @@ Error CommandRun::setting(const Parsed &p)
         return Error::BelowTable;
     }
     if (old != s.values[id])
-        r_.unsaved_ = true;
+        store.edited();
     return Error::None;
 }
 
@@ -409,10 +313,11 @@ Error CommandRun::pose(const Parsed &p)
     int8_t slot = proto::parseSlot(p.args[0].p, p.args[0].n);
     if (slot < 0)
         return Error::OutOfRange;
-    Settings &s = r_.settings_;
+    SettingsStore &store = r_.store();
+    Settings &s = store.edit();
     if (p.count == 1) {
         char name[12];
-        Report &out = r_.report_;
+        Report &out = r_.report();
         out.start('$');
         out.add(SF_STR("P "));
         out.addRam(name, proto::slotName(static_cast<uint8_t>(slot), name));
@@ -427,7 +332,7 @@ Error CommandRun::pose(const Parsed &p)
     bool here = p.count == 2 && is(p.args[1], SF_STR("here"));
     if (here) {
         for (uint8_t j = 0; j < proto::kJoints; ++j)
-            pose[j] = r_.motion_.output()[j];
+            pose[j] = r_.motion().output()[j];
     } else if (p.count != 1 + proto::kJoints || !parsePose(p.args + 1, pose)) {
         return Error::Malformed;
     }
@@ -435,26 +340,26 @@ Error CommandRun::pose(const Parsed &p)
         return Error::OutOfRange;
     if (!aboveTable(s, pose))
         return Error::BelowTable;
-    if (!editable() || (here && r_.motion_.moving()))
+    if (!editable() || (here && r_.motion().moving()))
         return Error::Busy;
     for (uint8_t j = 0; j < proto::kJoints; ++j)
         s.poses[slot][j] = pose[j];
     if (here && slot == proto::kSlotMouth) {
         // Teaching the mouth also teaches how close the face is there; a little margin below it
         // keeps sensor noise from stopping every approach.
-        uint16_t z = r_.zx_.z(now_);
+        uint16_t z = r_.zx().z(now_);
         if (z != proto::kNoDistance)
             s.values[static_cast<uint8_t>(Setting::MouthZ)] = static_cast<int16_t>(z > 5 ? z - 5 : 1);
     }
-    r_.unsaved_ = true;
+    store.edited();
     return Error::None;
 }
 
 Error CommandRun::jog(const Parsed &p)
 {
     int16_t target[proto::kJoints];
-    FeedingCycle &f = r_.feeding_;
-    const int16_t *base = f.state() == proto::State::Jogging ? f.jogTarget() : r_.motion_.output();
+    FeedingCycle &f = r_.feeding();
+    const int16_t *base = f.state() == proto::State::Jogging ? f.jogTarget() : r_.motion().output();
     for (uint8_t j = 0; j < proto::kJoints; ++j)
         target[j] = base[j];
     if (p.name.n == 2) { // $JP a1..a6

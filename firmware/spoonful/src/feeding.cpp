@@ -48,6 +48,31 @@ void FeedingCycle::holdAs(State interrupted)
     state_ = State::Held;
 }
 
+void FeedingCycle::holdHere()
+{
+    motion_->hold();
+    if (state_ == State::Starting || state_ == State::Held)
+        return;
+    if (state_ == State::Idle || state_ == State::Jogging)
+        state_ = State::Idle; // nothing to come back to
+    else
+        holdAs(state_);
+}
+
+void FeedingCycle::holdAtFace(bool closer, uint32_t now)
+{
+    motion_->hold();
+    if (inCycle(state_)) {
+        if (closer)
+            cycleEvent(CycleEvent::Close);
+        cycleEvent(CycleEvent::Eating);
+        enter(State::Eating, now);
+    } else {
+        report_->event(Event::Close);
+        enter(State::Idle, now);
+    }
+}
+
 void FeedingCycle::endCycle(CycleEvent e)
 {
     if (!cycleOpen_)
@@ -210,18 +235,6 @@ Error FeedingCycle::jog(const int16_t target[proto::kJoints], uint32_t now)
     return Error::None;
 }
 
-void FeedingCycle::stop()
-{
-    motion_->hold();
-    if (state_ == State::Starting || state_ == State::Held)
-        return;
-    if (state_ == State::Idle || state_ == State::Jogging) {
-        state_ = State::Idle; // nothing to come back to
-        return;
-    }
-    holdAs(state_);
-}
-
 Error FeedingCycle::resume(uint32_t now)
 {
     if (state_ != State::Held)
@@ -244,16 +257,6 @@ void FeedingCycle::reset()
     endCycle(CycleEvent::Abort); // if one is open
     if (state_ != State::Starting)
         state_ = State::Idle;
-}
-
-void FeedingCycle::safetyHold()
-{
-    if (state_ == State::Jogging || state_ == State::Idle) {
-        state_ = State::Idle;
-        return;
-    }
-    if (state_ != State::Held && state_ != State::Starting)
-        holdAs(state_);
 }
 
 void FeedingCycle::startupDone()
@@ -308,40 +311,23 @@ void FeedingCycle::onFrame(uint32_t now)
         seen_ = true;
         lastSeen_ = now;
     }
+    // Rule 3 on the way in: the face is closer than the taught mouth. And for motion already
+    // under way: the person came to the spoon while it was leaving or passing the face.
+    bool closer = false, atFace;
     if (approaching()) {
         if (!zx_->ok()) { // rule 4 on the way in, whatever brought the arm here
-            motion_->hold();
-            if (state_ == State::Jogging)
-                enter(State::Idle, now);
-            else
-                holdAs(state_);
+            holdHere();
             return;
         }
         uint16_t z = zx_->z(now);
         int16_t mouthZ = settings_->value(Setting::MouthZ);
-        if (mouthZ > 0 && z != proto::kNoDistance && z < static_cast<uint16_t>(mouthZ)) {
-            motion_->hold(); // rule 3: the face is closer than the taught mouth
-            if (inCycle(state_)) {
-                cycleEvent(CycleEvent::Close);
-                cycleEvent(CycleEvent::Eating);
-                enter(State::Eating, now);
-            } else {
-                report_->event(Event::Close);
-                enter(State::Idle, now);
-            }
-            return;
-        }
-    } else if (motion_->moving() && personNear(now) && nearMouth(*settings_, motion_->output())) {
-        // Rule 3 for motion already under way: the person came to the spoon while it was
-        // leaving or passing the face. It stops there; in a cycle they are eating again.
-        motion_->hold();
-        if (inCycle(state_)) {
-            cycleEvent(CycleEvent::Eating);
-            enter(State::Eating, now);
-        } else {
-            report_->event(Event::Close);
-            enter(State::Idle, now);
-        }
+        closer = mouthZ > 0 && z != proto::kNoDistance && z < static_cast<uint16_t>(mouthZ);
+        atFace = closer;
+    } else {
+        atFace = motion_->moving() && personNear(now) && nearMouth(*settings_, motion_->output());
+    }
+    if (atFace) {
+        holdAtFace(closer, now);
         return;
     }
     switch (state_) {
@@ -356,7 +342,7 @@ void FeedingCycle::onFrame(uint32_t now)
         return;
     case State::AtMouth:
         if (!zx_->ok()) {
-            holdAs(state_);
+            holdHere();
         } else if (zx_->present(now, presence)) {
             cycleEvent(CycleEvent::Eating);
             enter(State::Eating, now);
@@ -369,7 +355,7 @@ void FeedingCycle::onFrame(uint32_t now)
         return;
     case State::Eating:
         if (!zx_->ok()) {
-            holdAs(state_);
+            holdHere();
         } else if (zx_->present(now, presence)) {
             since_ = now; // still there: the draw-back time starts again
         } else if (now - since_ >= static_cast<uint32_t>(settings_->value(Setting::Drawback))) {

@@ -47,14 +47,14 @@ public:
     proto::Error home(uint32_t now) { return goTo(proto::kSlotRest, now, true); }
     proto::Error jog(const int16_t target[proto::kJoints], uint32_t now);
     proto::Error resume(uint32_t now);
-    void stop();
+    void stop() { holdHere(); }
     void reset();
     // Settings may change only when nothing relies on the old ones.
     bool mayEditSettings() const;
 
     void startupDone();                        // the soft start has finished
     void onFrame(uint32_t now);                // after Motion::step(), once per frame
-    void safetyHold();                         // a frame was refused (table plane)
+    void safetyHold() { holdHere(); }          // a frame was refused (table plane)
     // After a reset that cut cycle bowl0 short: report its end (the cycle is gone).
     void cycleLost(uint8_t bowl0) { bowl0_ = bowl0; cycleEvent(CycleEvent::Abort); }
 
@@ -68,6 +68,11 @@ private:
     proto::Error mayMove(uint32_t now, const int16_t *target) const; // both gates
     void enter(proto::State s, uint32_t now);
     void holdAs(proto::State interrupted);     // Held, remembering what to resume
+    // Stops the arm where it is: Held if there is something to resume, else Idle.
+    void holdHere();
+    // Rule 3: stops the arm at the face; in a cycle the person is eating (closer: they came
+    // nearer than the taught mouth), outside one it ends the move.
+    void holdAtFace(bool closer, uint32_t now);
     void endCycle(CycleEvent e);               // Abort or Done, once per cycle
     void startMove(uint8_t slot, uint32_t now);
     void arrived(uint32_t now);

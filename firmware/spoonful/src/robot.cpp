@@ -22,9 +22,8 @@ void Robot::begin(Hal &hal)
     if (hal_->serialTxFree() > 0)
         hal_->serialWrite(&newline, 1);
     report_.event(Event::Boot, static_cast<uint8_t>(hal_->resetCause()));
-    storeStatus_ = storeLoad(*hal_, settings_);
-    report_.event(Event::Store, static_cast<uint8_t>(storeStatus_));
-    unsaved_ = false;
+    store_.begin(*hal_);
+    report_.event(Event::Store, static_cast<uint8_t>(store_.status()));
     zx_.begin(*hal_, now);
     zx_.takeFaultChange();
     report_.event(Event::Zx, static_cast<uint8_t>(zx_.fault()));
@@ -33,8 +32,8 @@ void Robot::begin(Hal &hal)
     // last sent, if that pose is still sound (rule 3 then decides when it may leave the face).
     Retained kept;
     bool resume = hal_->resetCause() != ResetCause::PowerOn && retainedRead(kept);
-    motion_.begin(resume ? kept.pose : settings_.pose(proto::kSlotRest));
-    feeding_.begin(motion_, zx_, settings_, report_);
+    motion_.begin(resume ? kept.pose : store_.settings().pose(proto::kSlotRest));
+    feeding_.begin(motion_, zx_, store_.settings(), report_);
     if (resume && kept.cycle)
         feeding_.cycleLost(kept.bowl); // the reset ended it
     hal_->setServoPower(0);
@@ -78,7 +77,7 @@ bool Robot::retainedRead(Retained &out)
     for (uint8_t i = 0; i < 2 * proto::kJoints; ++i)
         to[i] = p[2 + i];
     // The settings come from the EEPROM again: the pose must be sound under them too.
-    return validPose(out.pose) && aboveTable(settings_, out.pose);
+    return validPose(out.pose) && aboveTable(store_.settings(), out.pose);
 }
 
 void Robot::retainedWrite()
@@ -121,7 +120,7 @@ void Robot::poll()
     ZxSensor::Gesture g = zx_.takeGesture();
     if (g != ZxSensor::Gesture::None)
         report_.event(Event::Gesture, static_cast<uint8_t>(g));
-    report_.flushEvents(settings_);
+    report_.flushEvents(store_.settings());
     sendTelemetry(now);
 }
 
@@ -187,9 +186,8 @@ void Robot::onFrame(uint32_t now)
             feeding_.startupDone();
     }
     motion_.step();
-    if (motion_.moving() && !aboveTable(settings_, motion_.output())) {
-        motion_.hold(); // rule 6, the last line of defence behind the path checks
-        feeding_.safetyHold();
+    if (motion_.moving() && !aboveTable(store_.settings(), motion_.output())) {
+        feeding_.safetyHold(); // rule 6, the last line of defence behind the path checks
         report_.event(Event::FaultTable);
     }
     feeding_.onFrame(now);
@@ -201,13 +199,13 @@ void Robot::onFrame(uint32_t now)
 uint8_t Robot::statusFlags(uint32_t now) const
 {
     uint8_t f = 0;
-    if (zx_.present(now, settings_.value(proto::Setting::Presence)))
+    if (zx_.present(now, store_.settings().value(proto::Setting::Presence)))
         f |= proto::kFlagPresent;
     if (zx_.ok())
         f |= proto::kFlagZxOk;
-    if (storeStatus_ != StoreStatus::Ok)
+    if (store_.status() != StoreStatus::Ok)
         f |= proto::kFlagStoreFault;
-    if (unsaved_)
+    if (store_.unsaved())
         f |= proto::kFlagUnsaved;
     f = static_cast<uint8_t>(f | (feeding_.bowl() << proto::kFlagBowlShift));
     return f;

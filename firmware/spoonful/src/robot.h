@@ -30,18 +30,24 @@ public:
 
     // Observers for the host build (simulator, tests). The wire protocol is the interface.
     proto::State state() const { return feeding_.state(); }
-    const Settings &settings() const { return settings_; }
+    const Settings &settings() const { return store_.settings(); }
     const int16_t *commanded() const { return motion_.output(); }
     const ZxSensor &zx() const { return zx_; }
-    StoreStatus storeStatus() const { return storeStatus_; }
+    StoreStatus storeStatus() const { return store_.status(); }
 
     void telemetry(proto::Telemetry &t, uint32_t now) const;
 
-private:
-    friend class Commands;
-    friend class CommandRun;
-    void realtime(uint8_t b, uint32_t now);
+    // What a command line may reach (commands.cpp): each part keeps its own rules.
+    Hal &hal() { return *hal_; }
+    Report &report() { return report_; }
+    FeedingCycle &feeding() { return feeding_; }
+    SettingsStore &store() { return store_; }
+    const Motion &motion() const { return motion_; }
     void stop(uint32_t now);
+    void setTelemetryRate(uint8_t hz) { telemetryHz_ = hz; }
+
+private:
+    void realtime(uint8_t b, uint32_t now);
     void catchUpFrame(uint32_t now);
     void rewriteServos();
     void onFrame(uint32_t now);
@@ -56,9 +62,7 @@ private:
     void retainedWrite();
 
     Hal *hal_ = nullptr;
-    Settings settings_ = {};
-    StoreStatus storeStatus_ = StoreStatus::Ok;
-    bool unsaved_ = false;
+    SettingsStore store_;
     ZxSensor zx_;
     Motion motion_;
     LineInput input_;

@@ -6,6 +6,8 @@
 #include "store.h"
 #include "kinematics.h"
 
+#include <string.h>
+
 namespace spoonful {
 
 namespace {
@@ -215,5 +217,37 @@ void storeReadValues(Hal &hal, int16_t values[kNumericSettings])
 }
 
 uint16_t storeBytes() { return kTotalBytes; }
+
+bool SettingsStore::save(Hal &hal)
+{
+    if (!storeSave(hal, settings_))
+        return false;
+    unsaved_ = false;
+    status_ = StoreStatus::Ok;
+    return true;
+}
+
+StoreStatus SettingsStore::load(Hal &hal)
+{
+    status_ = storeLoad(hal, settings_);
+    unsaved_ = false;
+    return status_;
+}
+
+// The new set's poses are above its plane (the store and the defaults see to that). Only the
+// values decide it, so they alone are tried in place and put back.
+bool SettingsStore::keepsAbove(Hal &hal, bool fromStore, const int16_t *arm)
+{
+    int16_t *values = settings_.values;
+    int16_t kept[kNumericSettings];
+    memcpy(kept, values, sizeof kept);
+    if (fromStore)
+        storeReadValues(hal, values);
+    else
+        loadDefaultValues(values);
+    bool above = aboveTable(settings_, arm);
+    memcpy(values, kept, sizeof kept);
+    return above;
+}
 
 } // namespace spoonful

@@ -30,6 +30,35 @@ bool storeSave(Hal &hal, const Settings &s);
 // Bytes of EEPROM the layout uses, header included.
 uint16_t storeBytes();
 
+// The settings in RAM and what the EEPROM holds of them: their one owner. Commands change the
+// settings through edit() and say so with edited(); save() ($W) and load() ($L) are the only
+// ways the two meet after start-up, and each says whether RAM and EEPROM agree again.
+// Zero bytes until begin(), like every part of the Robot (robot.h).
+class SettingsStore {
+public:
+    void begin(Hal &hal) { load(hal); }
+    const Settings &settings() const { return settings_; }
+    Settings &edit() { return settings_; }
+    void edited() { unsaved_ = true; }
+    bool unsaved() const { return unsaved_; }
+    StoreStatus status() const { return status_; }
+    bool save(Hal &hal);        // false when the EEPROM did not take them
+    StoreStatus load(Hal &hal); // anything but Ok leaves the defaults, as at start-up
+    // $L and $D bring a whole new set: would the arm at `arm` stay above the table plane
+    // under the stored (fromStore) or the factory values?
+    bool keepsAbove(Hal &hal, bool fromStore, const int16_t *arm);
+    void defaults()             // $D: the factory settings, not yet saved
+    {
+        loadDefaults(settings_);
+        unsaved_ = true;
+    }
+
+private:
+    Settings settings_ = {};
+    StoreStatus status_ = StoreStatus::Ok;
+    bool unsaved_ = false;
+};
+
 } // namespace spoonful
 
 #endif
