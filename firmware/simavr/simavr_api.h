@@ -33,6 +33,7 @@ namespace reg {
 constexpr uint16_t SPL = 0x5D, SPH = 0x5E;
 constexpr uint16_t MCUSR = 0x54;
 constexpr uint16_t EECR = 0x3F;
+constexpr uint16_t TWSR = 0xB9, TWCR = 0xBC;
 constexpr uint16_t UCSR0A = 0xC0, UCSR0B = 0xC1, UCSR0C = 0xC2, UBRR0L = 0xC4, UBRR0H = 0xC5;
 } // namespace reg
 
@@ -60,6 +61,7 @@ struct WriteHook {
     avr_io_write_t previous = nullptr;
     void *previousParam = nullptr;
     void (*after)(void *owner, avr_t *avr, uint16_t addr, uint8_t value) = nullptr;
+    void (*before)(void *owner, avr_t *avr, uint16_t addr, uint8_t value) = nullptr; // optional
     void *owner = nullptr;
     uint8_t old = 0; // the register's value before this write, for after()
 
@@ -67,6 +69,8 @@ struct WriteHook {
     {
         WriteHook *h = static_cast<WriteHook *>(param);
         h->old = avr->data[addr];
+        if (h->before)
+            h->before(h->owner, avr, addr, value);
         if (h->previous)
             h->previous(avr, addr, value, h->previousParam);
         else

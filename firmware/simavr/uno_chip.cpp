@@ -94,7 +94,7 @@ bool UnoChip::load(const Options &options, std::string &error)
     avr_->sleep = &UnoChip::noSleep;
     run_ = avr_->run;
 
-    if (!line_.attach(avr_) || !servos_.attach(avr_) || !zx_.attach(avr_)) {
+    if (!line_.attach(avr_) || !servos_.attach(avr_) || !zx_.attach(avr_) || !twi_.attach(avr_)) {
         error = "the simulated chip lacks USART0, a port or the TWI";
         return false;
     }

@@ -10,6 +10,8 @@
 // - A watchdog prescaler written with the timed sequence (WDCE) takes effect at once: simavr
 //   1.6 compares the new prescaler with itself and keeps the old timeout running, so the
 //   firmware's "reset in 16 ms" after its watchdog interrupt came a whole second later.
+// - TWINT clears when the program writes a one to it, and an SLA+W reports 0x18/0x20: see
+//   twi_mend.h.
 // What is not mended: TWI bytes take about 9 us instead of 90 us at 100 kHz; the watchdog's
 // oscillator is exact (the chip's is 128 kHz +/-10%); no bootloader runs (--optiboot only
 // clears MCUSR as it does).
@@ -46,6 +48,7 @@
 #include "elf_facts.h"
 #include "servo_probe.h"
 #include "simavr_api.h"
+#include "twi_mend.h"
 #include "uart_line.h"
 #include "zx_slave.h"
 
@@ -133,6 +136,7 @@ private:
     UartLine line_;
     ServoProbe servos_;
     ZxSlave zx_;
+    TwiMend twi_;
     WriteHook eecrHook_;
     WriteHook wdtcsrHook_;
     uint8_t *eeprom_ = nullptr; // simavr's EEPROM bytes

@@ -4,14 +4,8 @@
 // or a status other than the expected one (the ATmega328P datasheet's master codes) the bus is
 // released: STOP, TWI off and on again, and if a slave still holds SDA low (a reset that
 // came in the middle of its reply) nine clock pulses let it finish its byte.
-//
-// simavr 1.6 (issue 5 runs this binary there) departs from the chip twice, and we accept both
-// because neither can happen on the chip, so nothing changes there:
-// - it reports the address phase of a write with the data-phase codes (0x28 for an
-//   acknowledged SLA+W, 0x30 for a refused one): 0x28 is accepted after SLA+W as well as 0x18
-//   (a refused address still fails in both, 0x20 on the chip, 0x30 in simavr);
-// - in reads it sets TWINT as soon as an action starts, with the old status still in TWSR,
-//   and posts the new one some microseconds later (see act()).
+// Written from the datasheet's TWI chapter alone; the emulator's departures from it are mended
+// in the emulator (firmware/simavr/twi_mend.h).
 #include "uno_twi.h"
 
 #include <Arduino.h> // micros() (Timer0, the core's)
@@ -23,7 +17,6 @@ namespace {
 
 constexpr uint32_t kBusHz = 100000;
 constexpr uint16_t kTimeoutUs = 2000; // a byte at 100 kHz takes 90 us; slaves may stretch
-constexpr uint16_t kSimSettleUs = 50;  // simavr only, see act()
 
 // Status codes (TWSR & 0xF8), master modes.
 constexpr uint8_t kStart = 0x08;
@@ -49,29 +42,18 @@ bool waitDone()
 
 inline uint8_t status() { return TWSR & 0xF8; }
 
-// One bus action (TWINT cleared with extra control bits), then its status; 0 on a timeout.
+// One bus action: writing a one to TWINT clears it and starts the action (with the extra
+// control bits); the hardware sets TWINT again when it is over. Its status; 0 on a timeout.
 uint8_t act(uint8_t control)
 {
-    const uint8_t before = status();
     TWCR = static_cast<uint8_t>(_BV(TWINT) | _BV(TWEN) | control);
-    if (TWCR & _BV(TWINT)) {
-        // TWINT still set right after clearing it: never on the chip (the shortest action is
-        // a bit time, 160 cycles), but simavr 1.6 sets it at once for reads and posts the
-        // status about 9 us later. Wait for that status, or for kSimSettleUs.
-        const uint16_t start = static_cast<uint16_t>(micros());
-        while (status() == before
-               && static_cast<uint16_t>(static_cast<uint16_t>(micros()) - start) < kSimSettleUs) {
-        }
-        return status();
-    }
     return waitDone() ? status() : 0;
 }
 
-bool sendByte(uint8_t b, uint8_t expected, uint8_t alsoOk = 0xFF)
+bool sendByte(uint8_t b, uint8_t expected)
 {
     TWDR = b;
-    const uint8_t s = act(0);
-    return s == expected || s == alsoOk;
+    return act(0) == expected;
 }
 
 void enable()
@@ -129,7 +111,7 @@ bool fail()
 bool begin(uint8_t address)
 {
     return address < 0x80 && act(_BV(TWSTA)) == kStart
-        && sendByte(static_cast<uint8_t>(address << 1), kSlaWAck, kDataSentAck);
+        && sendByte(static_cast<uint8_t>(address << 1), kSlaWAck);
 }
 
 } // namespace
