@@ -46,7 +46,8 @@ target_include_directories(fw PUBLIC ${FW_SRC})
 set_target_properties(fw PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS OFF)
 
 # The simulated Uno, arm, ZX sensor and person (firmware/host).
-add_library(host STATIC ${HOST_SRC}/sim_robot.cpp ${HOST_SRC}/sim_zx.cpp ${HOST_SRC}/sim_person.cpp)
+add_library(host STATIC ${HOST_SRC}/sim_robot.cpp ${HOST_SRC}/sim_zx.cpp ${HOST_SRC}/zx_model.cpp
+  ${HOST_SRC}/sim_person.cpp)
 target_include_directories(host PUBLIC ${HOST_SRC})
 target_link_libraries(host PUBLIC fw)
 

@@ -3,6 +3,8 @@
 add_library(spoonful_host STATIC
   sim_robot.cpp
   sim_zx.cpp
+  zx_model.cpp
+  sim_options.cpp
   sim_person.cpp
 )
 target_include_directories(spoonful_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <getopt.h>
 #include <memory>
 #include <poll.h>
 #include <string>
@@ -21,6 +20,7 @@
 
 #include "control_line.h"
 #include "pty.h"
+#include "sim_options.h"
 #include "sim_person.h"
 #include "sim_robot.h"
 
@@ -77,105 +77,24 @@ const char kUsage[] =
     "  quit               stop (as SIGTERM or SIGINT do)\n"
     "End of stdin only ends the control channel, not the simulation.\n";
 
-struct Config {
+struct Config : spoonful::sim::SimOptions {
     bool stdio = false;
-    std::string link;
-    double speed = 1.0;
-    uint32_t baud = 9600;
-    std::string eeprom;
-    std::string person = SimPerson::kDefaultScript;
-    bool noPerson = false;
-    bool zx = true;
-    bool monitor = false;
-    double duration = 0.0; // simulated seconds, 0 = for ever
 };
-
-bool parseNumber(const char *text, double &out)
-{
-    char *end = nullptr;
-    errno = 0;
-    const double v = std::strtod(text, &end);
-    if (errno != 0 || end == text || *end != '\0' || !std::isfinite(v))
-        return false;
-    out = v;
-    return true;
-}
 
 // Returns -1 to go on, else the exit code.
 int parseOptions(int argc, char **argv, Config &c)
 {
-    enum { kPty = 1, kLink, kStdio, kSpeed, kBaud, kEeprom, kPerson, kNoPerson, kNoZx, kMonitor,
-           kDuration, kHelp };
-    static const option longOptions[] = {
-        {"pty", no_argument, nullptr, kPty},
-        {"link", required_argument, nullptr, kLink},
-        {"stdio", no_argument, nullptr, kStdio},
-        {"speed", required_argument, nullptr, kSpeed},
-        {"baud", required_argument, nullptr, kBaud},
-        {"eeprom", required_argument, nullptr, kEeprom},
-        {"person", required_argument, nullptr, kPerson},
-        {"no-person", no_argument, nullptr, kNoPerson},
-        {"no-zx", no_argument, nullptr, kNoZx},
-        {"monitor", no_argument, nullptr, kMonitor},
-        {"duration", required_argument, nullptr, kDuration},
-        {"help", no_argument, nullptr, kHelp},
-        {nullptr, 0, nullptr, 0},
+    const std::vector<spoonful::sim::ExtraOption> extras = {
+        {"pty", false, [&c](const char *) { c.stdio = false; return std::string(); }},
+        {"stdio", false, [&c](const char *) { c.stdio = true; return std::string(); }},
     };
-    opterr = 0;
-    int o;
-    while ((o = getopt_long(argc, argv, "", longOptions, nullptr)) != -1) {
-        double v = 0;
-        switch (o) {
-        case kPty: c.stdio = false; break;
-        case kLink: c.link = optarg; break;
-        case kStdio: c.stdio = true; break;
-        case kSpeed:
-            if (!parseNumber(optarg, v) || v < 0 || v > 100000) {
-                std::fprintf(stderr, "spoonful-sim: --speed wants a factor >= 0, not '%s'\n", optarg);
-                return 2;
-            }
-            c.speed = v;
-            break;
-        case kBaud:
-            if (std::strcmp(optarg, "9600") == 0)
-                c.baud = 9600;
-            else if (std::strcmp(optarg, "115200") == 0)
-                c.baud = 115200;
-            else {
-                std::fprintf(stderr, "spoonful-sim: --baud is 9600 or 115200, not '%s'\n", optarg);
-                return 2;
-            }
-            break;
-        case kEeprom: c.eeprom = optarg; break;
-        case kPerson: c.person = optarg; c.noPerson = false; break;
-        case kNoPerson: c.noPerson = true; break;
-        case kNoZx: c.zx = false; break;
-        case kMonitor: c.monitor = true; break;
-        case kDuration:
-            if (!parseNumber(optarg, v) || v <= 0) {
-                std::fprintf(stderr, "spoonful-sim: --duration wants seconds > 0, not '%s'\n", optarg);
-                return 2;
-            }
-            c.duration = v;
-            break;
-        case kHelp:
-            std::printf(kUsage, SimPerson::kDefaultScript);
-            return 0;
-        default:
-            std::fprintf(stderr, "spoonful-sim: unknown or incomplete option '%s' (see --help)\n",
-                         argv[optind - 1]);
-            return 2;
-        }
-    }
-    if (optind < argc) {
-        std::fprintf(stderr, "spoonful-sim: unexpected argument '%s' (see --help)\n", argv[optind]);
-        return 2;
-    }
-    if (c.stdio && !c.link.empty()) {
+    const int code = spoonful::sim::parseSimOptions(argc, argv, "spoonful-sim", 100000, c, extras,
+                                                    [] { std::printf(kUsage, SimPerson::kDefaultScript); });
+    if (code < 0 && c.stdio && !c.link.empty()) {
         std::fprintf(stderr, "spoonful-sim: --link needs --pty\n");
         return 2;
     }
-    return -1;
+    return code;
 }
 
 double monotonicMs()

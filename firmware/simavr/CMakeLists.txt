@@ -43,7 +43,8 @@ add_custom_target(spoonful-avrsim-images ALL
 
 add_executable(spoonful-avrsim
   avrsim_main.cpp
-  uno_chip.h uno_chip.cpp
+  figures_text.h figures_text.cpp
+  uno_chip.h uno_chip.cpp uno_chip_eeprom.cpp uno_chip_figures.cpp
   uart_line.h uart_line.cpp
   servo_probe.h servo_probe.cpp
   zx_slave.h zx_slave.cpp

@@ -7,7 +7,6 @@
 // front of it, the EEPROM in a file. The first line on stdout is "pty: /dev/pts/N", as with
 // spoonful-sim, so the console's --port and the tests open it the same way. See --help and
 // docs/simavr.md.
-#include <getopt.h>
 #include <poll.h>
 #include <time.h>
 #include <unistd.h>
@@ -25,7 +24,9 @@
 #include "control_line.h"
 #include "person.h"
 #include "pty.h"
+#include "sim_options.h"
 #include "sim_person.h"
+#include "figures_text.h"
 #include "uno_chip.h"
 
 using spoonful::sim::ControlLine;
@@ -33,6 +34,8 @@ using spoonful::sim::sensorCommand;
 using spoonful::sim::splitControlLine;
 
 using avrsim::kCyclesPerMs;
+using avrsim::servosLine;
+using avrsim::statsLine;
 using avrsim::UnoChip;
 
 namespace {
@@ -82,98 +85,24 @@ const char kUsage[] =
     "  quit               stop (as SIGTERM or SIGINT do)\n"
     "Notes (resets, stops, soft start) go to stderr as lines starting \"avrsim: \".\n";
 
-struct Config {
+struct Config : spoonful::sim::SimOptions {
     std::string elf;
-    unsigned baud = 9600;
-    std::string link;
-    double speed = 1.0;
-    std::string eeprom;
-    std::string person = spoonful::sim::SimPerson::kDefaultScript;
-    bool noPerson = false;
-    bool zx = true;
     bool optiboot = false;
-    bool monitor = false;
-    double duration = 0;
 };
-
-bool parseNumber(const char *text, double &out)
-{
-    char *end = nullptr;
-    errno = 0;
-    const double v = std::strtod(text, &end);
-    if (errno || end == text || *end || !std::isfinite(v))
-        return false;
-    out = v;
-    return true;
-}
 
 int parseOptions(int argc, char **argv, Config &c)
 {
-    enum { kElf = 1, kBaud, kPty, kLink, kSpeed, kEeprom, kPerson, kNoPerson, kNoZx, kOptiboot, kMonitor,
-           kDuration, kHelp };
-    static const option longOptions[] = {
-        {"elf", required_argument, nullptr, kElf},     {"baud", required_argument, nullptr, kBaud},
-        {"pty", no_argument, nullptr, kPty},           {"link", required_argument, nullptr, kLink},
-        {"speed", required_argument, nullptr, kSpeed}, {"eeprom", required_argument, nullptr, kEeprom},
-        {"person", required_argument, nullptr, kPerson}, {"no-person", no_argument, nullptr, kNoPerson},
-        {"no-zx", no_argument, nullptr, kNoZx},        {"optiboot", no_argument, nullptr, kOptiboot},
-        {"monitor", no_argument, nullptr, kMonitor},   {"duration", required_argument, nullptr, kDuration},
-        {"help", no_argument, nullptr, kHelp},         {nullptr, 0, nullptr, 0},
+    const std::vector<spoonful::sim::ExtraOption> extras = {
+        {"elf", true, [&c](const char *arg) { c.elf = arg; return std::string(); }},
+        {"pty", false, [](const char *) { return std::string(); }}, // the only mode, as spoonful-sim's
+        {"optiboot", false, [&c](const char *) { c.optiboot = true; return std::string(); }},
     };
-    opterr = 0;
-    int o;
-    while ((o = getopt_long(argc, argv, "", longOptions, nullptr)) != -1) {
-        double v = 0;
-        switch (o) {
-        case kElf: c.elf = optarg; break;
-        case kBaud:
-            if (!std::strcmp(optarg, "9600"))
-                c.baud = 9600;
-            else if (!std::strcmp(optarg, "115200"))
-                c.baud = 115200;
-            else {
-                std::fprintf(stderr, "spoonful-avrsim: --baud is 9600 or 115200, not '%s'\n", optarg);
-                return 2;
-            }
-            break;
-        case kPty: break; // the only mode; accepted for spoonful-sim's command lines
-        case kLink: c.link = optarg; break;
-        case kSpeed:
-            if (!parseNumber(optarg, v) || v < 0 || v > 1000) {
-                std::fprintf(stderr, "spoonful-avrsim: --speed wants a factor 0-1000, not '%s'\n", optarg);
-                return 2;
-            }
-            c.speed = v;
-            break;
-        case kEeprom: c.eeprom = optarg; break;
-        case kPerson: c.person = optarg; c.noPerson = false; break;
-        case kNoPerson: c.noPerson = true; break;
-        case kNoZx: c.zx = false; break;
-        case kOptiboot: c.optiboot = true; break;
-        case kMonitor: c.monitor = true; break;
-        case kDuration:
-            if (!parseNumber(optarg, v) || v <= 0) {
-                std::fprintf(stderr, "spoonful-avrsim: --duration wants seconds > 0, not '%s'\n", optarg);
-                return 2;
-            }
-            c.duration = v;
-            break;
-        case kHelp:
-            std::printf(kUsage, SPOONFUL_AVRSIM_ELF_9600, spoonful::sim::SimPerson::kDefaultScript);
-            return 0;
-        default:
-            std::fprintf(stderr, "spoonful-avrsim: unknown or incomplete option '%s' (see --help)\n",
-                         argv[optind - 1]);
-            return 2;
-        }
-    }
-    if (optind < argc) {
-        std::fprintf(stderr, "spoonful-avrsim: unexpected argument '%s' (see --help)\n", argv[optind]);
-        return 2;
-    }
-    if (c.elf.empty())
+    const int code = spoonful::sim::parseSimOptions(
+        argc, argv, "spoonful-avrsim", 1000, c, extras,
+        [] { std::printf(kUsage, SPOONFUL_AVRSIM_ELF_9600, spoonful::sim::SimPerson::kDefaultScript); });
+    if (code < 0 && c.elf.empty())
         c.elf = c.baud == 115200 ? SPOONFUL_AVRSIM_ELF_115200 : SPOONFUL_AVRSIM_ELF_9600;
-    return -1;
+    return code;
 }
 
 double monotonicMs()
@@ -181,15 +110,6 @@ double monotonicMs()
     timespec ts{};
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return ts.tv_sec * 1000.0 + ts.tv_nsec / 1e6;
-}
-
-std::string tenths(int v)
-{
-    if (v < 0)
-        return "-";
-    char t[16];
-    std::snprintf(t, sizeof t, "%d.%d", v / 10, v % 10);
-    return t;
 }
 
 class Harness {
@@ -200,15 +120,13 @@ public:
     }
     bool start(std::string &error);
     int run();
-    void printFigures();
+    void printFigures() { avrsim::printFigures(chip_); }
 
 private:
     void control(const std::string &line);
     void reply(const std::string &text) { std::fprintf(stderr, "%s\n", text.c_str()); }
     void millisecond();
     void readStdin();
-    std::string servosLine();
-    std::string statsLine();
 
     const Config &c_;
     UnoChip &chip_;
@@ -253,91 +171,9 @@ void Harness::millisecond()
     if (c_.monitor && chip_.cycle() >= nextMonitor_) {
         nextMonitor_ = chip_.cycle() + 1000 * kCyclesPerMs;
         const int z = chip_.zx().distance();
-        std::fprintf(stderr, "avrsim: t=%.1f %s z=%s%s\n", chip_.cycle() / 16e6, servosLine().c_str(),
+        std::fprintf(stderr, "avrsim: t=%.1f %s z=%s%s\n", chip_.cycle() / 16e6, servosLine(chip_).c_str(),
                      z < 0 ? "-" : std::to_string(z).c_str(), chip_.zx().plugged() ? "" : " (unplugged)");
     }
-}
-
-std::string Harness::servosLine()
-{
-    auto &s = chip_.servos();
-    std::string j = "j=", us = "us=";
-    for (int i = 0; i < avrsim::ServoProbe::kJoints; ++i) {
-        if (i) {
-            j += ',';
-            us += ',';
-        }
-        j += tenths(s.angle(i, chip_.cycle()));
-        us += std::to_string(s.widthUs(i));
-    }
-    char tail[96];
-    std::snprintf(tail, sizeof tail, " power=%s duty=%.3f still=%s", avrsim::powerName(s.power()),
-                  s.powerDuty(), s.still(chip_.cycle(), 100 * kCyclesPerMs) ? "yes" : "no");
-    return j + " " + us + tail;
-}
-
-std::string Harness::statsLine()
-{
-    const UnoChip::Figures f = chip_.figures();
-    char t[1024];
-    std::snprintf(
-        t, sizeof t,
-        "stats t=%.6f cycles=%llu flash=%u sram=%u stack_free_painted=%d stack_free_sp=%d loop_passes=%llu "
-        "loop_max_cycles=%llu loop_max_at=%.6f loop_max_noeeprom_cycles=%llu kick_gap_max_cycles=%llu "
-        "rx_frames=%llu rx_overruns=%llu rx_lost_receiver_off=%llu fw_overruns=%d tx_bytes=%llu stops=%llu "
-        "stop_taken_max_cycles=%llu stop_settle_max_cycles=%llu resets_watchdog=%llu resets_external=%llu "
-        "eeprom_writes=%llu longest_pulse_us=%u chip_baud=%.0f host_baud=%.0f zx_transactions=%llu "
-        "power_ons=%llu sram_mended=%llu pulses_cut_by_reset=%llu",
-        f.cycles / 16e6, static_cast<unsigned long long>(f.cycles), f.flash, f.sram, f.stackFreePainted,
-        f.stackFreeSp, static_cast<unsigned long long>(f.loopPasses),
-        static_cast<unsigned long long>(f.loopMax), f.loopMaxAt / 16e6,
-        static_cast<unsigned long long>(f.loopMaxNoEeprom), static_cast<unsigned long long>(f.kickGapMax),
-        static_cast<unsigned long long>(f.rxFrames), static_cast<unsigned long long>(f.rxOverruns),
-        static_cast<unsigned long long>(f.rxLostOff), f.fwOverruns,
-        static_cast<unsigned long long>(f.txBytes), static_cast<unsigned long long>(f.stops),
-        static_cast<unsigned long long>(f.stopTakenMax), static_cast<unsigned long long>(f.stopSettleMax),
-        static_cast<unsigned long long>(f.resetsWatchdog), static_cast<unsigned long long>(f.resetsExternal),
-        static_cast<unsigned long long>(f.eepromWrites), f.longestPulseUs, chip_.line().chipBaud(),
-        chip_.line().hostBaud(), static_cast<unsigned long long>(chip_.zx().transactions()),
-        static_cast<unsigned long long>(f.powerOns), static_cast<unsigned long long>(f.sramMended),
-        static_cast<unsigned long long>(f.pulsesCut));
-    return t;
-}
-
-void Harness::printFigures()
-{
-    chip_.finishOpenStops();
-    const UnoChip::Figures f = chip_.figures();
-    auto ms = [](uint64_t c) { return avrsim::cyclesToMs(c); };
-    std::fprintf(stderr, "avrsim: figures after %.3f simulated s:\n", f.cycles / 16e6);
-    std::fprintf(stderr, "avrsim:   flash %u bytes, static SRAM %u bytes\n", f.flash, f.sram);
-    std::fprintf(stderr,
-                 "avrsim:   free stack at the deepest point: %d bytes (painted), %d bytes (lowest SP)\n",
-                 f.stackFreePainted, f.stackFreeSp);
-    std::fprintf(stderr,
-                 "avrsim:   main loop: %llu passes, longest %llu cycles (%.3f ms), longest without an EEPROM "
-                 "write %llu cycles (%.3f ms); longest gap between watchdog kicks %.3f ms\n",
-                 static_cast<unsigned long long>(f.loopPasses), static_cast<unsigned long long>(f.loopMax),
-                 ms(f.loopMax), static_cast<unsigned long long>(f.loopMaxNoEeprom), ms(f.loopMaxNoEeprom),
-                 ms(f.kickGapMax));
-    std::fprintf(
-        stderr,
-        "avrsim:   serial: %llu frames in, %llu lost to receive overruns, %llu while the receiver was "
-        "off, firmware's overrun count %d; %llu bytes out\n",
-        static_cast<unsigned long long>(f.rxFrames), static_cast<unsigned long long>(f.rxOverruns),
-        static_cast<unsigned long long>(f.rxLostOff), f.fwOverruns,
-        static_cast<unsigned long long>(f.txBytes));
-    std::fprintf(
-        stderr,
-        "avrsim:   stops: %llu, taken by the main loop within %llu cycles (%.3f ms), last pulse change "
-        "within %llu cycles (%.3f ms)\n",
-        static_cast<unsigned long long>(f.stops), static_cast<unsigned long long>(f.stopTakenMax),
-        ms(f.stopTakenMax), static_cast<unsigned long long>(f.stopSettleMax), ms(f.stopSettleMax));
-    std::fprintf(stderr,
-                 "avrsim:   resets: %llu watchdog, %llu external, %llu power cycles; longest servo pulse %u us\n",
-                 static_cast<unsigned long long>(f.resetsWatchdog),
-                 static_cast<unsigned long long>(f.resetsExternal), static_cast<unsigned long long>(f.powerOns),
-                 f.longestPulseUs);
 }
 
 void Harness::control(const std::string &raw)
@@ -381,11 +217,11 @@ void Harness::control(const std::string &raw)
         char times[80];
         std::snprintf(times, sizeof times, " t=%.6f last-change=%.6f", chip_.cycle() / 16e6,
                       chip_.servos().lastMotion() / 16e6);
-        reply("servos " + servosLine() + times);
+        reply("servos " + servosLine(chip_) + times);
         return reply("ok");
     }
     if (word == "stats") {
-        reply(statsLine());
+        reply(statsLine(chip_));
         return reply("ok");
     }
     if (word == "quit") {

@@ -29,6 +29,9 @@ constexpr uint32_t kCpuHz = 16000000; // the Uno's crystal
 constexpr uint64_t kCyclesPerMs = kCpuHz / 1000;
 
 // ATmega328P data-space addresses of the registers the harness touches.
+constexpr uint16_t kRamStart = 0x100, kRamEnd = 0x8FF; // 2 KB of SRAM
+constexpr uint8_t kPaint = 0xA5; // the free stack's paint (uno_chip.h)
+
 namespace reg {
 constexpr uint16_t SPL = 0x5D, SPH = 0x5E;
 constexpr uint16_t MCUSR = 0x54;
@@ -41,6 +44,7 @@ constexpr uint16_t UCSR0A = 0xC0, UCSR0B = 0xC1, UCSR0C = 0xC2, UBRR0L = 0xC4, U
 constexpr uint8_t kPorf = 1 << 0, kExtrf = 1 << 1, kWdrf = 1 << 3;
 
 inline double cyclesToMs(uint64_t cycles) { return static_cast<double>(cycles) / kCyclesPerMs; }
+inline double cyclesToSeconds(uint64_t cycles) { return static_cast<double>(cycles) / kCpuHz; }
 
 // Finds one of the chip's peripheral modules by its simavr kind ("uart", "watchdog", ...).
 inline avr_io_t *findModule(avr_t *avr, const char *kind, char uartName = 0)

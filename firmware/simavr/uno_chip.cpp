@@ -12,21 +12,12 @@ namespace avrsim {
 
 namespace {
 
-constexpr uint16_t kRamStart = 0x100, kRamEnd = 0x8FF; // ATmega328P: 2 KB of SRAM
-constexpr uint8_t kPaint = 0xA5;
 constexpr uint32_t kWdtVector = 6 * 4;           // WDT_vect, byte address (4-byte vectors)
-constexpr uint64_t kEepromWriteCycles = 3400 * 16; // 3.4 ms (datasheet: 3.3 ms typical)
-constexpr uint8_t kEempe = 1 << 2, kEepe = 1 << 1;
 constexpr uint16_t kWdtcsr = 0x60;
 constexpr uint8_t kWdce = 1 << 4, kWde = 1 << 3, kWdie = 1 << 6;
-constexpr uint64_t kStopWindow = 1000 * kCyclesPerMs;
-constexpr uint64_t kConfirmCycles = 50 * kCyclesPerMs; // a change is confirmed one frame later
 constexpr uint64_t kWithholdLimit = 3000 * kCyclesPerMs;
-constexpr uint8_t kRtStop = 0x18;
 
 UnoChip *g_chip = nullptr; // the watchdog's ioctl has no user pointer: one chip per process
-
-double seconds(uint64_t cycle) { return static_cast<double>(cycle) / kCpuHz; }
 
 void simavrLog(avr_t *, const int level, const char *format, va_list ap)
 {
@@ -100,7 +91,7 @@ bool UnoChip::load(const Options &options, std::string &error)
     }
     line_.onReceived = [this](uint8_t b, uint64_t c) { onByte(b, c); };
     servos_.onPower = [this](ServoProbe::Power p, uint64_t c) {
-        say("power %s t=%.6f", powerName(p), seconds(c));
+        say("power %s t=%.6f", powerName(p), cyclesToSeconds(c));
     };
     servos_.onFirstPulses = [this](const int *tenths, uint64_t resetAt, uint64_t last) {
         char j[80];
@@ -108,7 +99,7 @@ bool UnoChip::load(const Options &options, std::string &error)
                       tenths[1] / 10, std::abs(tenths[1] % 10), tenths[2] / 10, std::abs(tenths[2] % 10),
                       tenths[3] / 10, std::abs(tenths[3] % 10), tenths[4] / 10, std::abs(tenths[4] % 10),
                       tenths[5] / 10, std::abs(tenths[5] % 10));
-        say("first pulses after reset t=%.6f after=%.3fms power=%s j=%s", seconds(last),
+        say("first pulses after reset t=%.6f after=%.3fms power=%s j=%s", cyclesToSeconds(last),
             cyclesToMs(last - resetAt), powerName(servos_.power()), j);
     };
 
@@ -120,43 +111,11 @@ bool UnoChip::load(const Options &options, std::string &error)
     watchdogIoctlOriginal_ = watchdog_->ioctl;
     watchdog_->ioctl = &UnoChip::watchdogIoctl;
 
-    avr_io_t *ee = findModule(avr_, "eeprom");
-    avr_eeprom_desc_t desc{nullptr, 0, 0};
-    desc.size = 1024;
-    if (ee)
-        avr_ioctl(avr_, AVR_IOCTL_EEPROM_GET, &desc); // simavr 1.6 answers -1 even when it worked
-    if (!ee || !desc.ee) {
-        error = "the simulated chip has no EEPROM";
+    if (!attachEeprom(error))
         return false;
-    }
-    eeprom_ = desc.ee;
-    eecrHook_.after = &UnoChip::onEecr;
-    eecrHook_.owner = this;
-    eecrHook_.install(avr_, reg::EECR);
     wdtcsrHook_.after = &UnoChip::onWdtcsr;
     wdtcsrHook_.owner = this;
     wdtcsrHook_.install(avr_, kWdtcsr);
-    if (!options.eeprom.empty()) {
-        std::FILE *f = std::fopen(options.eeprom.c_str(), "rb");
-        if (f) {
-            std::vector<uint8_t> image(1025);
-            const size_t n = std::fread(image.data(), 1, image.size(), f);
-            std::fclose(f);
-            if (n != 1024) {
-                error = options.eeprom + ": not a 1024-byte EEPROM image";
-                return false;
-            }
-            std::memcpy(eeprom_, image.data(), 1024);
-        } else if (errno == ENOENT) {
-            std::memset(eeprom_, 0xFF, 1024); // a new chip
-            if (!saveEeprom(error))
-                return false;
-        } else {
-            error = options.eeprom + ": " + std::strerror(errno);
-            return false;
-        }
-    }
-
     powerOnSram();
     mendAfterReset();
     avr_->data[reg::MCUSR] = options.optiboot ? 0 : kPorf; // a power-on reset
@@ -209,7 +168,7 @@ void UnoChip::powerCycle()
     afterReset(ResetKind::PowerOn);
     withhold_ = false;
     wdtInterruptAt_ = 0;
-    say("power cycle t=%.6f pin-high-at-reset=%s (SRAM undefined, PORF)", seconds(at), high ? "yes" : "no");
+    say("power cycle t=%.6f pin-high-at-reset=%s (SRAM undefined, PORF)", cyclesToSeconds(at), high ? "yes" : "no");
 }
 
 void UnoChip::mendAfterReset()
@@ -258,17 +217,17 @@ inline void UnoChip::step()
         if (wdtInterruptAt_)
             say("reset watchdog t=%.6f interrupt=%.3fms-before pulses-begun-after-interrupt=%llu "
                 "pin-high-at-reset=%s",
-                seconds(at), cyclesToMs(at - wdtInterruptAt_), static_cast<unsigned long long>(rises),
+                cyclesToSeconds(at), cyclesToMs(at - wdtInterruptAt_), static_cast<unsigned long long>(rises),
                 high ? "yes" : "no");
         else
-            say("reset watchdog t=%.6f (no watchdog interrupt ran first)", seconds(at));
+            say("reset watchdog t=%.6f (no watchdog interrupt ran first)", cyclesToSeconds(at));
         wdtInterruptAt_ = 0;
         return;
     }
     const int state = avr_run(avr_);
     if (state == cpu_Done || state == cpu_Crashed) {
         crashed_ = true;
-        say("error: the simulated chip stopped (state %d) at t=%.6f pc=0x%x", state, seconds(avr_->cycle),
+        say("error: the simulated chip stopped (state %d) at t=%.6f pc=0x%x", state, cyclesToSeconds(avr_->cycle),
             static_cast<unsigned>(avr_->pc));
         return;
     }
@@ -319,7 +278,7 @@ void UnoChip::onWatchdogInterrupt()
 {
     wdtInterruptAt_ = avr_->cycle;
     risesAtInterrupt_ = servos_.rises();
-    say("watchdog interrupt t=%.6f last-wdr=%.3fms-before", seconds(avr_->cycle),
+    say("watchdog interrupt t=%.6f last-wdr=%.3fms-before", cyclesToSeconds(avr_->cycle),
         lastWdr_ ? cyclesToMs(avr_->cycle - lastWdr_) : -1.0);
 }
 
@@ -341,7 +300,7 @@ void UnoChip::withholdKicks()
 {
     withhold_ = true;
     withholdSince_ = avr_->cycle;
-    say("watchdog kicks withheld t=%.6f", seconds(avr_->cycle));
+    say("watchdog kicks withheld t=%.6f", cyclesToSeconds(avr_->cycle));
 }
 
 void UnoChip::externalReset()
@@ -354,21 +313,7 @@ void UnoChip::externalReset()
     avr_->data[reg::MCUSR] = kExtrf;
     afterReset(ResetKind::External);
     withhold_ = false;
-    say("reset external t=%.6f pin-high-at-reset=%s", seconds(at), high ? "yes" : "no");
-}
-
-void UnoChip::onEecr(void *owner, avr_t *avr, uint16_t, uint8_t value)
-{
-    // simavr has written the byte and cleared EEPE at once; the chip keeps EEPE set for the
-    // 3.4 ms it takes to program the cell, and avr-libc waits for it before the next access.
-    UnoChip *self = static_cast<UnoChip *>(owner);
-    if (!((self->eecrHook_.old & kEempe) && (value & kEepe)))
-        return;
-    avr->data[reg::EECR] = static_cast<uint8_t>(avr->data[reg::EECR] | kEepe);
-    avr_cycle_timer_register(avr, kEepromWriteCycles, &UnoChip::eepromReady, self);
-    self->eepromDirty_ = true;
-    self->eepromInPass_ = true;
-    ++self->eepromWrites_;
+    say("reset external t=%.6f pin-high-at-reset=%s", cyclesToSeconds(at), high ? "yes" : "no");
 }
 
 void UnoChip::onWdtcsr(void *owner, avr_t *avr, uint16_t, uint8_t)
@@ -381,56 +326,6 @@ void UnoChip::onWdtcsr(void *owner, avr_t *avr, uint16_t, uint8_t)
         self->watchdogIoctlOriginal_(self->watchdog_, AVR_IOCTL_WATCHDOG_RESET, nullptr);
 }
 
-avr_cycle_count_t UnoChip::eepromReady(avr_t *avr, avr_cycle_count_t, void *)
-{
-    avr->data[reg::EECR] = static_cast<uint8_t>(avr->data[reg::EECR] & ~kEepe);
-    return 0;
-}
-
-void UnoChip::onByte(uint8_t byte, uint64_t cycle)
-{
-    // Any byte after a STOP ends the window in which its pulses must settle: it may be a new
-    // command that moves the arm again.
-    for (Stop &s : openStops_)
-        if (!s.windowEnd || s.windowEnd > cycle)
-            s.windowEnd = cycle;
-    if (byte == kRtStop) {
-        Stop s;
-        s.at = cycle;
-        s.windowEnd = cycle + kStopWindow;
-        openStops_.push_back(s);
-    }
-}
-
-void UnoChip::finishStops(bool all)
-{
-    const uint64_t now = avr_->cycle;
-    for (size_t i = 0; i < openStops_.size();) {
-        Stop &s = openStops_[i];
-        if (!all && now < s.windowEnd + kConfirmCycles) {
-            ++i;
-            continue;
-        }
-        const uint64_t change = servos_.lastChangeIn(s.at, s.windowEnd);
-        const uint64_t settle = change ? change - s.at : 0;
-        const uint64_t taken = s.taken ? s.taken - s.at : 0;
-        ++stops_;
-        if (settle > stopSettleMax_)
-            stopSettleMax_ = settle;
-        if (taken > stopTakenMax_)
-            stopTakenMax_ = taken;
-        char changeText[64];
-        if (change)
-            std::snprintf(changeText, sizeof changeText, "+%llu cycles (%.3f ms)",
-                          static_cast<unsigned long long>(settle), cyclesToMs(settle));
-        else
-            std::snprintf(changeText, sizeof changeText, "none");
-        say("stop t=%.6f taken=+%llu cycles (%.3f ms) last-pulse-change=%s", seconds(s.at),
-            static_cast<unsigned long long>(taken), cyclesToMs(taken), changeText);
-        openStops_.erase(openStops_.begin() + static_cast<long>(i));
-    }
-}
-
 void UnoChip::tick()
 {
     const uint64_t now = avr_->cycle;
@@ -440,84 +335,13 @@ void UnoChip::tick()
         finishStops(false);
     if (withhold_ && now - withholdSince_ > kWithholdLimit) {
         withhold_ = false;
-        say("error: no watchdog reset %.1f s after the kicks were withheld", seconds(kWithholdLimit));
+        say("error: no watchdog reset %.1f s after the kicks were withheld", cyclesToSeconds(kWithholdLimit));
     }
     if (eepromDirty_ && now - eepromSavedAt_ >= 100 * kCyclesPerMs) {
         std::string error;
         if (!saveEeprom(error))
             say("error: %s", error.c_str());
     }
-}
-
-bool UnoChip::saveEeprom(std::string &error)
-{
-    eepromSavedAt_ = avr_ ? avr_->cycle : 0;
-    eepromDirty_ = false;
-    if (options_.eeprom.empty())
-        return true;
-    // Write a new file and rename it over the old one: a killed harness leaves a whole image.
-    const std::string temp = options_.eeprom + ".new";
-    std::FILE *f = std::fopen(temp.c_str(), "wb");
-    if (!f || std::fwrite(eeprom_, 1, 1024, f) != 1024 || std::fclose(f) != 0 ||
-        std::rename(temp.c_str(), options_.eeprom.c_str()) != 0) {
-        error = "cannot write " + options_.eeprom + ": " + std::strerror(errno);
-        return false;
-    }
-    return true;
-}
-
-void UnoChip::clearMaxima()
-{
-    loopMax_ = loopMaxNoEeprom_ = loopMaxAt_ = 0;
-    kickGapMax_ = 0;
-    stopTakenMax_ = stopSettleMax_ = 0;
-    lastLoopKick_ = 0; // the pass under way began before the clear
-    lastWdr_ = 0;
-}
-
-int UnoChip::stackFreePainted() const
-{
-    if (!facts_.staticEnd)
-        return -1;
-    for (uint16_t a = facts_.staticEnd; a <= kRamEnd; ++a)
-        if (avr_->data[a] != kPaint)
-            return a - facts_.staticEnd;
-    return kRamEnd + 1 - facts_.staticEnd;
-}
-
-UnoChip::Figures UnoChip::figures() const
-{
-    Figures f;
-    f.cycles = avr_->cycle;
-    f.flash = facts_.flashBytes;
-    f.sram = facts_.sramBytes;
-    f.stackFreePainted = stackFreePainted();
-    if (stackFreeBefore_ >= 0 && (f.stackFreePainted < 0 || stackFreeBefore_ < f.stackFreePainted))
-        f.stackFreePainted = stackFreeBefore_;
-    if (facts_.staticEnd && minSp_ != 0xFFFF)
-        f.stackFreeSp = minSp_ + 1 - facts_.staticEnd; // SP points below the deepest used byte
-    f.loopPasses = loopPasses_;
-    f.loopMax = loopMax_;
-    f.loopMaxNoEeprom = loopMaxNoEeprom_;
-    f.loopMaxAt = loopMaxAt_;
-    f.kickGapMax = kickGapMax_;
-    f.rxFrames = line_.framesReceived();
-    f.rxOverruns = line_.overruns();
-    f.rxLostOff = line_.lostReceiverOff();
-    f.txBytes = line_.bytesSent();
-    if (facts_.overruns)
-        f.fwOverruns = avr_->data[facts_.overruns] | (avr_->data[facts_.overruns + 1] << 8);
-    f.stops = stops_;
-    f.stopTakenMax = stopTakenMax_;
-    f.stopSettleMax = stopSettleMax_;
-    f.resetsWatchdog = resetsWatchdog_;
-    f.resetsExternal = resetsExternal_;
-    f.powerOns = powerOns_;
-    f.sramMended = sramMended_;
-    f.pulsesCut = servos_.pulsesCut();
-    f.eepromWrites = eepromWrites_;
-    f.longestPulseUs = servos_.longestPulseUs();
-    return f;
 }
 
 } // namespace avrsim

@@ -112,6 +112,7 @@ private:
         uint64_t windowEnd = 0;  // the next byte's stop bit, or at + 1 s
     };
     void step();
+    bool attachEeprom(std::string &error); // and its file, options_.eeprom
     void mendAfterReset();
     void powerOnSram();
     void keepSram(const std::vector<uint8_t> &before);

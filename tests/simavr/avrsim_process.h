@@ -1,21 +1,16 @@
-// avrsim_process.h - spoonful-avrsim for a test: start it, find its pty, use its control
-// channel, read its notes and figures, stop it.
-//
-// The program's path comes from SPOONFUL_AVRSIM (set by tests/simavr/CMakeLists.txt). Its
-// stdin is the control channel; replies ("ok", "error: ..."), the data lines of "servos" and
-// "stats", and its notes ("avrsim: ...") arrive on stderr and are collected line by line.
-// Every wait here also runs the Qt event loop, so a QSerialPort on the pty keeps flowing.
+// avrsim_process.h - spoonful-avrsim for a test: the shared launcher (tests/support/
+// pty_program.h) on the path in SPOONFUL_AVRSIM (set by tests/simavr/CMakeLists.txt), with the
+// harness's own lines read: the data lines of "servos" and "stats", and its notes ("avrsim: ...").
 #ifndef SPOONFUL_TESTS_SIMAVR_AVRSIM_PROCESS_H
 #define SPOONFUL_TESTS_SIMAVR_AVRSIM_PROCESS_H
 
 #include <QByteArray>
 #include <QList>
 #include <QMap>
-#include <QProcess>
-#include <QString>
-#include <QStringList>
 #include <array>
 #include <functional>
+
+#include "pty_program.h"
 
 namespace avrsimtest {
 
@@ -30,19 +25,14 @@ struct Servos {
     bool valid = false;
 };
 
-class AvrSimProcess {
+class AvrSimProcess : public testsupport::PtyProgram {
 public:
-    AvrSimProcess();
-    ~AvrSimProcess();
+    AvrSimProcess() : PtyProgram("SPOONFUL_AVRSIM", 10000) {}
 
-    static QString program();
-    // Starts spoonful-avrsim with args and reads "pty: PATH" from its first stdout line.
-    bool start(const QStringList &args, QString *why);
-    QString ptyPath() const { return ptyPath_; }
-    bool running() const { return process_.state() == QProcess::Running; }
-
-    // Sends a control command; returns its "ok" / "error: ..." line.
-    QByteArray control(const QByteArray &command, int timeoutMs = 10000);
+    QByteArray control(const QByteArray &command, int timeoutMs = 10000)
+    {
+        return PtyProgram::control(command, timeoutMs);
+    }
     Servos servos();
     QMap<QByteArray, QByteArray> stats();
     // Waits for a note (without the "avrsim: " prefix) that starts with prefix, after the
@@ -51,19 +41,7 @@ public:
     QList<QByteArray> notes(); // all so far, without the prefix
     int noteCount() { return notes().size(); }
 
-    // "quit", then waits; true if it exited with code 0.
-    bool quit(int timeoutMs = 10000);
-    QList<QByteArray> stderrLines();
-
-private:
-    QByteArray dataThenReply(const QByteArray &command, const QByteArray &dataPrefix, int timeoutMs = 10000);
-    void pump(int ms);
-
-    QProcess process_;
-    QString ptyPath_;
-    QByteArray partial_;
-    QList<QByteArray> lines_;
-    int consumed_ = 0; // stderr lines already looked at by control()
+    bool quit(int timeoutMs = 10000) { return PtyProgram::quit(timeoutMs); }
 };
 
 // Runs the event loop (and drains the harness's stderr) until cond() holds or the time is up.

@@ -4,7 +4,8 @@
 spoonful_add_test(NAME tst_zx
   SOURCES tst_zx.cpp
           ${CMAKE_SOURCE_DIR}/firmware/spoonful/src/zx.cpp
-          ${CMAKE_SOURCE_DIR}/firmware/host/sim_zx.cpp)
+          ${CMAKE_SOURCE_DIR}/firmware/host/sim_zx.cpp
+          ${CMAKE_SOURCE_DIR}/firmware/host/zx_model.cpp)
 target_include_directories(tst_zx PRIVATE
   ${CMAKE_SOURCE_DIR}/firmware/spoonful/src
   ${CMAKE_SOURCE_DIR}/firmware/host)
