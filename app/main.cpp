@@ -22,6 +22,7 @@
 #include "connection.h"
 #include "connectpanel.h"
 #include "language.h"
+#include "linkconfig.h"
 #include "mainwindow.h"
 #include "screenshots.h"
 #include "stopbar.h"
@@ -138,20 +139,20 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "spoonful-console: choose one of --sim, --port and --bt\n");
         return 2;
     }
+    // The robot asked for, as the one LinkConfig the console knows, checked before any window.
     bool speedOk = false;
-    const double factor = parser.value(speed).toDouble(&speedOk);
-    if (!speedOk || !(factor > 0.0 && factor <= 1000.0)) {
+    SimLink::Options simOptions;
+    simOptions.speed = parser.value(speed).toDouble(&speedOk);
+    if (!speedOk || !LinkConfig::simulated(simOptions).problem().isEmpty()) {
         std::fprintf(stderr, "spoonful-console: --speed takes a number above 0, at most 1000\n");
         return 2;
     }
-    QBluetoothAddress address;
-    if (parser.isSet(bt)) {
-        address = QBluetoothAddress(parser.value(bt));
-        if (address.isNull()) {
-            std::fprintf(stderr, "spoonful-console: %s is not a Bluetooth address (e.g. 98:D3:31:FB:2C:11)\n",
-                         qPrintable(parser.value(bt)));
-            return 2;
-        }
+    const LinkConfig chosen = parser.isSet(port) ? LinkConfig::serial(parser.value(port))
+                              : parser.isSet(bt) ? LinkConfig::bluetooth(parser.value(bt))
+                                                 : LinkConfig::simulated(simOptions);
+    if (const QString problem = chosen.problem(); !problem.isEmpty()) {
+        std::fprintf(stderr, "spoonful-console: %s\n", qPrintable(problem));
+        return 2;
     }
 
     if (parser.isSet(language))
@@ -178,21 +179,25 @@ int main(int argc, char **argv)
     }
 
     // The simulated robot keeps its EEPROM between runs, as a real one would.
-    SimLink::Options simOptions;
-    simOptions.speed = factor;
     const QString data = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
     if (!data.isEmpty() && QDir().mkpath(data))
         simOptions.eepromPath = data + QStringLiteral("/simulated-robot.eeprom");
     window.connectPanel()->setSimulatorOptions(simOptions);
 
-    if (parser.isSet(port))
-        window.connectPanel()->connectSerial(parser.value(port));
-    else if (parser.isSet(bt))
-        window.connectPanel()->connectBluetooth(address);
-    else if (parser.isSet(sim))
-        window.connectPanel()->connectSimulated();
-    else
-        window.connectPanel()->connectAtStartup();
+    switch (chosen.kind) {
+    case LinkConfig::Kind::Serial:
+        window.connectPanel()->connectSerial(chosen.port, chosen.baud);
+        break;
+    case LinkConfig::Kind::Bluetooth:
+        window.connectPanel()->connectBluetooth(QBluetoothAddress(chosen.address));
+        break;
+    case LinkConfig::Kind::Simulated:
+        if (parser.isSet(sim))
+            window.connectPanel()->connectSimulated();
+        else
+            window.connectPanel()->connectAtStartup();
+        break;
+    }
 
     if (parser.isSet(measure))
         new StartupProbe(since, window);

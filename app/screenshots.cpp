@@ -16,7 +16,7 @@
 #include "connectpanel.h"
 #include "mainwindow.h"
 #include "livepanel.h"
-#include "simlink.h"
+#include "linkconfig.h"
 #include "trafficview.h"
 
 namespace spoonful::ui {
@@ -62,10 +62,12 @@ QStringList renderScreenshots(MainWindow &window, const ScreenshotOptions &optio
     // A robot that has been set up once: a blank EEPROM would show its (true) store warning.
     // So save the defaults first, then start the robot again on that EEPROM.
     QTemporaryDir eeprom;
-    SimLink::Options sim;
-    sim.speed = options.speed;
-    sim.eepromPath = eeprom.filePath(QStringLiteral("robot.eeprom"));
-    window.connectPanel()->setSimulatorOptions(sim);
+    LinkConfig robot = LinkConfig::simulated();
+    robot.sim.speed = options.speed;
+    robot.sim.eepromPath = eeprom.filePath(QStringLiteral("robot.eeprom"));
+    if (const QString problem = robot.problem(); !problem.isEmpty())
+        return fail(problem);
+    window.connectPanel()->setSimulatorOptions(robot.sim);
     window.connectPanel()->connectSimulated();
     if (!waitFor(ready, 30000))
         return fail(QStringLiteral("the simulated robot did not become ready"));
