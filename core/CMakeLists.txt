@@ -22,7 +22,7 @@ add_library(spoonful_core STATIC
   reconnector.h reconnector.cpp
   linkconfig.h linkconfig.cpp
   armgeometry.h armgeometry_p.h armgeometry.cpp armjog.cpp pathcheck.cpp
-  profile.h profile.cpp
+  profile.h profile.cpp profilejson.cpp
   profilestore.h profilestore.cpp
   consolemodel.h consolemodel.cpp consolelibrary.cpp
   taughtcycle.h taughtcycle.cpp

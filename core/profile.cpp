@@ -1,20 +1,9 @@
-// profile.cpp - profiles: defaults, validation, the JSON format (schemas 1 and 2), differences.
-//
-// The writer is hand-made rather than QJsonDocument::toJson() because the format promises a fixed,
-// readable key order (QJsonObject sorts keys) and angles with exactly one decimal ("90.0"). The
-// reader is QJsonDocument, so line and column of a syntax error come from QJsonParseError.
+// profile.cpp - profiles: defaults, validation, differences (the JSON format is profilejson.cpp).
 #include "profile.h"
 
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
-#include <QJsonParseError>
-#include <QJsonValue>
-#include <QSet>
+#include <QCoreApplication>
 
 #include <climits>
-#include <cmath>
-#include <cstring>
 
 #include "arm.h"
 #include "foodnames.h"
@@ -28,9 +17,6 @@ namespace {
 constexpr uint8_t kNumeric = proto::kNumericSettings;
 
 Setting settingAt(uint8_t i) { return static_cast<Setting>(i); }
-
-// Calibration is the contiguous run off1..dir4 of proto::Setting; schema 1 had none of it.
-bool isCalibration(Setting s) { return s >= Setting::Off1 && s <= Setting::Dir4; }
 
 QString joinedAllowed(Setting s)
 {
@@ -48,12 +34,20 @@ QString joinedAllowed(Setting s)
 
 QString valueProblem(Setting s, int v)
 {
-    const QString where = QStringLiteral("setting ") + settingName(s);
+    const QString where
+        = QCoreApplication::translate("spoonful::Profile", "setting %1").arg(settingName(s));
     const proto::SettingRange r = proto::settingRange(s);
     const QString allowed = joinedAllowed(s);
     if (!allowed.isEmpty())
-        return QStringLiteral("%1: %2 is not %3").arg(where).arg(v).arg(allowed);
-    return QStringLiteral("%1: %2 is outside %3 to %4").arg(where).arg(v).arg(r.min).arg(r.max);
+        return QCoreApplication::translate("spoonful::Profile", "%1: %2 is not %3")
+            .arg(where)
+            .arg(v)
+            .arg(allowed);
+    return QCoreApplication::translate("spoonful::Profile", "%1: %2 is outside %3 to %4")
+        .arg(where)
+        .arg(v)
+        .arg(r.min)
+        .arg(r.max);
 }
 
 bool fitsInt16(int v) { return v >= INT16_MIN && v <= INT16_MAX; }
@@ -79,239 +73,6 @@ bool foodAccepted(const QString &name)
     return validFoodName(bytes.constData(), static_cast<uint8_t>(bytes.size()));
 }
 
-// ---- writing --------------------------------------------------------------------------------
-
-QByteArray quoted(const QString &text)
-{
-    QByteArray out("\"");
-    for (const char c : text.toUtf8()) {
-        switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\r': out += "\\r"; break;
-        case '\t': out += "\\t"; break;
-        default:
-            if (static_cast<unsigned char>(c) < 0x20)
-                out += QByteArray("\\u00") + QByteArray::number(static_cast<unsigned char>(c), 16)
-                                                 .rightJustified(2, '0');
-            else
-                out += c;
-        }
-    }
-    return out + '"';
-}
-
-// ---- reading --------------------------------------------------------------------------------
-
-QString typeName(const QJsonValue &v)
-{
-    switch (v.type()) {
-    case QJsonValue::Null: return QStringLiteral("null");
-    case QJsonValue::Bool: return QStringLiteral("true/false");
-    case QJsonValue::Double: return QStringLiteral("a number");
-    case QJsonValue::String: return QStringLiteral("a string");
-    case QJsonValue::Array: return QStringLiteral("a list");
-    case QJsonValue::Object: return QStringLiteral("an object");
-    default: return QStringLiteral("nothing");
-    }
-}
-
-// Reads a JSON file's fields, collecting every problem rather than stopping at the first.
-class Reader {
-public:
-    QStringList problems;
-
-    void unknownKeys(const QJsonObject &o, const QSet<QString> &known, const QString &where)
-    {
-        for (auto it = o.begin(); it != o.end(); ++it)
-            if (!known.contains(it.key()))
-                problems << QStringLiteral("%1unknown key \"%2\" (it would be lost on saving)")
-                                .arg(where.isEmpty() ? QString() : where + QStringLiteral(": "),
-                                     it.key());
-    }
-
-    bool text(const QJsonObject &o, const QString &key, bool required, QString &out)
-    {
-        const QJsonValue v = o.value(key);
-        if (v.isUndefined()) {
-            if (required)
-                problems << key + QStringLiteral(": missing");
-            return !required;
-        }
-        if (!v.isString()) {
-            problems << QStringLiteral("%1: expected text, found %2").arg(key, typeName(v));
-            return false;
-        }
-        out = v.toString();
-        return true;
-    }
-
-    bool integer(const QJsonValue &v, const QString &where, int &out)
-    {
-        if (!v.isDouble()) {
-            problems << QStringLiteral("%1: expected a whole number, found %2").arg(where, typeName(v));
-            return false;
-        }
-        const double d = v.toDouble();
-        if (!std::isfinite(d) || d != std::floor(d) || d < INT_MIN || d > INT_MAX) {
-            problems << QStringLiteral("%1: expected a whole number, found %2")
-                            .arg(where, QString::number(d, 'g', 17));
-            return false;
-        }
-        out = static_cast<int>(d);
-        return true;
-    }
-
-    // A joint angle in degrees: one decimal in schema 2, whole degrees in schema 1.
-    bool angle(const QJsonValue &v, const QString &where, bool wholeDegrees, int &tenths)
-    {
-        if (!v.isDouble()) {
-            problems << QStringLiteral("%1: expected a number, found %2").arg(where, typeName(v));
-            return false;
-        }
-        const double t = v.toDouble() * 10.0;
-        if (!std::isfinite(t) || t < INT_MIN || t > INT_MAX) {
-            problems << QStringLiteral("%1: %2 is no angle").arg(where, QString::number(v.toDouble()));
-            return false;
-        }
-        const double r = std::round(t);
-        if (std::fabs(t - r) > 1e-6 || (wholeDegrees && std::fmod(r, 10.0) != 0.0)) {
-            problems << QStringLiteral("%1: %2 has more decimals than the format allows (%3)")
-                            .arg(where, QString::number(v.toDouble(), 'g', 17),
-                                 wholeDegrees ? QStringLiteral("whole degrees")
-                                              : QStringLiteral("one decimal"));
-            return false;
-        }
-        tenths = static_cast<int>(r);
-        return true;
-    }
-
-    void poses(const QJsonValue &v, bool wholeDegrees, Profile &p)
-    {
-        if (!v.isObject()) {
-            problems << QStringLiteral("poses: %1").arg(v.isUndefined()
-                                          ? QStringLiteral("missing")
-                                          : QStringLiteral("expected an object, found ") + typeName(v));
-            return;
-        }
-        const QJsonObject o = v.toObject();
-        QSet<QString> known;
-        for (uint8_t slot = 0; slot < proto::kSlots; ++slot) {
-            const QString name = slotName(slot);
-            known << name;
-            const QString where = QStringLiteral("pose ") + name;
-            const QJsonValue pv = o.value(name);
-            if (pv.isUndefined()) {
-                problems << where + QStringLiteral(": missing"); // never invent a pose
-                continue;
-            }
-            const QJsonArray a = pv.toArray();
-            if (!pv.isArray() || a.size() != proto::kJoints) {
-                problems << QStringLiteral("%1: expected a list of %2 angles, found %3")
-                                .arg(where).arg(proto::kJoints)
-                                .arg(pv.isArray() ? QStringLiteral("%1 values").arg(a.size())
-                                                  : typeName(pv));
-                continue;
-            }
-            for (uint8_t j = 0; j < proto::kJoints; ++j)
-                angle(a.at(j), QStringLiteral("%1: joint %2").arg(where).arg(j + 1), wholeDegrees,
-                      p.poses[slot][j]);
-        }
-        unknownKeys(o, known, QStringLiteral("poses"));
-    }
-
-    void foods(const QJsonValue &v, Profile &p)
-    {
-        const QJsonArray a = v.toArray();
-        if (!v.isArray() || a.size() != proto::kMaxBowls) {
-            problems << QStringLiteral("foods: %1").arg(
-                v.isUndefined() ? QStringLiteral("missing")
-                : v.isArray()   ? QStringLiteral("expected %1 names, found %2")
-                                    .arg(proto::kMaxBowls).arg(a.size())
-                                : QStringLiteral("expected a list of names, found ") + typeName(v));
-            return;
-        }
-        for (uint8_t b = 0; b < proto::kMaxBowls; ++b) {
-            if (!a.at(b).isString())
-                problems << QStringLiteral("food %1: expected text, found %2")
-                                .arg(b + 1).arg(typeName(a.at(b)));
-            else
-                p.foods[b] = a.at(b).toString();
-        }
-    }
-
-    // Numeric settings from object o; those for which include() is false are not read, and a
-    // missing one is a problem only when required (schema 2) and otherwise keeps its default.
-    template <typename Include>
-    void settings(const QJsonObject &o, bool required, Include include, QSet<QString> &known,
-                  Profile &p)
-    {
-        for (uint8_t i = 0; i < kNumeric; ++i) {
-            const Setting s = settingAt(i);
-            if (!include(s))
-                continue;
-            const QString name = settingName(s);
-            known << name;
-            const QJsonValue v = o.value(name);
-            if (v.isUndefined()) {
-                if (required)
-                    problems << QStringLiteral("setting %1: missing").arg(name);
-                continue;
-            }
-            integer(v, QStringLiteral("setting ") + name, p.values[i]);
-        }
-    }
-};
-
-void readSchema2(Reader &r, const QJsonObject &root, Profile &p)
-{
-    r.text(root, QStringLiteral("name"), true, p.name);
-    r.text(root, QStringLiteral("person"), false, p.person);
-    r.text(root, QStringLiteral("setting"), false, p.setting);
-    r.text(root, QStringLiteral("notes"), false, p.notes);
-    r.poses(root.value(QStringLiteral("poses")), false, p);
-    r.foods(root.value(QStringLiteral("foods")), p);
-    const QJsonValue sv = root.value(QStringLiteral("settings"));
-    if (!sv.isObject()) {
-        r.problems << QStringLiteral("settings: %1").arg(
-            sv.isUndefined() ? QStringLiteral("missing")
-                             : QStringLiteral("expected an object, found ") + typeName(sv));
-    } else {
-        QSet<QString> known;
-        r.settings(sv.toObject(), true, [](Setting) { return true; }, known, p);
-        r.unknownKeys(sv.toObject(), known, QStringLiteral("settings"));
-    }
-    r.unknownKeys(root,
-                  {QStringLiteral("schema"), QStringLiteral("name"), QStringLiteral("person"),
-                   QStringLiteral("setting"), QStringLiteral("notes"), QStringLiteral("poses"),
-                   QStringLiteral("foods"), QStringLiteral("settings")},
-                  QString());
-}
-
-// Schema 1 (docs/profiles.md): name, poses in whole degrees, foods, and the non-calibration
-// settings at the top level. What it lacks keeps the firmware default (p starts as defaults()).
-void readSchema1(Reader &r, const QJsonObject &root, Profile &p)
-{
-    r.text(root, QStringLiteral("name"), true, p.name);
-    r.poses(root.value(QStringLiteral("poses")), true, p);
-    r.foods(root.value(QStringLiteral("foods")), p);
-    QSet<QString> known{QStringLiteral("schema"), QStringLiteral("name"), QStringLiteral("poses"),
-                        QStringLiteral("foods")};
-    r.settings(root, false, [](Setting s) { return !isCalibration(s); }, known, p);
-    r.unknownKeys(root, known, QString());
-}
-
-QString syntaxProblem(const QByteArray &json, const QJsonParseError &e)
-{
-    const int offset = qBound(0, e.offset, int(json.size()));
-    const QByteArray before = json.left(offset);
-    const int line = before.count('\n') + 1;
-    const int column = offset - (before.lastIndexOf('\n') + 1) + 1;
-    return QStringLiteral("not valid JSON at line %1, column %2 (byte %3): %4")
-        .arg(line).arg(column).arg(offset).arg(e.errorString());
-}
-
 } // namespace
 
 QString slotName(uint8_t slot)
@@ -332,7 +93,10 @@ QString formatTenths(int tenths)
 {
     const qint64 t = tenths;
     const qint64 a = t < 0 ? -t : t;
-    return QStringLiteral("%1%2.%3").arg(t < 0 ? QStringLiteral("-") : QString()).arg(a / 10).arg(a % 10);
+    return QCoreApplication::translate("spoonful::Profile", "%1%2.%3")
+        .arg(t < 0 ? QCoreApplication::translate("spoonful::Profile", "-") : QString())
+        .arg(a / 10)
+        .arg(a % 10);
 }
 
 QString formatPose(const Profile::Pose &p)
@@ -359,7 +123,8 @@ Profile Profile::fromSettings(const Settings &s)
     for (uint8_t i = 0; i < kNumeric; ++i)
         p.values[i] = s.values[i];
     for (uint8_t b = 0; b < proto::kMaxBowls; ++b)
-        p.foods[b] = QString::fromLatin1(s.foods[b], int(qstrnlen(s.foods[b], proto::kFoodNameMax + 1)));
+        p.foods[b]
+            = QString::fromLatin1(s.foods[b], int(qstrnlen(s.foods[b], proto::kFoodNameMax + 1)));
     return p;
 }
 
@@ -390,33 +155,48 @@ QStringList Profile::problems() const
             continue;
         // validPose() decided; the limits in arm.h (the ones it applies) say where.
         const int before = out.size();
-        const QString where = QStringLiteral("pose ") + slotName(slot);
+        const QString where
+            = QCoreApplication::translate("spoonful::Profile", "pose %1").arg(slotName(slot));
         for (uint8_t j = 0; j < proto::kJoints; ++j) {
             const int lo = arm::jointMin(j), hi = arm::jointMax(j);
             if (p[j] > hi)
-                out << QStringLiteral("%1: joint %2 is %3, beyond %4")
-                           .arg(where).arg(j + 1).arg(formatTenths(p[j]), formatTenths(hi));
+                out << QCoreApplication::translate("spoonful::Profile",
+                                                   "%1: joint %2 is %3, beyond %4")
+                           .arg(where)
+                           .arg(j + 1)
+                           .arg(formatTenths(p[j]), formatTenths(hi));
             else if (p[j] < lo)
-                out << QStringLiteral("%1: joint %2 is %3, below %4")
-                           .arg(where).arg(j + 1).arg(formatTenths(p[j]), formatTenths(lo));
+                out << QCoreApplication::translate("spoonful::Profile",
+                                                   "%1: joint %2 is %3, below %4")
+                           .arg(where)
+                           .arg(j + 1)
+                           .arg(formatTenths(p[j]), formatTenths(lo));
         }
         if (out.size() == before)
-            out << where + QStringLiteral(": refused by the firmware's pose check");
+            out << QCoreApplication::translate("spoonful::Profile",
+                                               "%1: refused by the firmware's pose check")
+                       .arg(where);
     }
     for (uint8_t i = 0; i < kNumeric; ++i)
         if (!validValue(settingAt(i), values[i]))
             out << valueProblem(settingAt(i), values[i]);
     for (uint8_t b = 0; b < proto::kMaxBowls; ++b) {
         if (!foodAccepted(foods[b])) {
-            out << QStringLiteral("food %1: \"%2\" is not a food name (up to %3 of a-z, space and "
-                                  "-, no space at either end)")
-                       .arg(b + 1).arg(foods[b]).arg(proto::kFoodNameMax);
+            out << QCoreApplication::translate(
+                       "spoonful::Profile",
+                       "food %1: \"%2\" is not a food name (up to %3 of a-z, space and "
+                       "-, no space at either end)")
+                       .arg(b + 1)
+                       .arg(foods[b])
+                       .arg(proto::kFoodNameMax);
             continue;
         }
         // The robot's own rule (foodnames.h): a name voice cannot order is refused there too.
         const FoodNameCheck check = checkFoodName(foods[b], b, foods);
         if (check.verdict != FoodNameCheck::Verdict::Acceptable)
-            out << QStringLiteral("food %1: \"%2\": %3").arg(b + 1).arg(foods[b], check.reason);
+            out << QCoreApplication::translate("spoonful::Profile", "food %1: \"%2\": %3")
+                       .arg(b + 1)
+                       .arg(foods[b], check.reason);
     }
     return out;
 }
@@ -427,110 +207,26 @@ bool Profile::operator==(const Profile &o) const
         && poses == o.poses && values == o.values && foods == o.foods;
 }
 
-QByteArray toJson(const Profile &p)
-{
-    QByteArray out("{\n");
-    out += "  \"schema\": " + QByteArray::number(kProfileSchema) + ",\n";
-    out += "  \"name\": " + quoted(p.name) + ",\n";
-    out += "  \"person\": " + quoted(p.person) + ",\n";
-    out += "  \"setting\": " + quoted(p.setting) + ",\n";
-    out += "  \"notes\": " + quoted(p.notes) + ",\n";
-    out += "  \"poses\": {\n";
-    for (uint8_t slot = 0; slot < proto::kSlots; ++slot) {
-        out += "    " + quoted(slotName(slot)) + ": [";
-        for (uint8_t j = 0; j < proto::kJoints; ++j)
-            out += (j ? ", " : "") + formatTenths(p.poses[slot][j]).toLatin1();
-        out += slot + 1 < proto::kSlots ? "],\n" : "]\n";
-    }
-    out += "  },\n";
-    out += "  \"foods\": [";
-    for (uint8_t b = 0; b < proto::kMaxBowls; ++b)
-        out += (b ? ", " : "") + quoted(p.foods[b]);
-    out += "],\n";
-    out += "  \"settings\": {\n";
-    for (uint8_t i = 0; i < kNumeric; ++i)
-        out += "    " + quoted(settingName(settingAt(i))) + ": " + QByteArray::number(p.values[i])
-            + (i + 1 < kNumeric ? ",\n" : "\n");
-    out += "  }\n}\n";
-    return out;
-}
-
-ParsedProfile parseProfile(const QByteArray &json)
-{
-    ParsedProfile result;
-    if (json.trimmed().isEmpty()) {
-        result.problems << QStringLiteral("empty file");
-        return result;
-    }
-    if (json.size() > kProfileMaxBytes) {
-        result.problems << QStringLiteral("%1 bytes, too large to be a profile (at most %2)")
-                               .arg(json.size()).arg(kProfileMaxBytes);
-        return result;
-    }
-    QJsonParseError error;
-    const QJsonDocument doc = QJsonDocument::fromJson(json, &error);
-    if (error.error != QJsonParseError::NoError) {
-        result.problems << syntaxProblem(json, error);
-        return result;
-    }
-    if (!doc.isObject()) {
-        result.problems << QStringLiteral("expected a JSON object at the top, found a list");
-        return result;
-    }
-    const QJsonObject root = doc.object();
-
-    Reader r;
-    int schema = 0;
-    const QJsonValue sv = root.value(QStringLiteral("schema"));
-    if (sv.isUndefined()) {
-        result.problems << QStringLiteral("schema: missing (a profile says which schema it follows)");
-        return result;
-    }
-    if (!r.integer(sv, QStringLiteral("schema"), schema)) {
-        result.problems = r.problems;
-        return result;
-    }
-    result.schema = schema;
-    if (schema > kProfileSchema) {
-        result.problems << QStringLiteral("schema %1 is newer than this console reads (up to %2): "
-                                          "open it with a newer Spoonful")
-                               .arg(schema).arg(kProfileSchema);
-        return result;
-    }
-    if (schema < 1) {
-        result.problems << QStringLiteral("schema %1 is no profile schema").arg(schema);
-        return result;
-    }
-
-    Profile p = Profile::defaults(); // what schema 1 lacks keeps the firmware default
-    if (schema == 1)
-        readSchema1(r, root, p);
-    else
-        readSchema2(r, root, p);
-    result.problems = r.problems;
-    if (!result.problems.isEmpty())
-        return result; // the fields did not read: validating half a profile says nothing more
-    result.problems = p.problems();
-    if (result.problems.isEmpty())
-        result.profile = p;
-    return result;
-}
-
 QList<Difference> diff(const Profile &console, const Profile &robot)
 {
     QList<Difference> out;
     for (uint8_t slot = 0; slot < proto::kSlots; ++slot)
         if (console.poses[slot] != robot.poses[slot])
-            out << Difference{QStringLiteral("pose ") + slotName(slot), formatPose(console.poses[slot]),
-                              formatPose(robot.poses[slot])};
+            out << Difference{
+                QCoreApplication::translate("spoonful::Profile", "pose %1").arg(slotName(slot)),
+                formatPose(console.poses[slot]), formatPose(robot.poses[slot])};
     for (uint8_t i = 0; i < kNumeric; ++i)
         if (console.values[i] != robot.values[i])
-            out << Difference{QStringLiteral("setting ") + settingName(settingAt(i)),
+            out << Difference{QCoreApplication::translate("spoonful::Profile", "setting %1")
+                                  .arg(settingName(settingAt(i))),
                               QString::number(console.values[i]), QString::number(robot.values[i])};
     for (uint8_t b = 0; b < proto::kMaxBowls; ++b)
         if (console.foods[b] != robot.foods[b])
-            out << Difference{QStringLiteral("food %1").arg(b + 1), console.foods[b], robot.foods[b]};
+            out << Difference{
+                QCoreApplication::translate("spoonful::Profile", "food %1").arg(b + 1),
+                console.foods[b], robot.foods[b]};
     return out;
 }
 
 } // namespace spoonful
+
