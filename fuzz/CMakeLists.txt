@@ -58,7 +58,8 @@ target_link_libraries(watch PUBLIC host)
 function(fuzz_target name)
   add_executable(${name} ${name}.cpp)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # firmware/host for ram_hal.h, the one RAM-backed seam.
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HOST_SRC})
   target_link_libraries(${name} PRIVATE ${ARGN})
 endfunction()
 
@@ -78,10 +79,12 @@ add_library(core STATIC
   ${CORE_SRC}/robotclient.h ${CORE_SRC}/robotclient.cpp
   ${CORE_SRC}/connection.h ${CORE_SRC}/connection.cpp
   ${CORE_SRC}/reconnector.h ${CORE_SRC}/reconnector.cpp
-  ${CORE_SRC}/consolemodel.h ${CORE_SRC}/consolemodel.cpp
-  ${CORE_SRC}/robotwords.cpp
+  ${CORE_SRC}/consolemodel.h ${CORE_SRC}/consolemodel.cpp ${CORE_SRC}/consolelibrary.cpp
+  ${CORE_SRC}/taughtcycle.cpp ${CORE_SRC}/voicepreview.cpp
+  ${CORE_SRC}/profileupload.h ${CORE_SRC}/profileupload.cpp
+  ${CORE_SRC}/robotwords.cpp ${CORE_SRC}/robotevent.cpp
   ${CORE_SRC}/foodnames.cpp
-  ${CORE_SRC}/kinematics.cpp
+  ${CORE_SRC}/armgeometry.cpp ${CORE_SRC}/armjog.cpp ${CORE_SRC}/pathcheck.cpp
   ${CORE_SRC}/profile.cpp
   ${CORE_SRC}/profilestore.h ${CORE_SRC}/profilestore.cpp
 )
@@ -95,5 +98,5 @@ fuzz_target(fuzz_profile core)
 
 # Writes the seed EEPROM image of corpus/fuzz_store (run by hand: see run.sh's header).
 add_executable(make_store_seed make_store_seed.cpp)
-target_include_directories(make_store_seed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(make_store_seed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HOST_SRC})
 target_link_libraries(make_store_seed PRIVATE fw)

@@ -64,7 +64,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (size == 0)
         return 0;
     const uint8_t flags = data[0];
-    fuzz::RamHal hal((flags & 2) ? storeBytes() - 1 : 1024);
+    spoonful::sim::RamHal hal((flags & 2) ? storeBytes() - 1 : 1024);
     for (size_t i = 1; i < size && i - 1 < hal.eeprom.size(); ++i)
         hal.eeprom[i - 1] = data[i];
     if (flags & 1)
@@ -83,7 +83,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (st == StoreStatus::Ok) {
         // Over the very image it came from (only differing bytes are written), and into a blank chip.
         for (int blank = 0; blank < 2; ++blank) {
-            fuzz::RamHal to;
+            spoonful::sim::RamHal to;
             if (!blank)
                 to.eeprom = hal.eeprom;
             FUZZ_CHECK(storeSave(to, s), "valid settings did not save (blank %d)", blank);
@@ -98,7 +98,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     Settings raw;
     std::memset(&raw, 0, sizeof raw);
     std::memcpy(&raw, data + 1, size - 1 < sizeof raw ? size - 1 : sizeof raw);
-    fuzz::RamHal target;
+    spoonful::sim::RamHal target;
     target.eeprom = hal.eeprom;
     const bool valid = validSettings(raw);
     bool above = true;

@@ -28,7 +28,7 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "usage: %s DIR\n", argv[0]);
         return 2;
     }
-    fuzz::RamHal hal;
+    spoonful::sim::RamHal hal;
     Settings s;
     loadDefaults(s);
     if (!storeSave(hal, s))

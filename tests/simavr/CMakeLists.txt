@@ -25,7 +25,7 @@ foreach(name ${_avrsim_tests})
     SOURCES ${name}.cpp avrsim_fixture.cpp avrsim_process.cpp
     LIBS spoonful_core
     TIMEOUT 240)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/firmware/host)
   set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "SPOONFUL_AVRSIM=$<TARGET_FILE:spoonful-avrsim>")
   set_property(TEST ${name} APPEND PROPERTY LABELS "simavr")
   # libsimavr leaves its allocations alive at exit; every other check stays on.

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "avrsim_fixture.h"
-#include "hal.h"
+#include "ram_hal.h"
 #include "settings.h"
 #include "store.h"
 
@@ -63,35 +63,6 @@ void staysHeld(AvrSimFixture &f, const QString &what)
     const Servos s = f.servos();
     QVERIFY2(s.lastChange < t0, qPrintable(what + QString(": a pin changed at t=%1 s").arg(s.lastChange)));
 }
-
-// The EEPROM of a test: 1 KB of erased cells, written by the firmware's own store code.
-class ImageHal final : public spoonful::Hal {
-public:
-    std::vector<uint8_t> mem = std::vector<uint8_t>(1024, 0xFF);
-    uint8_t scratch[64] = {};
-
-    uint32_t millis() override { return 0; }
-    uint16_t servoFrame() override { return 0; }
-    void setServo(uint8_t, int16_t) override {}
-    void setServoPower(uint8_t) override {}
-    int16_t serialRead() override { return -1; }
-    uint8_t serialRealtime() override { return 0; }
-    uint16_t serialTxFree() override { return 64; }
-    void serialWrite(const uint8_t *, uint8_t) override {}
-    uint16_t serialOverruns() override { return 0; }
-    bool i2cRead(uint8_t, uint8_t, uint8_t *, uint8_t) override { return false; }
-    bool i2cWrite(uint8_t, uint8_t, uint8_t) override { return false; }
-    uint16_t storeSize() override { return uint16_t(mem.size()); }
-    uint8_t storeRead(uint16_t a) override { return a < mem.size() ? mem[a] : 0xFF; }
-    void storeWrite(uint16_t a, uint8_t v) override
-    {
-        if (a < mem.size())
-            mem[a] = v;
-    }
-    void watchdogKick() override {}
-    spoonful::ResetCause resetCause() override { return spoonful::ResetCause::PowerOn; }
-    uint8_t *retained() { return scratch; }
-};
 
 // Layout v1 (docs/eeprom.md): the payload after a 7-byte header, the values after the poses.
 constexpr int kPayloadAt = 7;
@@ -361,17 +332,17 @@ void TestAvrSimSafetyInput::eepromWithTheTableAboveRest()
     // plane set to 200 (an allowed value, above the rest pose's spoon) and the CRC made good
     // again, as a buggy build or a flipped cell with a lucky CRC would leave it (the store
     // refuses to save such settings itself).
-    ImageHal hal;
+    spoonful::sim::RamHal hal; // 1 KB of erased cells, written by the firmware's own store code
     spoonful::Settings s;
     spoonful::loadDefaults(s);
     QVERIFY(spoonful::storeSave(hal, s));
     const int table = kValuesAt + 2 * int(Setting::Table);
-    QCOMPARE(int(int16_t(hal.mem[table] | hal.mem[table + 1] << 8)), 0);
-    hal.mem[table] = 200;
-    hal.mem[table + 1] = 0;
-    const uint16_t crc = crc16(hal.mem.data() + kPayloadAt, kPayloadBytes);
-    hal.mem[5] = uint8_t(crc);
-    hal.mem[6] = uint8_t(crc >> 8);
+    QCOMPARE(int(int16_t(hal.eeprom[table] | hal.eeprom[table + 1] << 8)), 0);
+    hal.eeprom[table] = 200;
+    hal.eeprom[table + 1] = 0;
+    const uint16_t crc = crc16(hal.eeprom.data() + kPayloadAt, kPayloadBytes);
+    hal.eeprom[5] = uint8_t(crc);
+    hal.eeprom[6] = uint8_t(crc >> 8);
     QCOMPARE(int(spoonful::storeCheck(hal)), int(spoonful::StoreStatus::Ok)); // header and CRC good
     spoonful::Settings loaded;
     QCOMPARE(int(spoonful::storeLoad(hal, loaded)), int(spoonful::StoreStatus::BadContent));
@@ -379,7 +350,7 @@ void TestAvrSimSafetyInput::eepromWithTheTableAboveRest()
     const QString path = dir.filePath("table200.eeprom");
     QFile file(path);
     QVERIFY(file.open(QIODevice::WriteOnly));
-    QCOMPARE(file.write(reinterpret_cast<const char *>(hal.mem.data()), 1024), qint64(1024));
+    QCOMPARE(file.write(reinterpret_cast<const char *>(hal.eeprom.data()), 1024), qint64(1024));
     file.close();
 
     AvrSimFixture f_;

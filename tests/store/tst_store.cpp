@@ -12,6 +12,7 @@
 
 #include "arm.h"
 #include "protocol.h"
+#include "ram_hal.h"
 #include "settings.h"
 #include "store.h"
 
@@ -39,9 +40,9 @@ constexpr int kValues = kPoses + proto::kSlots * proto::kJoints * 2;
 constexpr int kFoods = kValues + proto::kNumericSettings * 2;
 constexpr int kEnd = kFoods + proto::kMaxBowls * 12;
 
-class TestStore final : public spoonful::Hal {
+// The RAM-backed seam with a store that can fail the ways an EEPROM does.
+class TestStore final : public spoonful::sim::RamHal {
 public:
-    std::vector<uint8_t> mem = std::vector<uint8_t>(1024, 0xFF);
     int writes = 0;            // storeWrite() calls
     int kicks = 0;             // watchdogKick() calls
     bool ignoreWrites = false; // a dead chip: reads work, writes change nothing
@@ -51,24 +52,9 @@ public:
     uint16_t size = 1024;
     std::vector<std::pair<uint16_t, uint8_t>> log; // every storeWrite(), in order
 
-    uint32_t millis() override { return 0; }
-    uint16_t servoFrame() override { return 0; }
-    void setServo(uint8_t, int16_t) override {}
-    void setServoPower(uint8_t) override {}
-    int16_t serialRead() override { return -1; }
-    uint8_t serialRealtime() override { return 0; }
-    uint16_t serialTxFree() override { return 64; }
-    void serialWrite(const uint8_t *, uint8_t) override {}
-    uint16_t serialOverruns() override { return 0; }
-    bool i2cRead(uint8_t, uint8_t, uint8_t *, uint8_t) override { return false; }
-    bool i2cWrite(uint8_t, uint8_t, uint8_t) override { return false; }
     void watchdogKick() override { ++kicks; }
-    spoonful::ResetCause resetCause() override { return spoonful::ResetCause::PowerOn; }
-    uint8_t *retained() override { return retained_; }
-    uint8_t retained_[spoonful::Hal::kRetainedBytes] = {};
-
     uint16_t storeSize() override { return size; }
-    uint8_t storeRead(uint16_t address) override { return address < size ? mem[address] : 0xFF; }
+    uint8_t storeRead(uint16_t address) override { return address < size ? eeprom[address] : 0xFF; }
     void storeWrite(uint16_t address, uint8_t value) override
     {
         ++writes;
@@ -80,11 +66,11 @@ public:
                 return; // no power any more
             if (writes == powerLossAfter + 1) {
                 if (tornCellErased)
-                    mem[address] = 0xFF; // erased, never programmed
+                    eeprom[address] = 0xFF; // erased, never programmed
                 return;
             }
         }
-        mem[address] = (address == wornAddress) ? static_cast<uint8_t>(value ^ 1) : value;
+        eeprom[address] = (address == wornAddress) ? static_cast<uint8_t>(value ^ 1) : value;
     }
 };
 
@@ -100,22 +86,22 @@ uint16_t crc16(const uint8_t *data, int length)
     return crc;
 }
 
-void resealCrc(std::vector<uint8_t> &mem)
+void resealCrc(std::vector<uint8_t> &eeprom)
 {
-    const uint16_t crc = crc16(mem.data() + kHeader, kEnd - kHeader);
-    mem[5] = static_cast<uint8_t>(crc & 0xFF);
-    mem[6] = static_cast<uint8_t>(crc >> 8);
+    const uint16_t crc = crc16(eeprom.data() + kHeader, kEnd - kHeader);
+    eeprom[5] = static_cast<uint8_t>(crc & 0xFF);
+    eeprom[6] = static_cast<uint8_t>(crc >> 8);
 }
 
-void putWord(std::vector<uint8_t> &mem, int address, int16_t v)
+void putWord(std::vector<uint8_t> &eeprom, int address, int16_t v)
 {
-    mem[address] = static_cast<uint8_t>(static_cast<uint16_t>(v) & 0xFF);
-    mem[address + 1] = static_cast<uint8_t>(static_cast<uint16_t>(v) >> 8);
+    eeprom[address] = static_cast<uint8_t>(static_cast<uint16_t>(v) & 0xFF);
+    eeprom[address + 1] = static_cast<uint8_t>(static_cast<uint16_t>(v) >> 8);
 }
 
-int16_t getWord(const std::vector<uint8_t> &mem, int address)
+int16_t getWord(const std::vector<uint8_t> &eeprom, int address)
 {
-    return static_cast<int16_t>(mem[address] | (mem[address + 1] << 8));
+    return static_cast<int16_t>(eeprom[address] | (eeprom[address + 1] << 8));
 }
 
 Settings defaults()
@@ -387,25 +373,25 @@ void TstStore::layoutIsAsDocumented()
     TestStore hal;
     const Settings s = other();
     QVERIFY(spoonful::storeSave(hal, s));
-    QCOMPARE(hal.mem[0], uint8_t('S'));
-    QCOMPARE(hal.mem[1], uint8_t('F'));
-    QCOMPARE(hal.mem[2], uint8_t(1));
-    QCOMPARE(getWord(hal.mem, 3), int16_t(kEnd - kHeader));
-    QCOMPARE(uint16_t(getWord(hal.mem, 5)), crc16(hal.mem.data() + kHeader, kEnd - kHeader));
+    QCOMPARE(hal.eeprom[0], uint8_t('S'));
+    QCOMPARE(hal.eeprom[1], uint8_t('F'));
+    QCOMPARE(hal.eeprom[2], uint8_t(1));
+    QCOMPARE(getWord(hal.eeprom, 3), int16_t(kEnd - kHeader));
+    QCOMPARE(uint16_t(getWord(hal.eeprom, 5)), crc16(hal.eeprom.data() + kHeader, kEnd - kHeader));
     for (int slot = 0; slot < proto::kSlots; ++slot)
         for (int j = 0; j < proto::kJoints; ++j)
-            QCOMPARE(getWord(hal.mem, kPoses + (slot * proto::kJoints + j) * 2), s.poses[slot][j]);
+            QCOMPARE(getWord(hal.eeprom, kPoses + (slot * proto::kJoints + j) * 2), s.poses[slot][j]);
     for (int i = 0; i < proto::kNumericSettings; ++i)
-        QCOMPARE(getWord(hal.mem, kValues + i * 2), s.values[i]);
+        QCOMPARE(getWord(hal.eeprom, kValues + i * 2), s.values[i]);
     for (int b = 0; b < proto::kMaxBowls; ++b) {
         const size_t n = std::strlen(s.foods[b]);
-        QCOMPARE(QByteArray(reinterpret_cast<const char *>(&hal.mem[kFoods + b * 12]), int(n)),
+        QCOMPARE(QByteArray(reinterpret_cast<const char *>(&hal.eeprom[kFoods + b * 12]), int(n)),
                  QByteArray(s.foods[b]));
         for (int c = int(n); c < 12; ++c)
-            QCOMPARE(hal.mem[kFoods + b * 12 + c], uint8_t(0)); // NUL-padded
+            QCOMPARE(hal.eeprom[kFoods + b * 12 + c], uint8_t(0)); // NUL-padded
     }
-    for (size_t a = kEnd; a < hal.mem.size(); ++a)
-        QCOMPARE(hal.mem[a], uint8_t(0xFF)); // nothing beyond the layout
+    for (size_t a = kEnd; a < hal.eeprom.size(); ++a)
+        QCOMPARE(hal.eeprom[a], uint8_t(0xFF)); // nothing beyond the layout
 }
 
 void TstStore::roundTrip()
@@ -432,7 +418,7 @@ void TstStore::blankGivesDefaults()
 
     // A blank header wins over whatever the payload cells hold.
     for (int a = kHeader; a < kEnd; ++a)
-        hal.mem[a] = static_cast<uint8_t>(a * 7);
+        hal.eeprom[a] = static_cast<uint8_t>(a * 7);
     s = other();
     QCOMPARE(spoonful::storeLoad(hal, s), StoreStatus::Blank);
     QVERIFY(same(s, defaults()));
@@ -447,12 +433,12 @@ void TstStore::foreignHeaderGivesDefaults()
         uint8_t value;
     };
     const Patch patches[] = {{0, 'A'}, {1, 's'}, {2, 2}, {2, 0}, {2, 0xFF},
-                             {3, static_cast<uint8_t>(good.mem[3] + 1)},
-                             {4, static_cast<uint8_t>(good.mem[4] + 1)}};
+                             {3, static_cast<uint8_t>(good.eeprom[3] + 1)},
+                             {4, static_cast<uint8_t>(good.eeprom[4] + 1)}};
     for (const Patch &p : patches) {
         TestStore hal;
-        hal.mem = good.mem;
-        hal.mem[p.address] = p.value;
+        hal.eeprom = good.eeprom;
+        hal.eeprom[p.address] = p.value;
         Settings s = other();
         QCOMPARE(spoonful::storeLoad(hal, s), StoreStatus::BadHeader);
         QVERIFY(same(s, defaults()));
@@ -466,8 +452,8 @@ void TstStore::everyCorruptByteGivesDefaults()
     for (int a = 0; a < kEnd; ++a) {
         for (uint8_t flip : {uint8_t(0x01), uint8_t(0x80), uint8_t(0xFF), uint8_t(0x5A)}) {
             TestStore hal;
-            hal.mem = good.mem;
-            hal.mem[a] ^= flip;
+            hal.eeprom = good.eeprom;
+            hal.eeprom[a] ^= flip;
             Settings s = other(); // what was saved: a partial load would leave some of it
             const StoreStatus st = spoonful::storeLoad(hal, s);
             const StoreStatus want = a < 5 ? StoreStatus::BadHeader : StoreStatus::BadChecksum;
@@ -523,8 +509,8 @@ void TstStore::checksumGoodButNameUnorderable()
     saved.foods[3][proto::kFoodNameMax] = 0;
     QVERIFY(spoonful::storeSave(hal, saved));
     for (int c = 0; c < 12; ++c)
-        hal.mem[kFoods + bowl * 12 + c] = c < name.size() ? uint8_t(name[c]) : 0;
-    resealCrc(hal.mem);
+        hal.eeprom[kFoods + bowl * 12 + c] = c < name.size() ? uint8_t(name[c]) : 0;
+    resealCrc(hal.eeprom);
     Settings s = saved;
     QCOMPARE(spoonful::storeLoad(hal, s), StoreStatus::BadContent);
     QVERIFY(same(s, defaults()));
@@ -540,10 +526,10 @@ void TstStore::checksumGoodButContentBad()
     saved.foods[3][proto::kFoodNameMax] = 0;
     QVERIFY(spoonful::storeSave(hal, saved));
     if (address < 0)
-        hal.mem[-address] = static_cast<uint8_t>(value);
+        hal.eeprom[-address] = static_cast<uint8_t>(value);
     else
-        putWord(hal.mem, address, static_cast<int16_t>(value));
-    resealCrc(hal.mem);
+        putWord(hal.eeprom, address, static_cast<int16_t>(value));
+    resealCrc(hal.eeprom);
     Settings s = saved;
     QCOMPARE(spoonful::storeLoad(hal, s), StoreStatus::BadContent);
     QVERIFY(same(s, defaults()));
@@ -558,7 +544,7 @@ void TstStore::writeOrderIsAsDocumented()
     QVERIFY(spoonful::storeSave(hal, defaults()));
     for (bool blank : {false, true}) {
         if (blank)
-            std::fill(hal.mem.begin(), hal.mem.end(), 0xFF);
+            std::fill(hal.eeprom.begin(), hal.eeprom.end(), 0xFF);
         hal.log.clear();
         QVERIFY(spoonful::storeSave(hal, other()));
         const auto &log = hal.log;
@@ -604,14 +590,14 @@ void TstStore::tornWriteNeverLoadsAMix()
         QVERIFY(spoonful::storeSave(start, oldS));
 
     TestStore full; // how many writes a complete save takes from this start
-    full.mem = start.mem;
+    full.eeprom = start.eeprom;
     QVERIFY(spoonful::storeSave(full, newS));
     const int needed = full.writes;
     QVERIFY(needed > 4);
 
     for (int n = 0; n <= needed; ++n) {
         TestStore hal;
-        hal.mem = start.mem;
+        hal.eeprom = start.eeprom;
         hal.powerLossAfter = n;
         hal.tornCellErased = cellErased;
         QCOMPARE(spoonful::storeSave(hal, newS), n >= needed);
@@ -643,7 +629,7 @@ void TstStore::saveWritesOnlyChangedBytes()
     TestStore hal;
     const Settings a = other();
     QVERIFY(spoonful::storeSave(hal, a));
-    QCOMPARE(hal.writes, kEnd - int(std::count(hal.mem.begin(), hal.mem.begin() + kEnd, 0xFF)));
+    QCOMPARE(hal.writes, kEnd - int(std::count(hal.eeprom.begin(), hal.eeprom.begin() + kEnd, 0xFF)));
     QVERIFY(hal.kicks >= hal.writes); // a long save keeps the watchdog fed
 
     hal.writes = 0;
@@ -659,11 +645,11 @@ void TstStore::saveWritesOnlyChangedBytes()
     // One setting changed: its two bytes at most, the checksum, and the version marker twice.
     Settings b = a;
     b.values[static_cast<uint8_t>(Setting::Speed)] = 46;
-    const std::vector<uint8_t> before = hal.mem;
+    const std::vector<uint8_t> before = hal.eeprom;
     QVERIFY(spoonful::storeSave(hal, b));
     int changed = 0;
     for (int i = 0; i < kEnd; ++i)
-        changed += before[i] != hal.mem[i];
+        changed += before[i] != hal.eeprom[i];
     QVERIFY(changed >= 2 && changed <= 4);
     QCOMPARE(hal.writes, changed + 2);
     Settings s = defaults();
@@ -694,13 +680,13 @@ void TstStore::invalidSettingsAreNotSaved()
     TestStore hal;
     const Settings a = other();
     QVERIFY(spoonful::storeSave(hal, a));
-    const std::vector<uint8_t> before = hal.mem;
+    const std::vector<uint8_t> before = hal.eeprom;
     Settings bad = a;
     bad.values[static_cast<uint8_t>(Setting::Bowls)] = 7;
     hal.writes = 0;
     QVERIFY(!spoonful::storeSave(hal, bad));
     QCOMPARE(hal.writes, 0);
-    QVERIFY(hal.mem == before);
+    QVERIFY(hal.eeprom == before);
     Settings s = defaults();
     QCOMPARE(spoonful::storeLoad(hal, s), StoreStatus::Ok);
     QVERIFY(same(s, a));

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "protocol.h"
+#include "ram_hal.h"
 #include "sim_zx.h"
 #include "zx.h"
 
@@ -39,10 +40,10 @@ constexpr uint8_t kStatus = 0x00, kDre = 0x01, kDrcfg = 0x02, kGesture = 0x04, k
 constexpr uint8_t kDav = 0x01, kOvf = 0x02, kSwp = 0x04, kHover = 0x08, kHvg = 0x10;
 
 // The Hal as far as the driver uses it: a settable clock and an I2C bus with the simulated
-// sensor at 0x10 and nothing anywhere else. The other members are inert but complete.
-class TestBus final : public spoonful::Hal {
+// sensor at 0x10 and nothing anywhere else; the rest is the RAM-backed seam's.
+class TestBus final : public spoonful::sim::RamHal {
 public:
-    explicit TestBus(SimZxSensor *sensor) : device(sensor) {}
+    explicit TestBus(SimZxSensor *sensor) : RamHal(64), device(sensor) {}
 
     uint32_t now = 0;
     SimZxSensor *device;      // at 0x10; nullptr: nothing there
@@ -55,13 +56,6 @@ public:
 
     uint32_t millis() override { return now; }
     uint16_t servoFrame() override { return static_cast<uint16_t>(now / 20); }
-    void setServo(uint8_t, int16_t) override {}
-    void setServoPower(uint8_t) override {}
-    int16_t serialRead() override { return -1; }
-    uint8_t serialRealtime() override { return 0; }
-    uint16_t serialTxFree() override { return 128; }
-    void serialWrite(const uint8_t *, uint8_t) override {}
-    uint16_t serialOverruns() override { return 0; }
 
     bool i2cRead(uint8_t address, uint8_t reg, uint8_t *data, uint8_t length) override
     {
@@ -98,24 +92,6 @@ public:
         wireBytes += ok ? 3u : 1u;
         return ok;
     }
-
-    uint16_t storeSize() override { return sizeof store_; }
-    uint8_t storeRead(uint16_t address) override
-    {
-        return address < sizeof store_ ? store_[address] : 0xFF;
-    }
-    void storeWrite(uint16_t address, uint8_t value) override
-    {
-        if (address < sizeof store_)
-            store_[address] = value;
-    }
-    void watchdogKick() override {}
-    spoonful::ResetCause resetCause() override { return spoonful::ResetCause::PowerOn; }
-    uint8_t *retained() override { return retained_; }
-    uint8_t retained_[spoonful::Hal::kRetainedBytes] = {};
-
-private:
-    uint8_t store_[64] = {};
 };
 
 // Sensor, bus and driver on one virtual clock. run() is the firmware's loop: each millisecond

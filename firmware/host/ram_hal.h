@@ -1,19 +1,25 @@
-// ram_hal.h - the smallest hardware seam: an EEPROM made of bytes, nothing else attached.
-// Enough for the settings store (store.h), which touches only the store and the watchdog.
-#ifndef SPOONFUL_FUZZ_RAM_HAL_H
-#define SPOONFUL_FUZZ_RAM_HAL_H
+// ram_hal.h - the smallest hardware seam: an EEPROM made of bytes in RAM and the retained SRAM
+// block, with nothing else attached (no clock, servos, serial line or I2C device).
+//
+// Enough for the settings store (store.h), which touches only the store and the watchdog. The
+// store tests, the ZX driver tests, the simavr tests' EEPROM images and the fuzz targets use
+// it as it is or override what they watch (writes, kicks, the clock, the bus).
+#ifndef SPOONFUL_HOST_RAM_HAL_H
+#define SPOONFUL_HOST_RAM_HAL_H
 
-#include <cstring>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "hal.h"
 
-namespace fuzz {
+namespace spoonful {
+namespace sim {
 
-class RamHal : public spoonful::Hal {
+class RamHal : public Hal {
 public:
     explicit RamHal(size_t bytes = 1024) : eeprom(bytes, 0xFF) {}
-    std::vector<uint8_t> eeprom;
+    std::vector<uint8_t> eeprom; // a blank chip reads 0xFF
     uint8_t retainedRam[kRetainedBytes] = {};
 
     uint32_t millis() override { return 0; }
@@ -22,7 +28,7 @@ public:
     void setServoPower(uint8_t) override {}
     int16_t serialRead() override { return -1; }
     uint8_t serialRealtime() override { return 0; }
-    uint16_t serialTxFree() override { return 0; }
+    uint16_t serialTxFree() override { return 64; }
     void serialWrite(const uint8_t *, uint8_t) override {}
     uint16_t serialOverruns() override { return 0; }
     bool i2cRead(uint8_t, uint8_t, uint8_t *, uint8_t) override { return false; }
@@ -35,10 +41,11 @@ public:
             eeprom[a] = v;
     }
     void watchdogKick() override {}
-    spoonful::ResetCause resetCause() override { return spoonful::ResetCause::PowerOn; }
+    ResetCause resetCause() override { return ResetCause::PowerOn; }
     uint8_t *retained() override { return retainedRam; }
 };
 
-} // namespace fuzz
+} // namespace sim
+} // namespace spoonful
 
 #endif
