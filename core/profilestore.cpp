@@ -9,11 +9,7 @@
 //   4. <id>.json.bak.new is renamed over <id>.json.bak.
 // A failure in 1-3 removes what 1-2 made and leaves <id>.json and <id>.json.bak as they were.
 //
-// QSaveFile alone is not enough: Qt 6.4's commit() returns true and renames a truncated file into
-// place when a write failed with EFBIG or ENOSPC (a buffered write fails inside flush(), which
-// commit() does not check; an unbuffered one comes back short, which is no error to Qt). So the
-// text is written unbuffered in a loop until every byte is in or a write fails with a reason,
-// and flushed to the disk (fsync) before commit() may rename anything.
+// The file steps are safefile.h's. Messages are translated (spoonful::ProfileStore).
 #include "profilestore.h"
 
 #include <QDir>
@@ -24,102 +20,18 @@
 
 #include <algorithm>
 
-#ifdef Q_OS_UNIX
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <unistd.h>
-#endif
+#include "safefile.h"
 
 namespace spoonful {
 
 namespace {
 
+using namespace safefile;
+
 const QString kSuffix = QStringLiteral(".json");
 const QString kBak = QStringLiteral(".bak");
 const QString kBakNew = QStringLiteral(".bak.new");
 constexpr int kIdMax = 48;
-
-QString systemError()
-{
-#ifdef Q_OS_UNIX
-    return QString::fromLocal8Bit(std::strerror(errno));
-#else
-    return QStringLiteral("system error");
-#endif
-}
-
-// Writes every byte to a file opened Unbuffered and syncs it to the disk; false with a reason
-// ("File too large", "No space left on device") otherwise.
-bool writeFully(QFileDevice &f, const QByteArray &bytes, QString &why)
-{
-    qint64 done = 0;
-    while (done < bytes.size()) {
-        const qint64 n = f.write(bytes.constData() + done, bytes.size() - done);
-        if (n <= 0) { // a short write comes back as such; the next one says why
-            why = f.errorString();
-            return false;
-        }
-        done += n;
-    }
-#ifdef Q_OS_UNIX
-    if (::fsync(f.handle()) != 0) {
-        why = systemError();
-        return false;
-    }
-#endif
-    return true;
-}
-
-// Writes bytes into a new file at path (the fallback for step 2).
-bool copyInto(const QString &path, const QByteArray &bytes, QString &why)
-{
-    QFile out(path);
-    if (!out.open(QIODevice::WriteOnly | QIODevice::NewOnly | QIODevice::Unbuffered)) {
-        why = out.errorString();
-        return false;
-    }
-    const bool ok = writeFully(out, bytes, why);
-    out.close();
-    if (!ok)
-        QFile::remove(path);
-    return ok;
-}
-
-// Step 2: dst becomes a second name of src (or, where that cannot be, a copy of its bytes).
-bool keepPrevious(const QString &src, const QString &dst, const QByteArray &bytes, QString &why)
-{
-#ifdef Q_OS_UNIX
-    if (::link(QFile::encodeName(src).constData(), QFile::encodeName(dst).constData()) == 0)
-        return true;
-    if (errno != EPERM && errno != EXDEV && errno != EOPNOTSUPP && errno != EMLINK
-        && errno != ENOSYS) {
-        why = systemError();
-        return false;
-    }
-#else
-    Q_UNUSED(src);
-#endif
-    return copyInto(dst, bytes, why);
-}
-
-// Renames src over dst, replacing dst in one step where the system allows it.
-bool replaceFile(const QString &src, const QString &dst, QString &why)
-{
-#ifdef Q_OS_UNIX
-    if (std::rename(QFile::encodeName(src).constData(), QFile::encodeName(dst).constData()) == 0)
-        return true;
-    why = systemError();
-    return false;
-#else
-    QFile::remove(dst);
-    QFile f(src);
-    if (f.rename(dst))
-        return true;
-    why = f.errorString();
-    return false;
-#endif
-}
 
 QString joined(const QStringList &problems) { return problems.join(QStringLiteral("; ")); }
 
@@ -135,7 +47,7 @@ ProfileStore::ProfileStore(const QString &directory) : m_dir(QDir::cleanPath(dir
 
 QString ProfileStore::Damaged::message() const
 {
-    return fileName + QStringLiteral(": ") + joined(problems);
+    return QStringLiteral("%1: %2").arg(fileName, joined(problems));
 }
 
 bool ProfileStore::isValidId(const QString &id)
@@ -196,17 +108,17 @@ ProfileStore::Read ProfileStore::readFile(const QString &path) const
     if (!r.exists)
         return r;
     if (!info.isFile()) {
-        r.error = QStringLiteral("not a regular file");
+        r.error = tr("not a regular file");
         return r;
     }
     if (info.size() > kProfileMaxBytes) { // not read at all: it cannot be a profile
-        r.parsed.problems << QStringLiteral("%1 bytes, too large to be a profile (at most %2)")
+        r.parsed.problems << tr("%1 bytes, too large to be a profile (at most %2)")
                                  .arg(info.size()).arg(kProfileMaxBytes);
         return r;
     }
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
-        r.error = QStringLiteral("cannot be read: ") + f.errorString();
+        r.error = tr("cannot be read: %1").arg(f.errorString());
         return r;
     }
     r.bytes = f.readAll();
@@ -221,7 +133,7 @@ ProfileStore::Listing ProfileStore::list() const
     if (!dirInfo.exists())
         return out; // nothing saved yet
     if (!dirInfo.isDir()) {
-        out.error = m_dir + QStringLiteral(" is not a directory");
+        out.error = tr("%1 is not a directory").arg(m_dir);
         return out;
     }
     const QDir dir(m_dir);
@@ -232,7 +144,7 @@ ProfileStore::Listing ProfileStore::list() const
             continue; // the name filter ignores case; "X.JSON" is nothing of ours
         const QString id = fileName.chopped(kSuffix.size());
         if (!isValidId(id)) {
-            out.damaged << Damaged{fileName, {QStringLiteral("not a profile file name (a-z, 0-9 and - "
+            out.damaged << Damaged{fileName, {tr("not a profile file name (a-z, 0-9 and - "
                                                              "before .json)")}};
             continue;
         }
@@ -256,18 +168,18 @@ ProfileStore::Loaded ProfileStore::load(const QString &id) const
 {
     Loaded out;
     if (!isValidId(id)) {
-        out.error = QStringLiteral("\"%1\" is not a profile id").arg(id);
+        out.error = tr("\"%1\" is not a profile id").arg(id);
         return out;
     }
     const QString fileName = id + kSuffix;
     const Read r = readFile(pathFor(id));
     out.schema = r.parsed.schema;
     if (!r.exists)
-        out.error = fileName + QStringLiteral(": no such profile in ") + m_dir;
+        out.error = tr("%1: no such profile in %2").arg(fileName, m_dir);
     else if (!r.error.isEmpty())
-        out.error = fileName + QStringLiteral(": ") + r.error;
+        out.error = QStringLiteral("%1: %2").arg(fileName, r.error);
     else if (!r.parsed.profile)
-        out.error = fileName + QStringLiteral(": ") + joined(r.parsed.problems);
+        out.error = QStringLiteral("%1: %2").arg(fileName, joined(r.parsed.problems));
     if (!out.error.isEmpty())
         return out;
     out.profile = r.parsed.profile;
@@ -280,11 +192,11 @@ ProfileStore::Result ProfileStore::save(const Profile &p)
     Result out;
     const QStringList problems = p.problems();
     if (!problems.isEmpty()) {
-        out.error = QStringLiteral("not saved: ") + joined(problems);
+        out.error = tr("not saved: %1").arg(joined(problems));
         return out;
     }
     if (!p.id.isEmpty() && !isValidId(p.id)) {
-        out.error = QStringLiteral("not saved: \"%1\" is not a profile id").arg(p.id);
+        out.error = tr("not saved: \"%1\" is not a profile id").arg(p.id);
         return out;
     }
     return write(p.id.isEmpty() ? freeId(slugFor(p)) : p.id, p);
@@ -295,17 +207,17 @@ ProfileStore::Result ProfileStore::write(const QString &id, const Profile &p)
     Result out;
     const QString fileName = id + kSuffix;
     if (!QDir().mkpath(m_dir)) {
-        out.error = QStringLiteral("not saved: cannot create the directory ") + m_dir;
+        out.error = tr("not saved: cannot create the directory %1").arg(m_dir);
         return out;
     }
     const QString path = pathFor(id);
     const Read old = readFile(path);
     if (old.exists && !old.error.isEmpty()) {
-        out.error = QStringLiteral("not saved: %1 %2; it is left as it is").arg(fileName, old.error);
+        out.error = tr("not saved: %1 %2; it is left as it is").arg(fileName, old.error);
         return out;
     }
     if (old.exists && !old.parsed.profile) {
-        out.error = QStringLiteral("not saved: %1 is damaged (%2) and is left untouched; repair or "
+        out.error = tr("not saved: %1 is damaged (%2) and is left untouched; repair or "
                                    "remove it by hand, or save under another name")
                         .arg(fileName, joined(old.parsed.problems));
         return out;
@@ -317,12 +229,12 @@ ProfileStore::Result ProfileStore::write(const QString &id, const Profile &p)
 
     QSaveFile f(path); // never writes in place: without a temporary file, open() fails
     if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
-        out.error = QStringLiteral("not saved: cannot write in %1: %2").arg(m_dir, f.errorString());
+        out.error = tr("not saved: cannot write in %1: %2").arg(m_dir, f.errorString());
         return out;
     }
     QString why;
     if (!writeFully(f, bytes, why)) {
-        out.error = QStringLiteral("not saved: writing %1 failed: %2; the previous version is unchanged")
+        out.error = tr("not saved: writing %1 failed: %2; the previous version is unchanged")
                         .arg(fileName, why);
         f.cancelWriting(); // the temporary goes with f
         return out;
@@ -332,19 +244,19 @@ ProfileStore::Result ProfileStore::write(const QString &id, const Profile &p)
         QFile::remove(bakNew); // the leftover of an interrupted save, ours to drop
         if (!keepPrevious(path, bakNew, old.bytes, why)) {
             f.cancelWriting();
-            out.error = QStringLiteral("not saved: cannot keep the previous version of %1: %2")
+            out.error = tr("not saved: cannot keep the previous version of %1: %2")
                             .arg(fileName, why);
             return out;
         }
     }
     if (!f.commit()) {
         QFile::remove(bakNew);
-        out.error = QStringLiteral("not saved: writing %1 failed: %2; the previous version is unchanged")
+        out.error = tr("not saved: writing %1 failed: %2; the previous version is unchanged")
                         .arg(fileName, f.errorString());
         return out;
     }
     if (old.exists && !replaceFile(bakNew, path + kBak, why))
-        out.warning = QStringLiteral("saved, but the previous version could not become %1.bak (%2); "
+        out.warning = tr("saved, but the previous version could not become %1.bak (%2); "
                                      "it is in %1.bak.new")
                           .arg(fileName, why);
     return out;
@@ -353,18 +265,18 @@ ProfileStore::Result ProfileStore::write(const QString &id, const Profile &p)
 QString ProfileStore::remove(const QString &id)
 {
     if (!isValidId(id))
-        return QStringLiteral("\"%1\" is not a profile id").arg(id);
+        return tr("\"%1\" is not a profile id").arg(id);
     const QString fileName = id + kSuffix;
     const QString path = pathFor(id);
     const Read r = readFile(path);
     if (!r.exists)
-        return fileName + QStringLiteral(": no such profile");
+        return tr("%1: no such profile").arg(fileName);
     if (!r.error.isEmpty() || !r.parsed.profile)
-        return QStringLiteral("%1 is damaged (%2) and is left untouched; repair or remove it by hand")
+        return tr("%1 is damaged (%2) and is left untouched; repair or remove it by hand")
             .arg(fileName, r.error.isEmpty() ? joined(r.parsed.problems) : r.error);
     QString why;
     if (!replaceFile(path, path + kBak, why))
-        return QStringLiteral("cannot remove %1: %2").arg(fileName, why);
+        return tr("cannot remove %1: %2").arg(fileName, why);
     return {};
 }
 
@@ -374,18 +286,18 @@ ProfileStore::Result ProfileStore::importFile(const QString &path)
     const QString fileName = QFileInfo(path).fileName();
     const Read r = readFile(path);
     if (!r.exists)
-        out.error = QStringLiteral("not imported: %1: no such file").arg(path);
+        out.error = tr("not imported: %1: no such file").arg(path);
     else if (!r.error.isEmpty())
-        out.error = QStringLiteral("not imported: %1: %2").arg(fileName, r.error);
+        out.error = tr("not imported: %1: %2").arg(fileName, r.error);
     else if (!r.parsed.profile)
-        out.error = QStringLiteral("not imported: %1: %2").arg(fileName, joined(r.parsed.problems));
+        out.error = tr("not imported: %1: %2").arg(fileName, joined(r.parsed.problems));
     if (!out.error.isEmpty())
         return out;
 
     Profile p = *r.parsed.profile;
     p.id = freeId(slugFor(p));
     if (QFileInfo::exists(pathFor(p.id))) { // cannot happen unless another program wrote it
-        out.error = QStringLiteral("not imported: %1 appeared meanwhile").arg(p.id + kSuffix);
+        out.error = tr("not imported: %1 appeared meanwhile").arg(p.id + kSuffix);
         return out;
     }
     return write(p.id, p);
@@ -395,18 +307,18 @@ QString ProfileStore::exportTo(const QString &id, const QString &path) const
 {
     const Loaded l = load(id);
     if (!l.profile)
-        return QStringLiteral("not exported: ") + l.error;
+        return tr("not exported: %1").arg(l.error);
     const QByteArray bytes = toJson(*l.profile);
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
-        return QStringLiteral("not exported: cannot write %1: %2").arg(path, f.errorString());
+        return tr("not exported: cannot write %1: %2").arg(path, f.errorString());
     QString why;
     if (!writeFully(f, bytes, why)) {
         f.cancelWriting();
-        return QStringLiteral("not exported: writing %1 failed: %2").arg(path, why);
+        return tr("not exported: writing %1 failed: %2").arg(path, why);
     }
     if (!f.commit())
-        return QStringLiteral("not exported: writing %1 failed: %2").arg(path, f.errorString());
+        return tr("not exported: writing %1 failed: %2").arg(path, f.errorString());
     return {};
 }
 

@@ -12,11 +12,14 @@
 
 #include <optional>
 
+#include <QCoreApplication>
+
 #include "profile.h"
 
 namespace spoonful {
 
 class ProfileStore {
+    Q_DECLARE_TR_FUNCTIONS(spoonful::ProfileStore)
 public:
     // QStandardPaths::AppDataLocation + "/profiles".
     static QString defaultDirectory();
