@@ -90,7 +90,6 @@ public:
 
 private:
     class Hal;
-    friend class Hal;
     void restart(ResetCause cause);
     void step();
     void flushEeprom();
