@@ -12,3 +12,4 @@ spoonful_add_test(NAME tst_livepanel SOURCES tst_livepanel.cpp LIBS spoonful_app
 spoonful_add_test(NAME tst_teachpanel SOURCES tst_teachpanel.cpp LIBS spoonful_app Qt6::Widgets)
 spoonful_add_test(NAME tst_settingspanel SOURCES tst_settingspanel.cpp LIBS spoonful_app Qt6::Widgets)
 spoonful_add_test(NAME tst_voicepanel SOURCES tst_voicepanel.cpp LIBS spoonful_app Qt6::Widgets)
+spoonful_add_test(NAME tst_panelparts SOURCES tst_panelparts.cpp LIBS spoonful_app Qt6::Widgets)
