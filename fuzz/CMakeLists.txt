@@ -85,11 +85,11 @@ add_library(core STATIC
   ${CORE_SRC}/robotwords.cpp ${CORE_SRC}/robotevent.cpp
   ${CORE_SRC}/foodnames.cpp
   ${CORE_SRC}/armgeometry.cpp ${CORE_SRC}/armjog.cpp ${CORE_SRC}/pathcheck.cpp
-  ${CORE_SRC}/profile.cpp
-  ${CORE_SRC}/profilestore.h ${CORE_SRC}/profilestore.cpp
+  ${CORE_SRC}/profile.cpp ${CORE_SRC}/profilejson.cpp
+  ${CORE_SRC}/profilestore.h ${CORE_SRC}/profilestore.cpp ${CORE_SRC}/safefile.cpp
 )
 set_target_properties(core PROPERTIES AUTOMOC ON)
-# core/ first: its kinematics.h is the console's, not the firmware's of the same name.
+# core/ first, then the sketch folder for the protocol and voice headers.
 target_include_directories(core PUBLIC ${CORE_SRC} ${FW_SRC})
 target_link_libraries(core PUBLIC Qt6::Core Eigen3::Eigen fw)
 
