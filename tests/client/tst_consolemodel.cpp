@@ -11,6 +11,7 @@
 
 #include "connection.h"
 #include "consolemodel.h"
+#include "profileupload.h"
 #include "robotclient.h"
 #include "robotwait.h"
 #include "robotwords.h"
@@ -349,6 +350,38 @@ private slots:
         QVERIFY(e.words.contains("abandoned"));
         QVERIFY(describeEvent("reset").words.contains("reset"));
         QVERIFY(describeEvent("cycle 1 start").words.isEmpty()); // nothing to tell people
+    }
+
+    void uploadStepsInTheOrderTheRobotTakes()
+    {
+        // Settings first, then names, then poses, then the table plane and the calibration
+        // (the robot refuses a plane with a pose below it); two bowls trading names go by a
+        // stand-in, which is sent but not counted.
+        using Kind = ProfileUpload::Step::Kind;
+        const Profile robot = Profile::fromSettings(defaults());
+        QVERIFY(ProfileUpload::changes(robot, robot).isEmpty());
+        Profile target = robot;
+        target.setValue(proto::Setting::Table, robot.value(proto::Setting::Table) - 5);
+        target.setValue(proto::Setting::Off2, robot.value(proto::Setting::Off2) + 10);
+        target.setValue(proto::Setting::Speed, robot.value(proto::Setting::Speed) - 5);
+        target.poses[proto::kSlotMouth][proto::Base] += 10;
+        std::swap(target.foods[0], target.foods[1]);
+        const QVector<ProfileUpload::Step> steps = ProfileUpload::changes(target, robot);
+        QStringList order;
+        for (const ProfileUpload::Step &s : steps)
+            order << s.what();
+        QCOMPARE(order, QStringList({QStringLiteral("setting speed"),
+                                     QStringLiteral("food 1 (a stand-in name while bowls trade names)"),
+                                     QStringLiteral("food 2"), QStringLiteral("food 1"),
+                                     QStringLiteral("pose mouth"), QStringLiteral("setting table"),
+                                     QStringLiteral("setting off2")}));
+        QCOMPARE(steps.at(1).kind, Kind::Food);
+        QVERIFY(steps.at(1).temporary);
+        QCOMPARE(steps.at(2).name, QByteArray("rice"));
+        QCOMPARE(steps.at(3).name, QByteArray("soup"));
+        QCOMPARE(int(std::count_if(steps.begin(), steps.end(),
+                                   [](const ProfileUpload::Step &s) { return !s.temporary; })),
+                 6);
     }
 
     void profilesUploadAndTheRobot()
