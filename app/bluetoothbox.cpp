@@ -25,6 +25,12 @@ BluetoothBox::BluetoothBox(QWidget *parent) : QGroupBox(parent), scan_(new Bluet
     address_ = new QLineEdit(this);
     address_->setObjectName(QStringLiteral("bluetoothAddress"));
     addressLabel_->setBuddy(address_);
+    pinLabel_ = new QLabel(this);
+    pin_ = new QLineEdit(this);
+    pin_->setObjectName(QStringLiteral("bluetoothPin"));
+    pin_->setMaxLength(16);
+    pin_->setMaximumWidth(fontMetrics().horizontalAdvance(QStringLiteral("0000000000")));
+    pinLabel_->setBuddy(pin_);
     pair_ = new QPushButton(this);
     pair_->setObjectName(QStringLiteral("bluetoothPair"));
     connect_ = new QPushButton(this);
@@ -37,6 +43,8 @@ BluetoothBox::BluetoothBox(QWidget *parent) : QGroupBox(parent), scan_(new Bluet
     auto *address = new QHBoxLayout;
     address->addWidget(addressLabel_);
     address->addWidget(address_, 1);
+    address->addWidget(pinLabel_);
+    address->addWidget(pin_);
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(pair_);
     buttons->addWidget(connect_);
@@ -64,12 +72,12 @@ BluetoothBox::BluetoothBox(QWidget *parent) : QGroupBox(parent), scan_(new Bluet
             setMessage(ConnectPanel::tr("Type or choose the robot's Bluetooth address first "
                                         "(six pairs of hex digits, e.g. 98:D3:31:FB:2C:11)."), true);
         else
-            scan_->pair(address);
+            scan_->pair(address, pin_->text().trimmed());
     });
     retranslate();
 }
 
-QList<QWidget *> BluetoothBox::tabChain() const { return {scanButton_, devices_, address_, pair_, connect_}; }
+QList<QWidget *> BluetoothBox::tabChain() const { return {scanButton_, devices_, address_, pin_, pair_, connect_}; }
 
 void BluetoothBox::requestConnect()
 {
@@ -118,6 +126,10 @@ void BluetoothBox::retranslate()
     addressLabel_->setText(ConnectPanel::tr("Addr&ess:"));
     address_->setPlaceholderText(ConnectPanel::tr("98:D3:31:FB:2C:11"));
     address_->setAccessibleName(ConnectPanel::tr("Bluetooth address"));
+    pinLabel_->setText(ConnectPanel::tr("P&IN:"));
+    pin_->setPlaceholderText(QStringLiteral("1234"));
+    pin_->setAccessibleName(ConnectPanel::tr("The module's PIN"));
+    pin_->setToolTip(ConnectPanel::tr("The PIN the robot's module asks for when pairing: 1234 unless it was changed at set-up"));
     pair_->setText(ConnectPanel::tr("P&air"));
     pair_->setAccessibleName(ConnectPanel::tr("Pair with the Bluetooth device"));
     connect_->setText(ConnectPanel::tr("Co&nnect"));

@@ -50,6 +50,8 @@ private:
     QListWidget *devices_ = nullptr;
     QLabel *addressLabel_ = nullptr;
     QLineEdit *address_ = nullptr;
+    QLabel *pinLabel_ = nullptr;
+    QLineEdit *pin_ = nullptr;   // the module's PIN for pairing; empty: the factory 1234
     QPushButton *pair_ = nullptr;
     QPushButton *connect_ = nullptr;
     QLabel *status_ = nullptr;

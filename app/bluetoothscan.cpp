@@ -1,6 +1,8 @@
 // bluetoothscan.cpp - see bluetoothscan.h.
 #include "bluetoothscan.h"
 
+#include "bluezpairing.h"
+
 #include <QBluetoothDeviceDiscoveryAgent>
 
 #include <algorithm>
@@ -170,17 +172,37 @@ QList<BluetoothScan::Device> BluetoothScan::devices() const
     return sorted;
 }
 
-void BluetoothScan::pair(const QBluetoothAddress &address)
+void BluetoothScan::pair(const QBluetoothAddress &address, const QString &pin)
 {
     if (address.isNull()) {
         emit message(tr("Choose a device to pair first."), true);
         return;
     }
-    if (!ensureAdapter())
+    if (!pairing_) {
+        pairing_ = new BluezPairing(QDBusConnection::systemBus(), this);
+        connect(pairing_, &BluezPairing::finished, this, [this](bool ok, const QString &text) {
+            if (ok) {
+                for (Device &d : devices_)
+                    d.paired = d.paired || isPaired(d.address);
+                emit devicesChanged();
+                emit message(text + QLatin1Char(' ') + tr("Now press Connect."), false);
+            } else {
+                emit message(text, true);
+            }
+        });
+    }
+    if (!pin.isEmpty() && !BluezPairing::validPin(pin)) {
+        emit message(tr("A PIN is 1 to 16 letters or digits, without spaces (the HC-06's is 1234 "
+                        "unless it was changed)."), true);
         return;
-    emit message(tr("Pairing with %1: if the system asks for a PIN, the HC-06's is 1234.")
-                     .arg(address.toString()), false);
-    local_->requestPairing(address, QBluetoothLocalDevice::Paired);
+    }
+    if (!pairing_->pair(address.toString(), pin)) {
+        emit message(tr("A pairing is already under way: wait for it to finish."), true);
+        return;
+    }
+    emit message(tr("Pairing with %1 (PIN %2)...").arg(address.toString(),
+                                                       pin.isEmpty() ? QString::fromLatin1(BluezPairing::kFactoryPin) : pin),
+                 false);
 }
 
 bool BluetoothScan::isPaired(const QBluetoothAddress &address)

@@ -2,8 +2,9 @@
 //
 // A thin flow over Qt Bluetooth for the Connect panel: is there an adapter, is it on, which
 // devices answer a search (HC-06 modules first: they are called "HC-06", "linvor" or, for the
-// HC-05, "HC-05"), is a device paired, pair it. On a computer without an adapter start() says
-// so at once instead of searching. Connecting is BluetoothLink's business (core).
+// HC-05, "HC-05"), is a device paired, pair it (with the console's own agent, so no desktop
+// agent is needed: BluezPairing). On a computer without an adapter start() says so at once
+// instead of searching. Connecting is BluetoothLink's business (core).
 #ifndef SPOONFUL_APP_BLUETOOTHSCAN_H
 #define SPOONFUL_APP_BLUETOOTHSCAN_H
 
@@ -16,6 +17,10 @@
 #include <QTimer>
 
 class QBluetoothDeviceDiscoveryAgent;
+
+namespace spoonful {
+class BluezPairing;
+}
 
 namespace spoonful::ui {
 
@@ -39,8 +44,9 @@ public:
     bool running() const;
     // What was found, likely robots first, then by name.
     QList<Device> devices() const;
-    // Asks the system to pair with address; the outcome arrives as message().
-    void pair(const QBluetoothAddress &address);
+    // Pairs with address through the console's own BlueZ agent (core's BluezPairing), giving
+    // pin (empty: the HC-06's factory 1234); the outcome arrives as message().
+    void pair(const QBluetoothAddress &address, const QString &pin = QString());
     bool isPaired(const QBluetoothAddress &address);
 
     static bool isLikelyRobot(const QString &name);
@@ -58,6 +64,7 @@ private:
 
     QPointer<QBluetoothLocalDevice> local_;              // created on first use: slow to make
     QPointer<QBluetoothDeviceDiscoveryAgent> agent_;
+    spoonful::BluezPairing *pairing_ = nullptr;          // created on first use
     QList<Device> devices_;
     QTimer limit_;
 };

@@ -13,3 +13,5 @@ spoonful_add_test(NAME tst_teachpanel SOURCES tst_teachpanel.cpp LIBS spoonful_a
 spoonful_add_test(NAME tst_settingspanel SOURCES tst_settingspanel.cpp LIBS spoonful_app Qt6::Widgets)
 spoonful_add_test(NAME tst_voicepanel SOURCES tst_voicepanel.cpp LIBS spoonful_app Qt6::Widgets)
 spoonful_add_test(NAME tst_panelparts SOURCES tst_panelparts.cpp LIBS spoonful_app Qt6::Widgets)
+# Pairing from the Bluetooth box through the console's agent, against a mock BlueZ.
+spoonful_add_test(NAME tst_pairing SOURCES tst_pairing.cpp LIBS spoonful_app Qt6::Widgets TIMEOUT 120)
