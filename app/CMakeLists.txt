@@ -46,22 +46,17 @@ target_include_directories(spoonful_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spoonful_app PUBLIC spoonful_core Qt6::Widgets Qt6::Charts)
 
 # Spanish and French, embedded under :/i18n as spoonful_<lang>.qm. lupdate reads the app's
-# sources and core's messages that the views show as they are: the links', the robot's
-# refusals and events in words, food-name rules and the model's food messages.
+# sources and all of core's: core's messages reach the views as they are (the links', the
+# robot's refusals and events in words, path checks, profiles, pairing and module set-up).
 # `cmake --build B --target update_translations` refreshes the .ts files.
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
 qt_add_translations(spoonful_app
   TS_FILES
     ${CMAKE_SOURCE_DIR}/translations/spoonful_es.ts
     ${CMAKE_SOURCE_DIR}/translations/spoonful_fr.ts
   SOURCES
     ${APP_SOURCES}
-    ${CMAKE_SOURCE_DIR}/core/seriallink.cpp
-    ${CMAKE_SOURCE_DIR}/core/bluetoothlink.cpp
-    ${CMAKE_SOURCE_DIR}/core/bluetoothbackend.cpp
-    ${CMAKE_SOURCE_DIR}/core/simlink.cpp
-    ${CMAKE_SOURCE_DIR}/core/robotwords.cpp
-    ${CMAKE_SOURCE_DIR}/core/foodnames.cpp
-    ${CMAKE_SOURCE_DIR}/core/consolemodel.cpp
+    ${CORE_SOURCES}
   LUPDATE_OPTIONS -no-obsolete)
 
 add_executable(spoonful-console main.cpp)
