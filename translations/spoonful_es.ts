@@ -2,6 +2,44 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es">
 <context>
+    <name>spoonful::ArmGeometry</name>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="27"/>
+        <source>base</source>
+        <translation>base</translation>
+    </message>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="28"/>
+        <source>shoulder</source>
+        <translation>hombro</translation>
+    </message>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="29"/>
+        <source>elbow</source>
+        <translation>codo</translation>
+    </message>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="30"/>
+        <source>wrist pitch</source>
+        <translation>inclinación de muñeca</translation>
+    </message>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="31"/>
+        <source>wrist roll</source>
+        <translation>giro de muñeca</translation>
+    </message>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="32"/>
+        <source>gripper</source>
+        <translation>pinza</translation>
+    </message>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="42"/>
+        <source>(%1, %2, %3) in</source>
+        <translation>(%1, %2, %3) pulg.</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::BluetoothLink</name>
     <message>
         <location filename="../core/bluetoothlink.cpp" line="93"/>
@@ -88,22 +126,192 @@
     </message>
 </context>
 <context>
+    <name>spoonful::BluezPairing</name>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="160"/>
+        <source>The system&apos;s message bus (D-Bus) is not reachable, so Bluetooth cannot be used: log in to a desktop session, or start dbus.</source>
+        <translation>No se puede acceder al bus de mensajes del sistema (D-Bus), así que no se puede usar el Bluetooth: inicie una sesión de escritorio o arranque dbus.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="201"/>
+        <source>This computer has no Bluetooth adapter that BlueZ can use: plug one in, or unblock it with &apos;rfkill unblock bluetooth&apos;.</source>
+        <translation>Este ordenador no tiene ningún adaptador Bluetooth que BlueZ pueda usar: conecte uno o desbloquéelo con &apos;rfkill unblock bluetooth&apos;.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="211"/>
+        <location filename="../core/bluezpairing.cpp" line="227"/>
+        <location filename="../core/bluezpairing.cpp" line="321"/>
+        <source>Bluetooth is switched off: turn it on in the system&apos;s settings (or &apos;bluetoothctl power on&apos;), then pair again.</source>
+        <translation>El Bluetooth está desactivado: actívelo en los ajustes del sistema (o con &apos;bluetoothctl power on&apos;) y vuelva a emparejar.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="224"/>
+        <source>The robot %1 is not in range, or has not been found yet: switch it on (the module&apos;s light blinks), bring it within a few metres and search again.</source>
+        <translation>El robot %1 no está al alcance o aún no se ha encontrado: enciéndalo (la luz del módulo parpadea), acérquelo a unos pocos metros y busque de nuevo.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="237"/>
+        <source>The console could not offer its pairing agent on D-Bus (%1).</source>
+        <translation>La consola no pudo ofrecer su agente de emparejamiento en D-Bus (%1).</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="285"/>
+        <source>Paired with the robot %1.</source>
+        <translation>Emparejado con el robot %1.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="307"/>
+        <source>The robot refused the PIN %1. The HC-06&apos;s factory PIN is 1234; if it was changed at set-up, type that one.</source>
+        <translation>El robot rechazó el PIN %1. El PIN de fábrica del HC-06 es 1234; si se cambió durante la configuración, escriba ese.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="310"/>
+        <source>Pairing was cancelled before the robot answered: try again.</source>
+        <translation>El emparejamiento se canceló antes de que el robot respondiera: vuelva a intentarlo.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="315"/>
+        <source>The robot did not answer: check that it is switched on (the module&apos;s light blinks) and within a few metres, then pair again.</source>
+        <translation>El robot no respondió: compruebe que está encendido (la luz del módulo parpadea) y a pocos metros, y vuelva a emparejar.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="318"/>
+        <source>Another pairing with the robot is under way (perhaps in the system&apos;s Bluetooth settings): finish or cancel it, then pair again.</source>
+        <translation>Ya hay otro emparejamiento con el robot en curso (quizá en los ajustes Bluetooth del sistema): termínelo o cancélelo y vuelva a emparejar.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="325"/>
+        <source>The Bluetooth service (BlueZ) is not running: install the &apos;bluez&apos; package and start it with &apos;sudo systemctl start bluetooth&apos;.</source>
+        <translation>El servicio Bluetooth (BlueZ) no está en marcha: instale el paquete &apos;bluez&apos; y arránquelo con &apos;sudo systemctl start bluetooth&apos;.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="328"/>
+        <source>This user may not pair Bluetooth devices: log in at the computer&apos;s own screen, or ask the administrator to allow it.</source>
+        <translation>Este usuario no puede emparejar dispositivos Bluetooth: inicie sesión en la pantalla del propio ordenador o pida al administrador que lo permita.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="330"/>
+        <source>Pairing failed: %1 (%2).</source>
+        <translation>El emparejamiento ha fallado: %1 (%2).</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::ConsoleModel</name>
     <message>
-        <location filename="../core/consolemodel.cpp" line="408"/>
-        <location filename="../core/consolemodel.cpp" line="426"/>
-        <location filename="../core/consolemodel.cpp" line="567"/>
-        <location filename="../core/consolemodel.cpp" line="743"/>
+        <location filename="../core/consolelibrary.cpp" line="63"/>
+        <source>My robot</source>
+        <translation>Mi robot</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="76"/>
+        <source>not created: no robot is connected to take the values from</source>
+        <translation>no se creó: no hay ningún robot conectado del que tomar los valores</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="83"/>
+        <source>not created: no profile is open to copy</source>
+        <translation>no se creó: no hay ningún perfil abierto que copiar</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="98"/>
+        <source>not created: a profile needs a name</source>
+        <translation>no se creó: un perfil necesita un nombre</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="126"/>
+        <location filename="../core/consolelibrary.cpp" line="145"/>
+        <location filename="../core/consolelibrary.cpp" line="161"/>
+        <location filename="../core/consolelibrary.cpp" line="177"/>
+        <location filename="../core/consolelibrary.cpp" line="196"/>
+        <location filename="../core/consolelibrary.cpp" line="224"/>
+        <location filename="../core/consolelibrary.cpp" line="233"/>
+        <location filename="../core/consolemodel.cpp" line="65"/>
+        <source>no profile is open</source>
+        <translation>no hay ningún perfil abierto</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="128"/>
+        <source>a profile needs a name</source>
+        <translation>un perfil necesita un nombre</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="147"/>
+        <source>not a numeric setting</source>
+        <translation>no es un ajuste numérico</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="163"/>
+        <location filename="../core/consolemodel.cpp" line="159"/>
+        <source>there is no such bowl</source>
+        <translation>no existe ese cuenco</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="166"/>
+        <location filename="../core/consolelibrary.cpp" line="184"/>
+        <location filename="../core/consolemodel.cpp" line="75"/>
+        <location filename="../core/consolemodel.cpp" line="186"/>
         <source>Food %1: %2</source>
         <translation>Comida %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/consolemodel.cpp" line="784"/>
+        <location filename="../core/consolelibrary.cpp" line="198"/>
+        <location filename="../core/consolemodel.cpp" line="105"/>
+        <source>there is no such pose slot</source>
+        <translation>no existe esa pose</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="231"/>
+        <location filename="../core/consolemodel.cpp" line="63"/>
+        <location filename="../core/consolemodel.cpp" line="103"/>
+        <location filename="../core/consolemodel.cpp" line="164"/>
+        <location filename="../core/consolemodel.cpp" line="179"/>
+        <source>no robot is connected</source>
+        <translation>no hay ningún robot conectado</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="67"/>
+        <source>an upload is already under way</source>
+        <translation>ya hay un envío en curso</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="70"/>
+        <source>the profile is not valid: %1</source>
+        <translation>el perfil no es válido: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="108"/>
+        <source>the arm is still moving: wait until it holds still</source>
+        <translation>el brazo aún se mueve: espere a que esté quieto</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="122"/>
+        <location filename="../core/consolemodel.cpp" line="204"/>
+        <location filename="../core/consolemodel.cpp" line="220"/>
+        <source>the connection is gone</source>
+        <translation>se ha perdido la conexión</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="125"/>
+        <source>the robot refused: %1</source>
+        <translation>el robot lo rechazó: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="132"/>
+        <source>%1 (the pose was put back)</source>
+        <translation>%1 (se restauró la pose anterior)</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="145"/>
+        <source>taught, but the profile was not saved: %1</source>
+        <translation>pose enseñada, pero el perfil no se guardó: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="227"/>
         <source>Food %1: the robot refused a stand-in name on the way to the new names: %2</source>
         <translation>Comida %1: el robot rechazó un nombre provisional camino de los nombres nuevos: %2</translation>
     </message>
     <message>
-        <location filename="../core/consolemodel.cpp" line="786"/>
+        <location filename="../core/consolemodel.cpp" line="229"/>
         <source>Food %1: the robot refused: %2</source>
         <translation>Comida %1: el robot lo rechazó: %2</translation>
     </message>
@@ -157,6 +365,656 @@
     </message>
 </context>
 <context>
+    <name>spoonful::Hc06Setup</name>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="193"/>
+        <source>The module answers at %1 baud (%2 commands).</source>
+        <translation>El módulo responde a %1 baudios (órdenes %2).</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="195"/>
+        <source>original</source>
+        <translation>originales</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="195"/>
+        <source>CR LF</source>
+        <translation>CR LF</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="200"/>
+        <source>The module did not answer at any baud rate. Check that it is not connected over Bluetooth (its light must blink, not glow), that its TX goes to the adapter&apos;s RX and its RX to the adapter&apos;s TX, and that it has power (docs/hc06.md).</source>
+        <translation>El módulo no respondió a ninguna velocidad. Compruebe que no está conectado por Bluetooth (su luz debe parpadear, no quedarse fija), que su TX va al RX del adaptador y su RX al TX del adaptador, y que tiene alimentación (docs/hc06.md).</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="224"/>
+        <source>The module did not say its version.</source>
+        <translation>El módulo no indicó su versión.</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="228"/>
+        <source>Module firmware: %1.</source>
+        <translation>Firmware del módulo: %1.</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="243"/>
+        <source>The module is now called &quot;%1&quot;; phones see the new name after searching again.</source>
+        <translation>El módulo se llama ahora «%1»; los teléfonos verán el nuevo nombre cuando vuelvan a buscar.</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="245"/>
+        <source>The module did not take the name (it answered &quot;%1&quot;).</source>
+        <translation>El módulo no aceptó el nombre (respondió «%1»).</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="261"/>
+        <source>The PIN is changed. Pair again with the new PIN: computers and phones paired before must forget the robot first.</source>
+        <translation>El PIN se ha cambiado. Vuelva a emparejar con el nuevo PIN: los ordenadores y teléfonos emparejados antes deben olvidar primero el robot.</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="263"/>
+        <source>The module did not take the PIN (it answered &quot;%1&quot;).</source>
+        <translation>El módulo no aceptó el PIN (respondió «%1»).</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="280"/>
+        <source>The module did not take %1 baud (it answered &quot;%2&quot;).</source>
+        <translation>El módulo no aceptó %1 baudios (respondió «%2»).</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="292"/>
+        <source>The module took %1 baud but does not answer at it: detect it again.</source>
+        <translation>El módulo aceptó %1 baudios pero no responde a esa velocidad: vuelva a detectarlo.</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="297"/>
+        <source>The module now talks at %1 baud. The robot&apos;s firmware must use the same rate (SPOONFUL_BAUD, 9600 unless it was built otherwise).</source>
+        <translation>El módulo habla ahora a %1 baudios. El firmware del robot debe usar la misma velocidad (SPOONFUL_BAUD, 9600 salvo que se haya compilado de otro modo).</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::Jog</name>
+    <message>
+        <location filename="../core/armjog.cpp" line="20"/>
+        <source>the calibration is not valid (each direction must be +1 or -1, each offset within -180 to 180 degrees)</source>
+        <translation>la calibración no es válida (cada sentido debe ser +1 o -1 y cada desfase debe estar entre -180 y 180 grados)</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="26"/>
+        <source>the jog step is not a number</source>
+        <translation>el paso del movimiento manual no es un número</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="38"/>
+        <source>the spoon tip cannot go to %1 with the spoon at %2: that is out of the arm&apos;s reach</source>
+        <translation>la punta de la cuchara no puede ir a %1 con la cuchara inclinada %2: está fuera del alcance del brazo</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="43"/>
+        <source>the spoon tip cannot go to %1 with the spoon at %2: the %3 would be outside its limits</source>
+        <translation>la punta de la cuchara no puede ir a %1 con la cuchara inclinada %2: el servo de %3 quedaría fuera de sus límites</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="48"/>
+        <source>the spoon tip cannot go to %1 with the spoon at %2: no pose within the joint limits gets there</source>
+        <translation>la punta de la cuchara no puede ir a %1 con la cuchara inclinada %2: ninguna pose dentro de los límites de las articulaciones llega allí</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="78"/>
+        <source>the spoon tip strays %1 in from the straight line</source>
+        <translation>la punta de la cuchara se aparta %1 pulg. de la línea recta</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="81"/>
+        <source>the wrist or elbow moves %1 in for a %2 in step</source>
+        <translation>la muñeca o el codo se mueven %1 pulg. para un paso de %2 pulg.</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="84"/>
+        <source>the arm would have to swing to get there (%1): jog in smaller steps</source>
+        <translation>el brazo tendría que dar un giro amplio para llegar allí (%1): muévalo en pasos más pequeños</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="93"/>
+        <source>at %1 of the jog %2</source>
+        <translation>al %1 del movimiento, %2</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="114"/>
+        <location filename="../core/armjog.cpp" line="136"/>
+        <source>the jog step or the calibration is not valid</source>
+        <translation>el paso del movimiento manual o la calibración no son válidos</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="122"/>
+        <source>the spoon tip is straight above or below the mouth pose&apos;s tip: there is no horizontal direction towards the mouth</source>
+        <translation>la punta de la cuchara está justo encima o debajo de la punta de la pose de la boca: no hay ninguna dirección horizontal hacia la boca</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="149"/>
+        <source>there is no horizontal direction to move sideways to</source>
+        <translation>no hay ninguna dirección horizontal hacia la que moverse de lado</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::LinkConfig</name>
+    <message>
+        <location filename="../core/linkconfig.cpp" line="54"/>
+        <source>The simulated robot&apos;s speed must be above 0 and at most %1 (1 is real time), not %2.</source>
+        <translation>La velocidad del robot simulado debe ser mayor que 0 y como mucho %1 (1 es tiempo real), no %2.</translation>
+    </message>
+    <message>
+        <location filename="../core/linkconfig.cpp" line="62"/>
+        <source>No serial port given: choose the robot&apos;s port (such as /dev/ttyACM0 or /dev/rfcomm0).</source>
+        <translation>No se ha indicado ningún puerto serie: elija el puerto del robot (como /dev/ttyACM0 o /dev/rfcomm0).</translation>
+    </message>
+    <message>
+        <location filename="../core/linkconfig.cpp" line="66"/>
+        <source>%1 is not a baud rate for the serial port: the robot speaks at 9600.</source>
+        <translation>%1 no es una velocidad en baudios válida para el puerto serie: el robot habla a 9600.</translation>
+    </message>
+    <message>
+        <location filename="../core/linkconfig.cpp" line="73"/>
+        <source>&quot;%1&quot; is not a Bluetooth address: it is written like 98:D3:31:FB:12:34.</source>
+        <translation>«%1» no es una dirección Bluetooth: se escribe así: 98:D3:31:FB:12:34.</translation>
+    </message>
+    <message>
+        <location filename="../core/linkconfig.cpp" line="79"/>
+        <source>Unknown kind of link.</source>
+        <translation>Tipo de enlace desconocido.</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::PathCheck</name>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="42"/>
+        <source>the elbow</source>
+        <translation>el codo</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="43"/>
+        <source>the wrist</source>
+        <translation>la muñeca</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="44"/>
+        <source>the spoon tip</source>
+        <translation>la punta de la cuchara</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="87"/>
+        <source>the %1 servo is at %2, outside its limits %3-%4</source>
+        <translation>el servo de %1 está en %2, fuera de sus límites %3-%4</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="94"/>
+        <source>%1 is %2 in below the table</source>
+        <translation>%1 está %2 pulg. por debajo de la mesa</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="99"/>
+        <source>the spoon tilts %1 from level while carrying food (tolerance %2)</source>
+        <translation>la cuchara se inclina %1 respecto a la horizontal al llevar comida (tolerancia %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="126"/>
+        <source>the calibration is not valid</source>
+        <translation>la calibración no es válida</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="133"/>
+        <source>the table height or the pitch tolerance is not valid</source>
+        <translation>la altura de la mesa o la tolerancia de inclinación no son válidas</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="138"/>
+        <source>there are no poses to check</source>
+        <translation>no hay poses que comprobar</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="142"/>
+        <source>pose %1</source>
+        <translation>pose %1</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="156"/>
+        <source>segment %1 (%2 -&gt; %3) at %4: %5</source>
+        <translation>tramo %1 (%2 -&gt; %3) al %4: %5</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::Profile</name>
+    <message>
+        <location filename="../core/profile.cpp" line="38"/>
+        <location filename="../core/profile.cpp" line="220"/>
+        <location filename="../core/profilereader.cpp" line="216"/>
+        <source>setting %1</source>
+        <translation>ajuste %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="42"/>
+        <source>%1: %2 is not %3</source>
+        <translation>%1: %2 no es %3</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="46"/>
+        <source>%1: %2 is outside %3 to %4</source>
+        <translation>%1: %2 está fuera del intervalo de %3 a %4</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="96"/>
+        <source>%1%2.%3</source>
+        <translation>%1%2.%3</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="97"/>
+        <source>-</source>
+        <translation>-</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="159"/>
+        <location filename="../core/profile.cpp" line="216"/>
+        <location filename="../core/profilereader.cpp" line="138"/>
+        <source>pose %1</source>
+        <translation>pose %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="163"/>
+        <source>%1: joint %2 is %3, beyond %4</source>
+        <translation>%1: la articulación %2 está en %3, por encima de %4</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="169"/>
+        <source>%1: joint %2 is %3, below %4</source>
+        <translation>%1: la articulación %2 está en %3, por debajo de %4</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="176"/>
+        <source>%1: refused by the firmware&apos;s pose check</source>
+        <translation>%1: rechazada por la comprobación de poses del firmware</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="185"/>
+        <source>food %1: &quot;%2&quot; is not a food name (up to %3 of a-z, space and -, no space at either end)</source>
+        <translation>comida %1: «%2» no es un nombre de comida (hasta %3 caracteres entre a-z, espacio y -, sin espacio al principio ni al final)</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="197"/>
+        <source>food %1: &quot;%2&quot;: %3</source>
+        <translation>comida %1: «%2»: %3</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="226"/>
+        <source>food %1</source>
+        <translation>comida %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="56"/>
+        <source>not valid JSON at line %1, column %2 (byte %3): %4</source>
+        <translation>JSON no válido en la línea %1, columna %2 (byte %3): %4</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="98"/>
+        <source>empty file</source>
+        <translation>archivo vacío</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="102"/>
+        <source>%1 bytes, too large to be a profile (at most %2)</source>
+        <translation>%1 bytes, demasiado grande para ser un perfil (como mucho %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="116"/>
+        <source>expected a JSON object at the top, found a list</source>
+        <translation>se esperaba un objeto JSON en el nivel superior y se encontró una lista</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="125"/>
+        <source>schema: missing (a profile says which schema it follows)</source>
+        <translation>esquema (schema): falta (un perfil indica qué esquema sigue)</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="133"/>
+        <source>schema %1 is newer than this console reads (up to %2): open it with a newer Spoonful</source>
+        <translation>el esquema %1 es más nuevo de lo que esta consola puede leer (hasta %2): ábralo con una versión más reciente de Spoonful</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="142"/>
+        <source>schema %1 is no profile schema</source>
+        <translation>el esquema %1 no es un esquema de perfil</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="27"/>
+        <source>null</source>
+        <translation>null</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="28"/>
+        <source>true/false</source>
+        <translation>true/false</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="29"/>
+        <source>a number</source>
+        <translation>un número</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="30"/>
+        <source>a string</source>
+        <translation>un texto</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="31"/>
+        <source>a list</source>
+        <translation>una lista</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="32"/>
+        <source>an object</source>
+        <translation>un objeto</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="33"/>
+        <source>nothing</source>
+        <translation>nada</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="46"/>
+        <source>%1unknown key &quot;%2&quot; (it would be lost on saving)</source>
+        <translation>%1clave desconocida «%2» (se perdería al guardar)</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="59"/>
+        <location filename="../core/profilereader.cpp" line="141"/>
+        <source>%1: missing</source>
+        <translation>%1: falta</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="63"/>
+        <source>%1: expected text, found %2</source>
+        <translation>%1: se esperaba texto, se encontró %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="75"/>
+        <location filename="../core/profilereader.cpp" line="82"/>
+        <source>%1: expected a whole number, found %2</source>
+        <translation>%1: se esperaba un número entero, se encontró %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="95"/>
+        <source>%1: expected a number, found %2</source>
+        <translation>%1: se esperaba un número, se encontró %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="102"/>
+        <source>%1: %2 is no angle</source>
+        <translation>%1: %2 no es un ángulo</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="109"/>
+        <source>%1: %2 has more decimals than the format allows (%3)</source>
+        <translation>%1: %2 tiene más decimales de los que permite el formato (%3)</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="113"/>
+        <source>whole degrees</source>
+        <translation>grados enteros</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="114"/>
+        <source>one decimal</source>
+        <translation>un decimal</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="124"/>
+        <source>poses: %1</source>
+        <translation>poses: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="126"/>
+        <location filename="../core/profilereader.cpp" line="174"/>
+        <location filename="../core/profilereader.cpp" line="234"/>
+        <source>missing</source>
+        <translation>falta</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="127"/>
+        <location filename="../core/profilereader.cpp" line="235"/>
+        <source>expected an object, found %1</source>
+        <translation>se esperaba un objeto, se encontró %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="147"/>
+        <source>%1: expected a list of %2 angles, found %3</source>
+        <translation>%1: se esperaba una lista de %2 ángulos, se encontró %3</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="151"/>
+        <source>%1 values</source>
+        <translation>%1 valores</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="159"/>
+        <source>%1: joint %2</source>
+        <translation>%1: articulación %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="171"/>
+        <source>foods: %1</source>
+        <translation>comidas (foods): %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="176"/>
+        <source>expected %1 names, found %2</source>
+        <translation>se esperaban %1 nombres, se encontraron %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="180"/>
+        <source>expected a list of names, found %1</source>
+        <translation>se esperaba una lista de nombres, se encontró %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="187"/>
+        <source>food %1: expected text, found %2</source>
+        <translation>comida %1: se esperaba texto, se encontró %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="211"/>
+        <source>setting %1: missing</source>
+        <translation>ajuste %1: falta</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="232"/>
+        <source>settings: %1</source>
+        <translation>ajustes (settings): %1</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ProfileStore</name>
+    <message>
+        <location filename="../core/profilestore.cpp" line="111"/>
+        <source>not a regular file</source>
+        <translation>no es un archivo normal</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="115"/>
+        <source>%1 bytes, too large to be a profile (at most %2)</source>
+        <translation>%1 bytes, demasiado grande para ser un perfil (como mucho %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="121"/>
+        <source>cannot be read: %1</source>
+        <translation>no se puede leer: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="136"/>
+        <source>%1 is not a directory</source>
+        <translation>%1 no es una carpeta</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="147"/>
+        <source>not a profile file name (a-z, 0-9 and - before .json)</source>
+        <translation>no es un nombre de archivo de perfil (a-z, 0-9 y - antes de .json)</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="171"/>
+        <location filename="../core/profilestore.cpp" line="268"/>
+        <source>&quot;%1&quot; is not a profile id</source>
+        <translation>«%1» no es un identificador de perfil</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="178"/>
+        <source>%1: no such profile in %2</source>
+        <translation>%1: no existe ese perfil en %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="195"/>
+        <source>not saved: %1</source>
+        <translation>no se guardó: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="199"/>
+        <source>not saved: &quot;%1&quot; is not a profile id</source>
+        <translation>no se guardó: «%1» no es un identificador de perfil</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="210"/>
+        <source>not saved: cannot create the directory %1</source>
+        <translation>no se guardó: no se puede crear la carpeta %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="216"/>
+        <source>not saved: %1 %2; it is left as it is</source>
+        <translation>no se guardó: %1 %2; se deja como está</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="220"/>
+        <source>not saved: %1 is damaged (%2) and is left untouched; repair or remove it by hand, or save under another name</source>
+        <translation>no se guardó: %1 está dañado (%2) y se deja intacto; repárelo o elimínelo a mano, o guarde con otro nombre</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="232"/>
+        <source>not saved: cannot write in %1: %2</source>
+        <translation>no se guardó: no se puede escribir en %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="237"/>
+        <location filename="../core/profilestore.cpp" line="254"/>
+        <source>not saved: writing %1 failed: %2; the previous version is unchanged</source>
+        <translation>no se guardó: falló la escritura de %1: %2; la versión anterior no ha cambiado</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="247"/>
+        <source>not saved: cannot keep the previous version of %1: %2</source>
+        <translation>no se guardó: no se puede conservar la versión anterior de %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="259"/>
+        <source>saved, but the previous version could not become %1.bak (%2); it is in %1.bak.new</source>
+        <translation>guardado, pero la versión anterior no pudo pasar a ser %1.bak (%2); está en %1.bak.new</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="273"/>
+        <source>%1: no such profile</source>
+        <translation>%1: no existe ese perfil</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="275"/>
+        <source>%1 is damaged (%2) and is left untouched; repair or remove it by hand</source>
+        <translation>%1 está dañado (%2) y se deja intacto; repárelo o elimínelo a mano</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="279"/>
+        <source>cannot remove %1: %2</source>
+        <translation>no se puede eliminar %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="289"/>
+        <source>not imported: %1: no such file</source>
+        <translation>no se importó: %1: no existe ese archivo</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="291"/>
+        <location filename="../core/profilestore.cpp" line="293"/>
+        <source>not imported: %1: %2</source>
+        <translation>no se importó: %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="300"/>
+        <source>not imported: %1 appeared meanwhile</source>
+        <translation>no se importó: %1 apareció mientras tanto</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="310"/>
+        <source>not exported: %1</source>
+        <translation>no se exportó: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="314"/>
+        <source>not exported: cannot write %1: %2</source>
+        <translation>no se exportó: no se puede escribir %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="318"/>
+        <location filename="../core/profilestore.cpp" line="321"/>
+        <source>not exported: writing %1 failed: %2</source>
+        <translation>no se exportó: falló la escritura de %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ProfileUpload</name>
+    <message>
+        <location filename="../core/profileupload.cpp" line="24"/>
+        <source>setting %1</source>
+        <translation>ajuste %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="26"/>
+        <source>food %1 (a stand-in name while bowls trade names)</source>
+        <translation>comida %1 (un nombre provisional mientras los cuencos intercambian nombres)</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="28"/>
+        <source>food %1</source>
+        <translation>comida %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="29"/>
+        <source>pose %1</source>
+        <translation>pose %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="84"/>
+        <source>the connection is gone</source>
+        <translation>se ha perdido la conexión</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="87"/>
+        <source>not uploaded: %1</source>
+        <translation>no se envió: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="98"/>
+        <source>%1 change(s) sent and saved on the robot</source>
+        <translation>cambios enviados y guardados en el robot: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="100"/>
+        <source>the robot did not save: %1</source>
+        <translation>el robot no guardó: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="121"/>
+        <source>%1: %2 (the robot keeps the arm and every pose above its table plane)</source>
+        <translation>%1: %2 (el robot mantiene el brazo y todas las poses por encima de su plano de la mesa)</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="125"/>
+        <source>upload stopped at %1: %2 (%3); what was sent before it is in the robot&apos;s working memory, not saved</source>
+        <translation>el envío se detuvo en %1: %2 (%3); lo enviado antes está en la memoria de trabajo del robot, sin guardar</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::QtBluetoothBackend</name>
     <message>
         <location filename="../core/bluetoothbackend.cpp" line="94"/>
@@ -165,166 +1023,217 @@
     </message>
 </context>
 <context>
+    <name>spoonful::RobotClient</name>
+    <message>
+        <location filename="../core/robotclient.cpp" line="21"/>
+        <source>the robot went away before it answered</source>
+        <translation>el robot se desconectó antes de responder</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="23"/>
+        <source>the robot did not answer in time</source>
+        <translation>el robot no respondió a tiempo</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="24"/>
+        <source>error %1: %2</source>
+        <translation>error %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="92"/>
+        <source>no handshake: %1</source>
+        <translation>no se pudo establecer la comunicación: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="99"/>
+        <source>This robot runs firmware %1 speaking protocol %2; this console speaks protocol %3. Update the robot&apos;s firmware (or the console) so that both match.</source>
+        <translation>Este robot ejecuta el firmware %1, que habla el protocolo %2; esta consola habla el protocolo %3. Actualice el firmware del robot (o la consola) para que coincidan.</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="102"/>
+        <source>(unknown)</source>
+        <translation>(desconocido)</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="114"/>
+        <source>could not read the robot&apos;s settings: %1</source>
+        <translation>no se pudieron leer los ajustes del robot: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="274"/>
+        <source>the robot stopped sending status for %1 ms</source>
+        <translation>el robot lleva %1 ms sin enviar su estado</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::RobotWords</name>
     <message>
-        <location filename="../core/robotwords.cpp" line="17"/>
+        <location filename="../core/robotwords.cpp" line="20"/>
         <source>No error</source>
         <translation>Sin error</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="19"/>
+        <location filename="../core/robotwords.cpp" line="22"/>
         <source>The robot does not know that command or setting</source>
         <translation>El robot no conoce esa orden o ese ajuste</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="21"/>
+        <location filename="../core/robotwords.cpp" line="24"/>
         <source>The command was not written as the robot expects</source>
         <translation>La orden no está escrita como el robot espera</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="23"/>
+        <location filename="../core/robotwords.cpp" line="26"/>
         <source>A value is outside what the robot allows (joint limits included)</source>
         <translation>Un valor está fuera de lo que el robot permite (límites de las articulaciones incluidos)</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="26"/>
+        <location filename="../core/robotwords.cpp" line="29"/>
         <source>The line was too long for the robot</source>
         <translation>La línea era demasiado larga para el robot</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="28"/>
+        <location filename="../core/robotwords.cpp" line="31"/>
         <source>The line held a character the robot does not take</source>
         <translation>La línea llevaba un carácter que el robot no acepta</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="31"/>
+        <location filename="../core/robotwords.cpp" line="34"/>
         <source>The robot understood no food and no command</source>
         <translation>El robot no entendió ninguna comida ni ninguna orden</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="33"/>
+        <location filename="../core/robotwords.cpp" line="36"/>
         <source>The words name two foods equally well: the robot moves nothing</source>
         <translation>Las palabras nombran dos comidas por igual: el robot no mueve nada</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="36"/>
+        <location filename="../core/robotwords.cpp" line="39"/>
         <source>The arm is busy with a cycle or a move: stop it first</source>
         <translation>El brazo está ocupado con un ciclo o un movimiento: párelo antes</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="39"/>
+        <location filename="../core/robotwords.cpp" line="42"/>
         <source>The face sensor is not working: the arm does not go to the mouth</source>
         <translation>El sensor de la cara no funciona: el brazo no va a la boca</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="42"/>
+        <location filename="../core/robotwords.cpp" line="45"/>
         <source>The robot is still starting up</source>
         <translation>El robot aún está arrancando</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="44"/>
+        <location filename="../core/robotwords.cpp" line="47"/>
         <source>The spoon would go below the table</source>
         <translation>La cuchara bajaría por debajo de la mesa</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="46"/>
+        <location filename="../core/robotwords.cpp" line="49"/>
         <source>The robot&apos;s memory did not keep what was written</source>
         <translation>La memoria del robot no guardó lo que se escribió</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="49"/>
+        <location filename="../core/robotwords.cpp" line="52"/>
         <source>There is nothing to resume</source>
         <translation>No hay nada que reanudar</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="51"/>
+        <location filename="../core/robotwords.cpp" line="54"/>
         <source>Part of the line was lost on the way: the robot ignored it</source>
         <translation>Parte de la línea se perdió por el camino: el robot la ignoró</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="54"/>
+        <location filename="../core/robotwords.cpp" line="57"/>
         <source>The person is at the spoon: the arm waits until they have drawn back</source>
         <translation>La persona está en la cuchara: el brazo espera a que se haya retirado</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="57"/>
+        <location filename="../core/robotwords.cpp" line="60"/>
         <source>That name cannot be a food: it must hold a letter, be no command word such as &quot;stop&quot; or &quot;resume&quot;, and differ from the other bowls&apos; names</source>
         <translation>Ese nombre no puede ser una comida: debe llevar una letra, no ser una orden como «stop» o «resume» y ser distinto de los nombres de los otros cuencos</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="61"/>
+        <location filename="../core/robotwords.cpp" line="64"/>
         <source>The robot answered error %1, which this console does not know</source>
         <translation>El robot respondió con el error %1, que esta consola no conoce</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="71"/>
+        <location filename="../core/robotwords.cpp" line="74"/>
         <source>The robot went away before it answered</source>
         <translation>El robot se desconectó antes de responder</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="73"/>
+        <location filename="../core/robotwords.cpp" line="76"/>
         <source>The robot did not answer in time</source>
         <translation>El robot no respondió a tiempo</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="82"/>
+        <location filename="../core/robotwords.cpp" line="88"/>
         <source>The arm stopped short of the mouth: the face is closer than the taught mouth</source>
         <translation>El brazo se paró antes de la boca: la cara está más cerca que la boca enseñada</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="84"/>
+        <location filename="../core/robotwords.cpp" line="90"/>
         <source>The arm stopped</source>
         <translation>El brazo se paró</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="86"/>
+        <location filename="../core/robotwords.cpp" line="92"/>
         <source>The arm carries on</source>
         <translation>El brazo continúa</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="88"/>
+        <location filename="../core/robotwords.cpp" line="94"/>
         <source>The robot was reset: it holds where it is</source>
         <translation>El robot se reinició: se queda donde está</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="90"/>
+        <location filename="../core/robotwords.cpp" line="96"/>
         <source>The arm stopped: the spoon would have gone below the table</source>
         <translation>El brazo se paró: la cuchara habría bajado por debajo de la mesa</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="92"/>
+        <location filename="../core/robotwords.cpp" line="98"/>
         <source>Jogging stopped: the jog commands stopped coming</source>
         <translation>El movimiento manual se paró: dejaron de llegar las órdenes</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="95"/>
+        <location filename="../core/robotwords.cpp" line="101"/>
         <source>The robot restarted after a fault: the arm holds where it was</source>
         <translation>El robot volvió a arrancar tras un fallo: el brazo se queda donde estaba</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="97"/>
+        <location filename="../core/robotwords.cpp" line="103"/>
         <source>The robot restarted: the arm holds where it was</source>
         <translation>El robot volvió a arrancar: el brazo se queda donde estaba</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="98"/>
+        <location filename="../core/robotwords.cpp" line="104"/>
         <source>The robot was switched on</source>
         <translation>El robot se encendió</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="104"/>
+        <location filename="../core/robotwords.cpp" line="107"/>
         <source>Bowl %1: the face is closer than the taught mouth, so the spoon stopped there</source>
         <translation>Cuenco %1: la cara está más cerca que la boca enseñada, así que la cuchara se paró ahí</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="107"/>
+        <location filename="../core/robotwords.cpp" line="109"/>
         <source>Bowl %1: the spoonful was abandoned</source>
         <translation>Cuenco %1: se abandonó la cucharada</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="109"/>
+        <location filename="../core/robotwords.cpp" line="111"/>
         <source>Bowl %1: nobody came to the spoon in time; the arm goes back</source>
         <translation>Cuenco %1: nadie llegó a la cuchara a tiempo; el brazo vuelve</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::SafeFile</name>
+    <message>
+        <location filename="../core/safefile.cpp" line="21"/>
+        <source>system error</source>
+        <translation>error del sistema</translation>
     </message>
 </context>
 <context>
@@ -379,89 +1288,107 @@
     </message>
 </context>
 <context>
+    <name>spoonful::TaughtCycle</name>
+    <message>
+        <location filename="../core/taughtcycle.cpp" line="53"/>
+        <source>%1 (new)</source>
+        <translation>%1 (nueva)</translation>
+    </message>
+    <message>
+        <location filename="../core/taughtcycle.cpp" line="84"/>
+        <source>there is no such pose slot</source>
+        <translation>no existe esa pose</translation>
+    </message>
+    <message>
+        <location filename="../core/taughtcycle.cpp" line="90"/>
+        <source>bowl %1: %2</source>
+        <translation>cuenco %1: %2</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::ui::ArmView</name>
     <message>
-        <location filename="../app/armview.cpp" line="68"/>
+        <location filename="../app/armview.cpp" line="25"/>
         <source>Arm drawing</source>
         <translation>Dibujo del brazo</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="69"/>
+        <location filename="../app/armview.cpp" line="26"/>
         <source>The arm seen from the side and from above, with the spoon and the taught poses</source>
         <translation>El brazo visto de lado y desde arriba, con la cuchara y las poses enseñadas</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="71"/>
+        <location filename="../app/armview.cpp" line="28"/>
         <source>Side view: the arm&apos;s own plane (reach against height). Top view: seen from above. Faint dots are the taught poses.</source>
         <translation>Vista lateral: el plano propio del brazo (alcance frente a altura). Vista superior: vista desde arriba. Los puntos tenues son las poses enseñadas.</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="147"/>
+        <location filename="../app/armview.cpp" line="104"/>
         <source>rest</source>
         <translation>reposo</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="149"/>
+        <location filename="../app/armview.cpp" line="106"/>
         <source>mouth</source>
         <translation>boca</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="152"/>
+        <location filename="../app/armview.cpp" line="109"/>
         <source>bowl %1 approach</source>
         <translation>cuenco %1: aproximación</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="153"/>
+        <location filename="../app/armview.cpp" line="110"/>
         <source>bowl %1 dip</source>
         <translation>cuenco %1: inmersión</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="154"/>
+        <location filename="../app/armview.cpp" line="111"/>
         <source>bowl %1 scoop</source>
         <translation>cuenco %1: recogida</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="155"/>
+        <location filename="../app/armview.cpp" line="112"/>
         <source>bowl %1 lift</source>
         <translation>cuenco %1: elevación</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="231"/>
+        <location filename="../app/armdrawing.cpp" line="61"/>
         <source>Side view</source>
         <translation>Vista lateral</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="275"/>
+        <location filename="../app/armdrawing.cpp" line="105"/>
         <source>table</source>
         <translation>mesa</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="298"/>
+        <location filename="../app/armdrawing.cpp" line="128"/>
         <source>dip</source>
         <translation>inmersión</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="299"/>
+        <location filename="../app/armdrawing.cpp" line="129"/>
         <source>lift</source>
         <translation>elevación</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="323"/>
+        <location filename="../app/armdrawing.cpp" line="153"/>
         <source>Waiting for the arm&apos;s position</source>
         <translation>Esperando la posición del brazo</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="356"/>
+        <location filename="../app/armdrawing.cpp" line="185"/>
         <source>5 in</source>
         <translation>5 pulg.</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="373"/>
+        <location filename="../app/armdrawing.cpp" line="201"/>
         <source>Top view</source>
         <translation>Vista superior</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="414"/>
+        <location filename="../app/armdrawing.cpp" line="242"/>
         <source>bowl %1</source>
         <translation>cuenco %1</translation>
     </message>
@@ -469,67 +1396,67 @@
 <context>
     <name>spoonful::ui::BluetoothScan</name>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="16"/>
+        <location filename="../app/bluetoothscan.cpp" line="18"/>
         <source>The search took too long and was stopped. Switch the robot on, make sure no phone is connected to it, and search again.</source>
         <translation>La búsqueda tardaba demasiado y se ha detenido. Encienda el robot, compruebe que no hay ningún teléfono conectado a él y busque de nuevo.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="42"/>
+        <location filename="../app/bluetoothscan.cpp" line="44"/>
         <source>%1 is not paired.</source>
         <translation>%1 no está emparejado.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="44"/>
+        <location filename="../app/bluetoothscan.cpp" line="46"/>
         <source>Paired with %1. Now press Connect.</source>
         <translation>Emparejado con %1. Ahora pulse Conectar.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="49"/>
+        <location filename="../app/bluetoothscan.cpp" line="51"/>
         <source>Pairing failed. Check that the robot is on and near, that its PIN is 1234 (the HC-06&apos;s default), or pair it in the system&apos;s Bluetooth settings instead.</source>
         <translation>El emparejamiento ha fallado. Compruebe que el robot está encendido y cerca y que su PIN es 1234 (el de fábrica del HC-06), o empareje desde los ajustes Bluetooth del sistema.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="53"/>
+        <location filename="../app/bluetoothscan.cpp" line="55"/>
         <source>Bluetooth reported an error. Check that Bluetooth is switched on, then try again.</source>
         <translation>El Bluetooth ha informado de un error. Compruebe que está activado y vuelva a intentarlo.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="58"/>
+        <location filename="../app/bluetoothscan.cpp" line="60"/>
         <source>This computer has no Bluetooth adapter, or it is switched off. Plug in an adapter or switch Bluetooth on; a USB cable to the robot (Serial port) or the simulated robot work without one.</source>
         <translation>Este ordenador no tiene adaptador Bluetooth, o está apagado. Conecte un adaptador o active el Bluetooth; un cable USB al robot (Puerto serie) o el robot simulado funcionan sin él.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="67"/>
+        <location filename="../app/bluetoothscan.cpp" line="69"/>
         <source>Bluetooth is switched off on this computer. Switch it on (in the system settings, or: bluetoothctl power on), then search again.</source>
         <translation>El Bluetooth está desactivado en este ordenador. Actívelo (en los ajustes del sistema, o con: bluetoothctl power on) y busque de nuevo.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="93"/>
+        <location filename="../app/bluetoothscan.cpp" line="95"/>
         <source>Bluetooth is switched off on this computer. Switch it on, then search again.</source>
         <translation>El Bluetooth está desactivado en este ordenador. Actívelo y busque de nuevo.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="96"/>
+        <location filename="../app/bluetoothscan.cpp" line="98"/>
         <source>This computer has no Bluetooth adapter, or it is switched off. Plug in an adapter or switch Bluetooth on.</source>
         <translation>Este ordenador no tiene adaptador Bluetooth, o está apagado. Conecte un adaptador o active el Bluetooth.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="99"/>
+        <location filename="../app/bluetoothscan.cpp" line="101"/>
         <source>The Bluetooth search failed (%1). Try again; if it keeps failing, pair the robot in the system&apos;s Bluetooth settings.</source>
         <translation>La búsqueda Bluetooth ha fallado (%1). Vuelva a intentarlo; si sigue fallando, empareje el robot desde los ajustes Bluetooth del sistema.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="111"/>
+        <location filename="../app/bluetoothscan.cpp" line="113"/>
         <source>Searching for Bluetooth devices (about 15 s). Switch the robot on; its module is usually called HC-06.</source>
         <translation>Buscando dispositivos Bluetooth (unos 15 s). Encienda el robot; su módulo suele llamarse HC-06.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="155"/>
+        <location filename="../app/bluetoothscan.cpp" line="157"/>
         <source>No Bluetooth device answered. Switch the robot on, keep it within a few metres, make sure no phone is connected to it, and search again.</source>
         <translation>Ningún dispositivo Bluetooth ha respondido. Encienda el robot, manténgalo a pocos metros, compruebe que no hay ningún teléfono conectado a él y busque de nuevo.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/bluetoothscan.cpp" line="158"/>
+        <location filename="../app/bluetoothscan.cpp" line="160"/>
         <source>Search finished: %n device(s) found. Choose the robot, pair it if it is not paired yet, then connect.</source>
         <translation>
             <numerusform>Búsqueda terminada: se ha encontrado %n dispositivo. Elija el robot, emparéjelo si aún no lo está y conéctese.</numerusform>
@@ -537,290 +1464,320 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="176"/>
+        <location filename="../app/bluetoothscan.cpp" line="178"/>
         <source>Choose a device to pair first.</source>
         <translation>Elija primero el dispositivo que quiere emparejar.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="181"/>
-        <source>Pairing with %1: if the system asks for a PIN, the HC-06&apos;s is 1234.</source>
-        <translation>Emparejando con %1: si el sistema pide un PIN, el del HC-06 es 1234.</translation>
+        <location filename="../app/bluetoothscan.cpp" line="188"/>
+        <source>Now press Connect.</source>
+        <translation>Ahora pulse Conectar.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="195"/>
+        <source>A PIN is 1 to 16 letters or digits, without spaces (the HC-06&apos;s is 1234 unless it was changed).</source>
+        <translation>Un PIN tiene de 1 a 16 letras o dígitos, sin espacios (el del HC-06 es 1234 salvo que se haya cambiado).</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="200"/>
+        <source>A pairing is already under way: wait for it to finish.</source>
+        <translation>Ya hay un emparejamiento en curso: espere a que termine.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="203"/>
+        <source>Pairing with %1 (PIN %2)...</source>
+        <translation>Emparejando con %1 (PIN %2)...</translation>
     </message>
 </context>
 <context>
     <name>spoonful::ui::ConnectPanel</name>
     <message>
-        <location filename="../app/connectpanel.cpp" line="266"/>
+        <location filename="../app/bluetoothbox.cpp" line="72"/>
         <source>Type or choose the robot&apos;s Bluetooth address first (six pairs of hex digits, e.g. 98:D3:31:FB:2C:11).</source>
         <translation>Escriba o elija primero la dirección Bluetooth del robot (seis pares de dígitos hexadecimales, p. ej. 98:D3:31:FB:2C:11).</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="276"/>
+        <location filename="../app/connectionstatusbox.cpp" line="100"/>
         <source>Connection</source>
         <translation>Conexión</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="277"/>
+        <location filename="../app/connectionstatusbox.cpp" line="101"/>
         <source>&amp;Disconnect</source>
         <translation>&amp;Desconectar</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="278"/>
+        <location filename="../app/connectionstatusbox.cpp" line="102"/>
         <source>Disconnect from the robot</source>
         <translation>Desconectar del robot</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="279"/>
+        <location filename="../app/connectionstatusbox.cpp" line="103"/>
         <source>Close the connection; the console stops trying to reconnect</source>
         <translation>Cierra la conexión; la consola deja de intentar reconectar</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="282"/>
+        <location filename="../app/connectionstatusbox.cpp" line="105"/>
         <source>Connection problem</source>
         <translation>Problema de conexión</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="283"/>
+        <location filename="../app/connectionstatusbox.cpp" line="106"/>
         <source>Connection state</source>
         <translation>Estado de la conexión</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="284"/>
+        <location filename="../app/connectionstatusbox.cpp" line="107"/>
         <source>Connection details</source>
         <translation>Detalles de la conexión</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="285"/>
+        <location filename="../app/connectionstatusbox.cpp" line="108"/>
         <source>At start-up, connect &amp;to:</source>
         <translation>Al iniciar, conectar &amp;a:</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="288"/>
+        <location filename="../app/connectionstatusbox.cpp" line="111"/>
         <source>the simulated robot</source>
         <translation>el robot simulado</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="289"/>
+        <location filename="../app/connectionstatusbox.cpp" line="112"/>
         <source>the last robot used</source>
         <translation>el último robot usado</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="290"/>
+        <location filename="../app/connectionstatusbox.cpp" line="113"/>
         <source>nothing</source>
         <translation>nada</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="292"/>
+        <location filename="../app/connectionstatusbox.cpp" line="115"/>
         <source>What to connect to at start-up</source>
         <translation>A qué conectarse al iniciar</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="294"/>
+        <location filename="../app/simulatedrobotbox.cpp" line="32"/>
         <source>Simulated robot</source>
         <translation>Robot simulado</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="295"/>
+        <location filename="../app/simulatedrobotbox.cpp" line="33"/>
         <source>The robot&apos;s own firmware running on this computer, with a simulated arm, sensor and person: try everything without hardware.</source>
         <translation>El propio firmware del robot ejecutándose en este ordenador, con un brazo, un sensor y una persona simulados: pruébelo todo sin hardware.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="297"/>
+        <location filename="../app/simulatedrobotbox.cpp" line="35"/>
         <source>Connect to the &amp;simulated robot</source>
         <translation>Conectar al robot &amp;simulado</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="298"/>
+        <location filename="../app/simulatedrobotbox.cpp" line="36"/>
         <source>Connect to the simulated robot</source>
         <translation>Conectar al robot simulado</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="300"/>
+        <location filename="../app/serialportbox.cpp" line="93"/>
         <source>Serial port (USB cable, /dev/rfcomm0)</source>
         <translation>Puerto serie (cable USB, /dev/rfcomm0)</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="301"/>
+        <location filename="../app/serialportbox.cpp" line="94"/>
         <source>Serial ports found</source>
         <translation>Puertos serie encontrados</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="303"/>
+        <location filename="../app/serialportbox.cpp" line="96"/>
         <source>Refresh the list of serial ports</source>
         <translation>Actualizar la lista de puertos serie</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="304"/>
+        <location filename="../app/serialportbox.cpp" line="97"/>
         <source>&amp;Port:</source>
         <translation>&amp;Puerto:</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="305"/>
+        <location filename="../app/serialportbox.cpp" line="98"/>
         <source>/dev/ttyACM0, /dev/rfcomm0, /dev/pts/3 ...</source>
         <translation>/dev/ttyACM0, /dev/rfcomm0, /dev/pts/3 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="306"/>
+        <location filename="../app/serialportbox.cpp" line="99"/>
         <source>Serial port path</source>
         <translation>Ruta del puerto serie</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="307"/>
+        <location filename="../app/serialportbox.cpp" line="100"/>
         <source>Any serial device, pseudo-terminals and /dev/rfcomm0 included; Enter connects</source>
         <translation>Cualquier dispositivo serie, incluidos los pseudoterminales y /dev/rfcomm0; Intro conecta</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="308"/>
+        <location filename="../app/serialportbox.cpp" line="101"/>
         <source>&amp;Baud rate:</source>
         <translation>Velocidad (&amp;baudios):</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="309"/>
+        <location filename="../app/serialportbox.cpp" line="102"/>
         <source>Baud rate</source>
         <translation>Velocidad en baudios</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="311"/>
+        <location filename="../app/serialportbox.cpp" line="104"/>
         <source>Connect to the serial port</source>
         <translation>Conectar al puerto serie</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="312"/>
+        <location filename="../app/serialportbox.cpp" line="105"/>
         <source>Serial port status</source>
         <translation>Estado del puerto serie</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="316"/>
+        <location filename="../app/bluetoothbox.cpp" line="123"/>
         <source>Bluetooth (HC-06)</source>
         <translation>Bluetooth (HC-06)</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="302"/>
+        <location filename="../app/serialportbox.cpp" line="95"/>
         <source>Re&amp;fresh list</source>
         <translation>Actuali&amp;zar lista</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="310"/>
+        <location filename="../app/serialportbox.cpp" line="103"/>
         <source>Connect to this p&amp;ort</source>
         <translation>C&amp;onectar a este puerto</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="336"/>
+        <location filename="../app/bluetoothbox.cpp" line="153"/>
         <source>Stop sear&amp;ching</source>
         <translation>Detener la bús&amp;queda</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="336"/>
+        <location filename="../app/bluetoothbox.cpp" line="153"/>
         <source>Search for devi&amp;ces</source>
         <translation>Bus&amp;car dispositivos</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="337"/>
+        <location filename="../app/bluetoothbox.cpp" line="154"/>
         <source>Stop the Bluetooth search</source>
         <translation>Detener la búsqueda Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="337"/>
+        <location filename="../app/bluetoothbox.cpp" line="155"/>
         <source>Search for Bluetooth devices</source>
         <translation>Buscar dispositivos Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="318"/>
+        <location filename="../app/bluetoothbox.cpp" line="125"/>
         <source>Bluetooth devices found</source>
         <translation>Dispositivos Bluetooth encontrados</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="319"/>
+        <location filename="../app/bluetoothbox.cpp" line="126"/>
         <source>Addr&amp;ess:</source>
         <translation>Dir&amp;ección:</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="320"/>
+        <location filename="../app/bluetoothbox.cpp" line="127"/>
         <source>98:D3:31:FB:2C:11</source>
         <translation>98:D3:31:FB:2C:11</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="321"/>
+        <location filename="../app/bluetoothbox.cpp" line="128"/>
         <source>Bluetooth address</source>
         <translation>Dirección Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="322"/>
+        <location filename="../app/bluetoothbox.cpp" line="129"/>
+        <source>P&amp;IN:</source>
+        <translation>P&amp;IN:</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothbox.cpp" line="131"/>
+        <source>The module&apos;s PIN</source>
+        <translation>El PIN del módulo</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothbox.cpp" line="132"/>
+        <source>The PIN the robot&apos;s module asks for when pairing: 1234 unless it was changed at set-up</source>
+        <translation>El PIN que pide el módulo del robot al emparejar: 1234 salvo que se haya cambiado durante la configuración</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothbox.cpp" line="133"/>
         <source>P&amp;air</source>
         <translation>E&amp;mparejar</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="323"/>
+        <location filename="../app/bluetoothbox.cpp" line="134"/>
         <source>Pair with the Bluetooth device</source>
         <translation>Emparejar con el dispositivo Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="324"/>
+        <location filename="../app/bluetoothbox.cpp" line="135"/>
         <source>Co&amp;nnect</source>
         <translation>Co&amp;nectar</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="325"/>
+        <location filename="../app/bluetoothbox.cpp" line="136"/>
         <source>Connect over Bluetooth</source>
         <translation>Conectar por Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="326"/>
+        <location filename="../app/bluetoothbox.cpp" line="137"/>
         <source>Bluetooth status</source>
         <translation>Estado del Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="328"/>
+        <location filename="../app/bluetoothbox.cpp" line="139"/>
         <source>Pair the robot&apos;s module once (PIN 1234), then connect.</source>
         <translation>Empareje el módulo del robot una vez (PIN 1234) y después conéctese.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="381"/>
+        <location filename="../app/connectpanel.cpp" line="131"/>
         <source>Type the serial port&apos;s name first, e.g. /dev/ttyACM0, /dev/ttyUSB0 or /dev/rfcomm0.</source>
         <translation>Escriba primero el nombre del puerto serie, p. ej. /dev/ttyACM0, /dev/ttyUSB0 o /dev/rfcomm0.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="404"/>
+        <location filename="../app/connectpanel.cpp" line="150"/>
         <source>That is not a Bluetooth address: it has six pairs of hex digits, e.g. 98:D3:31:FB:2C:11.</source>
         <translation>Eso no es una dirección Bluetooth: tiene seis pares de dígitos hexadecimales, p. ej. 98:D3:31:FB:2C:11.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="520"/>
+        <location filename="../app/connectpanel.cpp" line="262"/>
         <source>Disconnected</source>
         <translation>Desconectado</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="522"/>
+        <location filename="../app/connectpanel.cpp" line="264"/>
         <source>Connecting</source>
         <translation>Conectando</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="524"/>
+        <location filename="../app/connectpanel.cpp" line="266"/>
         <source>Handshaking</source>
         <translation>Negociando</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="526"/>
+        <location filename="../app/connectpanel.cpp" line="268"/>
         <source>Syncing</source>
         <translation>Sincronizando</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="528"/>
+        <location filename="../app/connectpanel.cpp" line="270"/>
         <source>Ready</source>
         <translation>Listo</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="530"/>
+        <location filename="../app/connectpanel.cpp" line="272"/>
         <source>Incompatible</source>
         <translation>Incompatible</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="542"/>
+        <location filename="../app/connectpanel.cpp" line="284"/>
         <source>Not connected. Choose a robot below.</source>
         <translation>Sin conexión. Elija un robot abajo.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/connectpanel.cpp" line="546"/>
+        <location filename="../app/connectpanel.cpp" line="288"/>
         <source>Trying %1 again in %n s (attempt %2).</source>
         <translation>
             <numerusform>Nuevo intento con %1 dentro de %n s (intento %2).</numerusform>
@@ -828,507 +1785,541 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="549"/>
+        <location filename="../app/connectpanel.cpp" line="291"/>
         <source>%1 is closed.</source>
         <translation>%1 está cerrado.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="552"/>
+        <location filename="../app/connectpanel.cpp" line="294"/>
         <source>Opening %1 ...</source>
         <translation>Abriendo %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="554"/>
+        <location filename="../app/connectpanel.cpp" line="296"/>
         <source>Checking which firmware %1 runs ...</source>
         <translation>Comprobando qué firmware ejecuta %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="556"/>
+        <location filename="../app/connectpanel.cpp" line="298"/>
         <source>Reading the settings and poses of %1 ...</source>
         <translation>Leyendo los ajustes y las posturas de %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="558"/>
+        <location filename="../app/connectpanel.cpp" line="300"/>
         <source>Connected to %1, firmware %2.</source>
         <translation>Conectado a %1, firmware %2.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="560"/>
+        <location filename="../app/connectpanel.cpp" line="302"/>
         <source>The console sends nothing to %1: its firmware speaks another protocol.</source>
         <translation>La consola no envía nada a %1: su firmware habla otro protocolo.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="569"/>
-        <location filename="../app/connectpanel.cpp" line="570"/>
+        <location filename="../app/connectpanel.cpp" line="311"/>
+        <location filename="../app/connectpanel.cpp" line="312"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="590"/>
+        <location filename="../app/connectpanel.cpp" line="327"/>
         <source>Nothing will be sent to this robot until its firmware matches.</source>
         <translation>No se enviará nada a este robot hasta que su firmware coincida.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="592"/>
+        <location filename="../app/connectpanel.cpp" line="329"/>
         <source>The console keeps trying by itself. To use another robot, choose it below.</source>
         <translation>La consola sigue intentándolo por sí sola. Para usar otro robot, elíjalo abajo.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="595"/>
+        <location filename="../app/connectpanel.cpp" line="332"/>
         <source>Choose a robot below to try again.</source>
         <translation>Elija un robot abajo para volver a intentarlo.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="632"/>
+        <location filename="../app/serialportbox.cpp" line="150"/>
         <source>No serial ports found. Plug in the robot&apos;s USB cable and refresh, or type a port below.</source>
         <translation>No se han encontrado puertos serie. Conecte el cable USB del robot y actualice, o escriba un puerto abajo.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="644"/>
+        <location filename="../app/bluetoothbox.cpp" line="96"/>
         <source>Search stopped.</source>
         <translation>Búsqueda detenida.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="655"/>
+        <location filename="../app/bluetoothbox.cpp" line="163"/>
         <source>(no name)</source>
         <translation>(sin nombre)</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="658"/>
+        <location filename="../app/bluetoothbox.cpp" line="166"/>
         <source>(paired)</source>
         <translation>(emparejado)</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="660"/>
+        <location filename="../app/bluetoothbox.cpp" line="168"/>
         <source>- probably the robot</source>
         <translation>- probablemente el robot</translation>
     </message>
 </context>
 <context>
+    <name>spoonful::ui::FoodNameFields</name>
+    <message>
+        <location filename="../app/foodnamefields.cpp" line="65"/>
+        <source>Bowl %1: %2.</source>
+        <translation>Cuenco %1: %2.</translation>
+    </message>
+    <message>
+        <location filename="../app/foodnamefields.cpp" line="81"/>
+        <source>Food in bowl %1</source>
+        <translation>Comida del cuenco %1</translation>
+    </message>
+    <message>
+        <location filename="../app/foodnamefields.cpp" line="83"/>
+        <source>Bowl %1:</source>
+        <translation>Cuenco %1:</translation>
+    </message>
+    <message>
+        <location filename="../app/foodnamefields.cpp" line="84"/>
+        <source>Up to %1 letters a-z, spaces and hyphens; not a command word such as &quot;stop&quot;, and not another bowl&apos;s name. Enter sends the changed names</source>
+        <translation>Hasta %1 letras a-z, espacios y guiones; ninguna orden como «stop» y no el nombre de otro cuenco. Intro envía los nombres cambiados</translation>
+    </message>
+    <message>
+        <location filename="../app/foodnamefields.cpp" line="88"/>
+        <source>Food in bowl %1:</source>
+        <translation>Comida del cuenco %1:</translation>
+    </message>
+    <message>
+        <location filename="../app/foodnamefields.cpp" line="89"/>
+        <source>How the person orders this bowl: up to %1 letters a-z, spaces and hyphens, no command word such as &quot;stop&quot;, not another bowl&apos;s name</source>
+        <translation>Cómo pide la persona este cuenco: hasta %1 letras a-z, espacios y guiones, ninguna orden como «stop», no el nombre de otro cuenco</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::ui::LivePanel</name>
     <message>
-        <location filename="../app/livepanel.cpp" line="267"/>
+        <location filename="../app/livepanel.cpp" line="197"/>
         <source>Starting</source>
         <translation>Arrancando</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="268"/>
+        <location filename="../app/livepanel.cpp" line="198"/>
         <source>Idle</source>
         <translation>Inactivo</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="269"/>
+        <location filename="../app/livepanel.cpp" line="199"/>
         <source>Jogging</source>
         <translation>Movimiento manual</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="270"/>
+        <location filename="../app/livepanel.cpp" line="200"/>
         <source>Moving</source>
         <translation>En movimiento</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="271"/>
+        <location filename="../app/livepanel.cpp" line="201"/>
         <source>Scooping</source>
         <translation>Recogiendo</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="272"/>
+        <location filename="../app/livepanel.cpp" line="202"/>
         <source>Carrying</source>
         <translation>Llevando</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="273"/>
+        <location filename="../app/livepanel.cpp" line="203"/>
         <source>Approaching</source>
         <translation>Acercándose</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="274"/>
+        <location filename="../app/livepanel.cpp" line="204"/>
         <source>At the mouth (waiting)</source>
         <translation>En la boca (esperando)</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="275"/>
+        <location filename="../app/livepanel.cpp" line="205"/>
         <source>Eating</source>
         <translation>Comiendo</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="276"/>
+        <location filename="../app/livepanel.cpp" line="206"/>
         <source>Returning</source>
         <translation>Volviendo</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="277"/>
+        <location filename="../app/livepanel.cpp" line="207"/>
         <source>Held</source>
         <translation>Detenido</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="279"/>
-        <location filename="../app/livepanel.cpp" line="375"/>
+        <location filename="../app/livepanel.cpp" line="209"/>
+        <location filename="../app/livereadouts.cpp" line="106"/>
         <source>Unknown state</source>
         <translation>Estado desconocido</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="361"/>
+        <location filename="../app/livereadouts.cpp" line="96"/>
+        <location filename="../app/livereadouts.cpp" line="195"/>
         <source>–</source>
         <translation>–</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="363"/>
-        <location filename="../app/livepanel.cpp" line="388"/>
+        <location filename="../app/livereadouts.cpp" line="97"/>
+        <location filename="../app/livereadouts.cpp" line="117"/>
         <source>No spoonful yet</source>
         <translation>Aún no hay cucharadas</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="364"/>
+        <location filename="../app/livereadouts.cpp" line="98"/>
         <source>Presence: unknown</source>
         <translation>Presencia: desconocida</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="365"/>
+        <location filename="../app/livereadouts.cpp" line="99"/>
         <source>Distance sensor: unknown</source>
         <translation>Sensor de distancia: desconocido</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="366"/>
+        <location filename="../app/livereadouts.cpp" line="100"/>
         <source>Settings: unknown</source>
         <translation>Ajustes: desconocidos</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="367"/>
+        <location filename="../app/livereadouts.cpp" line="101"/>
         <source>Robot memory: unknown</source>
         <translation>Memoria del robot: desconocida</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="370"/>
+        <location filename="../app/livepanel.cpp" line="293"/>
         <source>Distance: –</source>
         <translation>Distancia: –</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="371"/>
+        <location filename="../app/livepanel.cpp" line="294"/>
         <source>Spoon: –</source>
         <translation>Cuchara: –</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="383"/>
+        <location filename="../app/livereadouts.cpp" line="111"/>
         <source>Bowl %1</source>
         <translation>Cuenco %1</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="383"/>
+        <location filename="../app/livereadouts.cpp" line="112"/>
         <source>Bowl %1: %2</source>
         <translation>Cuenco %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="385"/>
+        <location filename="../app/livereadouts.cpp" line="114"/>
         <source>Last spoonful: bowl %1</source>
         <translation>Última cucharada: cuenco %1</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="386"/>
+        <location filename="../app/livereadouts.cpp" line="115"/>
         <source>Last spoonful: bowl %1 (%2)</source>
         <translation>Última cucharada: cuenco %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="393"/>
+        <location filename="../app/livereadouts.cpp" line="122"/>
         <source>Presence: unknown (no sensor reading)</source>
         <translation>Presencia: desconocida (sin lectura del sensor)</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="395"/>
+        <location filename="../app/livereadouts.cpp" line="124"/>
         <source>Someone is at the spoon</source>
         <translation>Hay alguien ante la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="396"/>
+        <location filename="../app/livereadouts.cpp" line="125"/>
         <source>Nobody at the spoon</source>
         <translation>No hay nadie ante la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="397"/>
+        <location filename="../app/livereadouts.cpp" line="126"/>
         <source>Distance sensor working</source>
         <translation>Sensor de distancia en funcionamiento</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="398"/>
+        <location filename="../app/livereadouts.cpp" line="127"/>
         <source>⚠ Distance sensor not answering: the arm will not go to the mouth</source>
         <translation>⚠ El sensor de distancia no responde: el brazo no irá a la boca</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="399"/>
+        <location filename="../app/livereadouts.cpp" line="129"/>
         <source>⚠ Unsaved changes: not yet stored on the robot</source>
         <translation>⚠ Cambios sin guardar: aún no se han almacenado en el robot</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="400"/>
+        <location filename="../app/livereadouts.cpp" line="130"/>
         <source>Settings stored on the robot</source>
         <translation>Ajustes almacenados en el robot</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="402"/>
+        <location filename="../app/livereadouts.cpp" line="132"/>
         <source>⚠ The robot&apos;s memory was bad at start-up: it is using defaults</source>
         <translation>⚠ La memoria del robot estaba dañada al arrancar: está usando los valores predeterminados</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="403"/>
+        <location filename="../app/livereadouts.cpp" line="133"/>
         <source>Robot memory good</source>
         <translation>Memoria del robot correcta</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="411"/>
+        <location filename="../app/livereadouts.cpp" line="194"/>
         <source>%1°</source>
         <translation>%1°</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="412"/>
+        <location filename="../app/livepanel.cpp" line="298"/>
         <source>Distance: %1</source>
         <translation>Distancia: %1</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="413"/>
+        <location filename="../app/livepanel.cpp" line="299"/>
         <source>Distance: nothing in range</source>
         <translation>Distancia: nada al alcance</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="415"/>
+        <location filename="../app/livepanel.cpp" line="301"/>
         <source>Spoon: x %1 in, y %2 in, z %3 in</source>
         <translation>Cuchara: x %1 pulg., y %2 pulg., z %3 pulg.</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="431"/>
+        <location filename="../app/livepanel.cpp" line="317"/>
         <source>Connecting to the robot…</source>
         <translation>Conectando con el robot…</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="432"/>
+        <location filename="../app/livepanel.cpp" line="318"/>
         <source>Reading the robot&apos;s settings.</source>
         <translation>Leyendo los ajustes del robot.</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="435"/>
+        <location filename="../app/livepanel.cpp" line="321"/>
         <source>This robot&apos;s firmware does not match the console</source>
         <translation>El firmware de este robot no coincide con la consola</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="439"/>
+        <location filename="../app/livepanel.cpp" line="325"/>
         <source>No robot connected</source>
         <translation>Ningún robot conectado</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="441"/>
+        <location filename="../app/livepanel.cpp" line="327"/>
         <source>Trying to reach the robot…</source>
         <translation>Intentando contactar con el robot…</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="442"/>
+        <location filename="../app/livepanel.cpp" line="328"/>
         <source>Trying again: %1</source>
         <translation>Reintentando: %1</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="444"/>
+        <location filename="../app/livepanel.cpp" line="330"/>
         <source>Connect to a robot (or the simulated robot) to watch it work.</source>
         <translation>Conéctese a un robot (o al robot simulado) para verlo trabajar.</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="455"/>
+        <location filename="../app/livepanel.cpp" line="341"/>
         <source>Connection</source>
         <translation>Conexión</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="456"/>
+        <location filename="../app/livepanel.cpp" line="342"/>
         <source>Connection details</source>
         <translation>Detalles de la conexión</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="457"/>
-        <location filename="../app/livepanel.cpp" line="458"/>
+        <location filename="../app/livereadouts.cpp" line="75"/>
+        <location filename="../app/livereadouts.cpp" line="76"/>
         <source>Feeding cycle</source>
         <translation>Ciclo de alimentación</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="459"/>
+        <location filename="../app/livereadouts.cpp" line="77"/>
         <source>Cycle state</source>
         <translation>Estado del ciclo</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="460"/>
+        <location filename="../app/livereadouts.cpp" line="78"/>
         <source>Bowl and food</source>
         <translation>Cuenco y comida</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="461"/>
+        <location filename="../app/livereadouts.cpp" line="79"/>
         <source>Presence</source>
         <translation>Presencia</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="462"/>
+        <location filename="../app/livereadouts.cpp" line="80"/>
         <source>Distance sensor</source>
         <translation>Sensor de distancia</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="463"/>
+        <location filename="../app/livereadouts.cpp" line="81"/>
         <source>Unsaved changes</source>
         <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="464"/>
+        <location filename="../app/livereadouts.cpp" line="82"/>
         <source>Robot memory</source>
         <translation>Memoria del robot</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="466"/>
-        <location filename="../app/livepanel.cpp" line="467"/>
+        <location filename="../app/livereadouts.cpp" line="200"/>
+        <location filename="../app/livereadouts.cpp" line="201"/>
         <source>Joints</source>
         <translation>Articulaciones</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="468"/>
+        <location filename="../app/livereadouts.cpp" line="202"/>
         <source>Base</source>
         <translation>Base</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="468"/>
+        <location filename="../app/livereadouts.cpp" line="202"/>
         <source>Shoulder</source>
         <translation>Hombro</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="468"/>
+        <location filename="../app/livereadouts.cpp" line="203"/>
         <source>Elbow</source>
         <translation>Codo</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="469"/>
+        <location filename="../app/livereadouts.cpp" line="203"/>
         <source>Wrist pitch</source>
         <translation>Inclinación de muñeca</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="469"/>
+        <location filename="../app/livereadouts.cpp" line="204"/>
         <source>Wrist roll</source>
         <translation>Giro de muñeca</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="469"/>
+        <location filename="../app/livereadouts.cpp" line="204"/>
         <source>Gripper</source>
         <translation>Pinza</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="472"/>
+        <location filename="../app/livereadouts.cpp" line="208"/>
         <source>%1 joint</source>
         <translation>Articulación: %1</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="473"/>
+        <location filename="../app/livereadouts.cpp" line="209"/>
         <source>%1 angle</source>
         <translation>%1: ángulo</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="474"/>
+        <location filename="../app/livereadouts.cpp" line="210"/>
         <source>%1 angle gauge</source>
         <translation>%1: indicador de ángulo</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="476"/>
+        <location filename="../app/livereadouts.cpp" line="211"/>
         <source>%1: %2° to %3°</source>
         <translation>%1: de %2° a %3°</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="481"/>
-        <location filename="../app/livepanel.cpp" line="490"/>
+        <location filename="../app/livepanel.cpp" line="343"/>
+        <location filename="../app/livepanel.cpp" line="352"/>
         <source>ZX distance</source>
         <translation>Distancia ZX</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="482"/>
+        <location filename="../app/livepanel.cpp" line="344"/>
         <source>sensor units, larger is farther</source>
         <translation>unidades del sensor, mayor = más lejos</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="483"/>
+        <location filename="../app/livepanel.cpp" line="345"/>
         <source>distance</source>
         <translation>distancia</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="484"/>
+        <location filename="../app/livepanel.cpp" line="346"/>
         <source>presence</source>
         <translation>presencia</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="485"/>
+        <location filename="../app/livepanel.cpp" line="347"/>
         <source>mouth stop</source>
         <translation>parada en la boca</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="486"/>
+        <location filename="../app/livepanel.cpp" line="348"/>
         <source>ZX distance plot</source>
         <translation>Gráfica de la distancia ZX</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="488"/>
+        <location filename="../app/livepanel.cpp" line="350"/>
         <source>The ZX sensor&apos;s distance over time; the dashed lines are the presence threshold and the taught mouth distance; gaps mean nothing was in range</source>
         <translation>La distancia del sensor ZX a lo largo del tiempo; las líneas discontinuas son el umbral de presencia y la distancia de la boca enseñada; los huecos indican que no había nada al alcance</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="492"/>
-        <location filename="../app/livepanel.cpp" line="499"/>
+        <location filename="../app/livepanel.cpp" line="354"/>
+        <location filename="../app/livepanel.cpp" line="361"/>
         <source>Spoon position</source>
         <translation>Posición de la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="493"/>
+        <location filename="../app/livepanel.cpp" line="355"/>
         <source>inches</source>
         <translation>pulgadas</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="494"/>
+        <location filename="../app/livepanel.cpp" line="356"/>
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="495"/>
+        <location filename="../app/livepanel.cpp" line="357"/>
         <source>y</source>
         <translation>y</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="496"/>
+        <location filename="../app/livepanel.cpp" line="358"/>
         <source>z</source>
         <translation>z</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="497"/>
+        <location filename="../app/livepanel.cpp" line="359"/>
         <source>Spoon position plot</source>
         <translation>Gráfica de la posición de la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="498"/>
+        <location filename="../app/livepanel.cpp" line="360"/>
         <source>The spoon tip&apos;s x, y and z over time, in the arm&apos;s base frame</source>
         <translation>Las coordenadas x, y, z de la punta de la cuchara a lo largo del tiempo, en el sistema de referencia de la base del brazo</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="501"/>
+        <location filename="../app/livepanel.cpp" line="363"/>
         <source>Plot &amp;history:</source>
         <translation>&amp;Historial de las gráficas:</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="502"/>
+        <location filename="../app/livepanel.cpp" line="364"/>
         <source>Plot history</source>
         <translation>Historial de las gráficas</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="503"/>
+        <location filename="../app/livepanel.cpp" line="365"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="504"/>
+        <location filename="../app/livepanel.cpp" line="366"/>
         <source>Plot history in seconds</source>
         <translation>Historial de las gráficas en segundos</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="505"/>
+        <location filename="../app/livepanel.cpp" line="367"/>
         <source>How many seconds the plots show</source>
         <translation>Cuántos segundos muestran las gráficas</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="506"/>
+        <location filename="../app/livepanel.cpp" line="368"/>
         <source>Live view</source>
         <translation>Vista en directo</translation>
     </message>
@@ -1505,535 +2496,515 @@ Software libre.</translation>
 <context>
     <name>spoonful::ui::SettingsPanel</name>
     <message>
-        <location filename="../app/settingspanel.cpp" line="69"/>
+        <location filename="../app/settingspanel.cpp" line="31"/>
         <source>No profile could be opened or made: %1</source>
         <translation>No se pudo abrir ni crear ningún perfil: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="81"/>
+        <location filename="../app/settingspanel.cpp" line="43"/>
         <source>Uploading: %1 of %2 changes sent…</source>
         <translation>Enviando: %1 de %2 cambios…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="301"/>
+        <location filename="../app/settinggroupbox.cpp" line="50"/>
         <source>Servo &amp;speed:</source>
         <translation>&amp;Velocidad de los servos:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="302"/>
+        <location filename="../app/settinggroupbox.cpp" line="51"/>
         <source>Slower &amp;approach near the mouth:</source>
         <translation>&amp;Acercamiento más lento cerca de la boca:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="304"/>
+        <location filename="../app/settinggroupbox.cpp" line="53"/>
         <source>&amp;Presence threshold (ZX distance):</source>
         <translation>Umbral de presencia (distancia &amp;ZX):</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="305"/>
+        <location filename="../app/settinggroupbox.cpp" line="54"/>
         <source>&amp;Draw-back time:</source>
         <translation>&amp;Tiempo de retirada:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="306"/>
+        <location filename="../app/settinggroupbox.cpp" line="55"/>
         <source>Closest face at the &amp;mouth (ZX distance, 0: off):</source>
         <translation>Cara más próxima en la &amp;boca (distancia ZX, 0: desactivado):</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="307"/>
+        <location filename="../app/settinggroupbox.cpp" line="56"/>
         <source>&amp;Wait at the mouth (0: for ever):</source>
         <translation>E&amp;spera en la boca (0: sin límite):</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="308"/>
+        <location filename="../app/settinggroupbox.cpp" line="57"/>
         <source>&amp;Bowls in use:</source>
         <translation>C&amp;uencos en uso:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="309"/>
+        <location filename="../app/settinggroupbox.cpp" line="58"/>
         <source>&amp;Table plane (height in the base frame):</source>
         <translation>Plano de la &amp;mesa (altura en el sistema de la base):</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="310"/>
+        <location filename="../app/settinggroupbox.cpp" line="59"/>
         <source>Base offset:</source>
         <translation>Desfase de la base:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="311"/>
+        <location filename="../app/settinggroupbox.cpp" line="60"/>
         <source>Shoulder offset:</source>
         <translation>Desfase del hombro:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="312"/>
+        <location filename="../app/settinggroupbox.cpp" line="61"/>
         <source>Elbow offset:</source>
         <translation>Desfase del codo:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="313"/>
+        <location filename="../app/settinggroupbox.cpp" line="62"/>
         <source>Wrist offset:</source>
         <translation>Desfase de la muñeca:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="314"/>
+        <location filename="../app/settinggroupbox.cpp" line="63"/>
         <source>Base direction:</source>
         <translation>Sentido de la base:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="315"/>
+        <location filename="../app/settinggroupbox.cpp" line="64"/>
         <source>Shoulder direction:</source>
         <translation>Sentido del hombro:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="316"/>
+        <location filename="../app/settinggroupbox.cpp" line="65"/>
         <source>Elbow direction:</source>
         <translation>Sentido del codo:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="317"/>
+        <location filename="../app/settinggroupbox.cpp" line="66"/>
         <source>Wrist direction:</source>
         <translation>Sentido de la muñeca:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="326"/>
+        <location filename="../app/settinggroupbox.cpp" line="75"/>
         <source> deg/s</source>
         <translation> °/s</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="327"/>
+        <location filename="../app/settinggroupbox.cpp" line="76"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="328"/>
+        <location filename="../app/settinggroupbox.cpp" line="77"/>
         <source> ms</source>
         <translation> ms</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="329"/>
+        <location filename="../app/settinggroupbox.cpp" line="78"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="330"/>
+        <location filename="../app/settinggroupbox.cpp" line="79"/>
         <source> in</source>
         <translation> pulg.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="334"/>
+        <location filename="../app/settinggroupbox.cpp" line="83"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="342"/>
-        <source>Food in bowl %1:</source>
-        <translation>Comida del cuenco %1:</translation>
-    </message>
-    <message>
-        <location filename="../app/settingspanel.cpp" line="343"/>
-        <source>Food in bowl %1</source>
-        <translation>Comida del cuenco %1</translation>
-    </message>
-    <message>
-        <location filename="../app/settingspanel.cpp" line="344"/>
-        <source>How the person orders this bowl: up to %1 letters a-z, spaces and hyphens, no command word such as &quot;stop&quot;, not another bowl&apos;s name</source>
-        <translation>Cómo pide la persona este cuenco: hasta %1 letras a-z, espacios y guiones, ninguna orden como «stop», no el nombre de otro cuenco</translation>
-    </message>
-    <message>
-        <location filename="../app/settingspanel.cpp" line="349"/>
+        <location filename="../app/profilebox.cpp" line="91"/>
         <source>Profile</source>
         <translation>Perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="351"/>
+        <location filename="../app/profilebox.cpp" line="93"/>
         <source>Profile in use</source>
         <translation>Perfil en uso</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="352"/>
+        <location filename="../app/profilebox.cpp" line="94"/>
         <source>Switch to another profile (person and setting)</source>
         <translation>Cambiar a otro perfil (persona y lugar)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="353"/>
+        <location filename="../app/profilebox.cpp" line="95"/>
         <source>&amp;Name:</source>
         <translation>&amp;Nombre:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="356"/>
+        <location filename="../app/profilebox.cpp" line="98"/>
         <source>N&amp;otes:</source>
         <translation>N&amp;otas:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="357"/>
+        <location filename="../app/profilebox.cpp" line="99"/>
         <source>Profile name</source>
         <translation>Nombre del perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="358"/>
+        <location filename="../app/profilebox.cpp" line="100"/>
         <source>Person</source>
         <translation>Persona</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="359"/>
+        <location filename="../app/profilebox.cpp" line="101"/>
         <source>Setting, e.g. bed or wheelchair</source>
         <translation>Lugar, p. ej. cama o silla de ruedas</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="360"/>
+        <location filename="../app/profilebox.cpp" line="102"/>
         <source>bed, wheelchair, table…</source>
         <translation>cama, silla de ruedas, mesa…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="361"/>
+        <location filename="../app/profilebox.cpp" line="103"/>
         <source>Notes</source>
         <translation>Notas</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="363"/>
+        <location filename="../app/profilebox.cpp" line="105"/>
         <source>Name of the new profile</source>
         <translation>Nombre del nuevo perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="364"/>
+        <location filename="../app/profilebox.cpp" line="106"/>
         <source>name</source>
         <translation>nombre</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="366"/>
+        <location filename="../app/profilebox.cpp" line="108"/>
         <source>the robot&apos;s values</source>
         <translation>los valores del robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="367"/>
+        <location filename="../app/profilebox.cpp" line="109"/>
         <source>a copy of this profile</source>
         <translation>una copia de este perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="368"/>
+        <location filename="../app/profilebox.cpp" line="110"/>
         <source>factory defaults</source>
         <translation>los valores de fábrica</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="369"/>
+        <location filename="../app/profilebox.cpp" line="111"/>
         <source>What the new profile starts from</source>
         <translation>Punto de partida del nuevo perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="370"/>
+        <location filename="../app/profilebox.cpp" line="112"/>
         <source>&amp;Create</source>
         <translation>&amp;Crear</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="371"/>
+        <location filename="../app/profilebox.cpp" line="113"/>
         <source>Create the new profile</source>
         <translation>Crear el nuevo perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="372"/>
+        <location filename="../app/profilebox.cpp" line="114"/>
         <source>&amp;Import…</source>
         <translation>&amp;Importar…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="373"/>
+        <location filename="../app/profilebox.cpp" line="115"/>
         <source>Import a profile file</source>
         <translation>Importar un archivo de perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="374"/>
+        <location filename="../app/profilebox.cpp" line="116"/>
         <source>E&amp;xport…</source>
         <translation>E&amp;xportar…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="375"/>
+        <location filename="../app/profilebox.cpp" line="117"/>
         <source>Export this profile to a file</source>
         <translation>Exportar este perfil a un archivo</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="377"/>
+        <location filename="../app/settinggroupbox.cpp" line="147"/>
         <source>Motion</source>
         <translation>Movimiento</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="377"/>
+        <location filename="../app/settinggroupbox.cpp" line="147"/>
         <source>At the mouth</source>
         <translation>En la boca</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="377"/>
+        <location filename="../app/settinggroupbox.cpp" line="148"/>
         <source>Bowls and table</source>
         <translation>Cuencos y mesa</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="377"/>
+        <location filename="../app/settinggroupbox.cpp" line="148"/>
         <source>Calibration</source>
         <translation>Calibración</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="380"/>
+        <location filename="../app/settinggroupbox.cpp" line="151"/>
         <source>Servo reading at which each joint&apos;s model angle is zero, and whether the servo turns the model&apos;s way (docs/kinematics.md)</source>
         <translation>Lectura del servo a la que el ángulo de cada articulación en el modelo es cero, y si el servo gira en el sentido del modelo (docs/kinematics.md)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="389"/>
+        <location filename="../app/settinggroupbox.cpp" line="160"/>
         <source>Robot setting &quot;%1&quot;, %2 to %3</source>
         <translation>Ajuste del robot &quot;%1&quot;, de %2 a %3</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="391"/>
+        <location filename="../app/settinggroupbox.cpp" line="165"/>
         <source>+1 (turns the model&apos;s way)</source>
         <translation>+1 (gira en el sentido del modelo)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="392"/>
+        <location filename="../app/settinggroupbox.cpp" line="166"/>
         <source>-1 (mounted the other way round)</source>
         <translation>-1 (montado al revés)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="303"/>
+        <location filename="../app/settinggroupbox.cpp" line="52"/>
         <source>Part of the way taken slowl&amp;y:</source>
         <translation>Parte del recorrido &amp;hecha despacio:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="350"/>
+        <location filename="../app/profilebox.cpp" line="92"/>
         <source>Pro&amp;file:</source>
         <translation>Per&amp;fil:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="354"/>
+        <location filename="../app/profilebox.cpp" line="96"/>
         <source>P&amp;erson:</source>
         <translation>Pe&amp;rsona:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="355"/>
+        <location filename="../app/profilebox.cpp" line="97"/>
         <source>Settin&amp;g:</source>
         <translation>Lu&amp;gar:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="362"/>
+        <location filename="../app/profilebox.cpp" line="104"/>
         <source>New p&amp;rofile:</source>
         <translation>Nuevo &amp;perfil:</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="365"/>
+        <location filename="../app/profilebox.cpp" line="107"/>
         <source>from</source>
         <translation>a partir de</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="399"/>
+        <location filename="../app/differencebanner.cpp" line="60"/>
         <source>Detai&amp;ls</source>
         <translation>&amp;Detalles</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="400"/>
+        <location filename="../app/differencebanner.cpp" line="61"/>
         <source>Show the differences</source>
         <translation>Mostrar las diferencias</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="401"/>
+        <location filename="../app/differencebanner.cpp" line="62"/>
         <source>Ta&amp;ke the robot&apos;s values</source>
         <translation>Tomar &amp;los valores del robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="402"/>
+        <location filename="../app/differencebanner.cpp" line="63"/>
         <source>Take the robot&apos;s values into this profile</source>
         <translation>Copiar los valores del robot en este perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="403"/>
+        <location filename="../app/differencebanner.cpp" line="64"/>
         <source>The robot is the source of truth: copy what it holds into this profile</source>
         <translation>El robot es la referencia: copiar en este perfil lo que tiene</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="404"/>
+        <location filename="../app/differencebanner.cpp" line="65"/>
         <source>What</source>
         <translation>Elemento</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="404"/>
+        <location filename="../app/differencebanner.cpp" line="65"/>
         <source>This profile</source>
         <translation>Este perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="404"/>
+        <location filename="../app/differencebanner.cpp" line="66"/>
         <source>The robot</source>
         <translation>El robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="405"/>
+        <location filename="../app/differencebanner.cpp" line="67"/>
         <source>Differences between this profile and the robot</source>
         <translation>Diferencias entre este perfil y el robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="406"/>
+        <location filename="../app/settingspanel.cpp" line="107"/>
         <source>&amp;Upload to robot</source>
         <translation>&amp;Enviar al robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="407"/>
+        <location filename="../app/settingspanel.cpp" line="108"/>
         <source>Upload this profile to the robot and save it there</source>
         <translation>Enviar este perfil al robot y guardarlo allí</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="408"/>
+        <location filename="../app/settingspanel.cpp" line="109"/>
         <source>Sends every value and pose that differs, then saves them in the robot&apos;s memory</source>
         <translation>Envía cada valor y pose que difiera y después los guarda en la memoria del robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="439"/>
+        <location filename="../app/profilebox.cpp" line="144"/>
         <source>The profile folder cannot be read: %1</source>
         <translation>No se puede leer la carpeta de perfiles: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="441"/>
+        <location filename="../app/profilebox.cpp" line="146"/>
         <source>These files in %1 could not be read and are left as they are:
 %2</source>
         <translation>Estos archivos de %1 no se pudieron leer y se dejan como están:
 %2</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="507"/>
+        <location filename="../app/differencebanner.cpp" line="88"/>
         <source>1 difference with the robot</source>
         <translation>1 diferencia con el robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="508"/>
+        <location filename="../app/differencebanner.cpp" line="89"/>
         <source>%1 differences with the robot</source>
         <translation>%1 diferencias con el robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="523"/>
+        <location filename="../app/settinggroupbox.cpp" line="236"/>
         <source>The robot has %1</source>
         <translation>En el robot: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="536"/>
+        <location filename="../app/settingspanel.cpp" line="156"/>
         <source>No robot connected: this profile can be edited here and uploaded later.</source>
         <translation>Ningún robot conectado: este perfil se puede editar aquí y enviar más tarde.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="540"/>
+        <location filename="../app/settingspanel.cpp" line="160"/>
         <source>Reading the robot&apos;s settings…</source>
         <translation>Leyendo los ajustes del robot…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="543"/>
+        <location filename="../app/settingspanel.cpp" line="163"/>
         <source>The robot&apos;s firmware does not speak this console&apos;s protocol.</source>
         <translation>El firmware del robot no habla el protocolo de esta consola.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="547"/>
+        <location filename="../app/settingspanel.cpp" line="167"/>
         <source>The robot holds this profile.</source>
         <translation>El robot tiene los valores de este perfil.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="549"/>
+        <location filename="../app/settingspanel.cpp" line="169"/>
         <source>The robot holds other values than this profile: upload the profile, or take the robot&apos;s values.</source>
         <translation>El robot tiene valores distintos de los de este perfil: envíe el perfil o tome los valores del robot.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="552"/>
+        <location filename="../app/settingspanel.cpp" line="172"/>
         <source>The robot has changes that are not yet in its memory (they are lost at power-off until an upload or &quot;Keep on the robot&quot;).</source>
         <translation>El robot tiene cambios que aún no están en su memoria (se pierden al apagarlo, salvo que se envíe el perfil o se use &quot;Conservar en el robot&quot;).</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="555"/>
+        <location filename="../app/settingspanel.cpp" line="175"/>
         <source>The robot&apos;s memory held no valid settings at start-up: it runs on factory defaults.</source>
         <translation>La memoria del robot no tenía ajustes válidos al arrancar: funciona con los valores de fábrica.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="575"/>
-        <location filename="../app/settingspanel.cpp" line="623"/>
+        <location filename="../app/profilebox.cpp" line="176"/>
+        <location filename="../app/settinggroupbox.cpp" line="246"/>
         <source>Not changed: %1</source>
         <translation>No se cambió: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="597"/>
-        <source>Bowl %1: %2.</source>
-        <translation>Cuenco %1: %2.</translation>
-    </message>
-    <message>
-        <location filename="../app/settingspanel.cpp" line="613"/>
+        <location filename="../app/settinggroupbox.cpp" line="263"/>
         <source>Not changed yet: %1</source>
         <translation>Aún sin cambiar: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="639"/>
+        <location filename="../app/profilebox.cpp" line="192"/>
         <source>Profile &quot;%1&quot; created and opened.</source>
         <translation>Perfil &quot;%1&quot; creado y abierto.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="651"/>
+        <location filename="../app/profilebox.cpp" line="204"/>
         <source>Not opened: %1</source>
         <translation>No se abrió: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="655"/>
+        <location filename="../app/profilebox.cpp" line="208"/>
         <source>Profile &quot;%1&quot; opened.</source>
         <translation>Perfil &quot;%1&quot; abierto.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="662"/>
+        <location filename="../app/profilebox.cpp" line="215"/>
         <source>Import a profile</source>
         <translation>Importar un perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="664"/>
+        <location filename="../app/profilebox.cpp" line="217"/>
         <source>Spoonful profiles (*.json);;All files (*)</source>
         <translation>Perfiles de Spoonful (*.json);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="681"/>
+        <location filename="../app/profilebox.cpp" line="234"/>
         <source>Export this profile</source>
         <translation>Exportar este perfil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="684"/>
+        <location filename="../app/profilebox.cpp" line="237"/>
         <source>Spoonful profiles (*.json)</source>
         <translation>Perfiles de Spoonful (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="701"/>
+        <location filename="../app/profilebox.cpp" line="254"/>
         <source>Not imported: %1</source>
         <translation>No se importó: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="704"/>
+        <location filename="../app/profilebox.cpp" line="257"/>
         <source>Imported as &quot;%1&quot; and opened.</source>
         <translation>Importado como &quot;%1&quot; y abierto.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="715"/>
+        <location filename="../app/profilebox.cpp" line="268"/>
         <source>Exported to %1.</source>
         <translation>Exportado a %1.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="715"/>
+        <location filename="../app/profilebox.cpp" line="269"/>
         <source>Not exported: %1</source>
         <translation>No se exportó: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="723"/>
+        <location filename="../app/settingspanel.cpp" line="204"/>
         <source>Uploading…</source>
         <translation>Enviando…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="728"/>
+        <location filename="../app/settingspanel.cpp" line="209"/>
         <source>Uploaded: %1.</source>
         <translation>Enviado: %1.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="728"/>
+        <location filename="../app/settingspanel.cpp" line="209"/>
         <source>Not uploaded: %1</source>
         <translation>No se envió: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="738"/>
+        <location filename="../app/differencebanner.cpp" line="100"/>
         <source>This profile now holds the robot&apos;s values.</source>
         <translation>Este perfil tiene ahora los valores del robot.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="739"/>
+        <location filename="../app/differencebanner.cpp" line="101"/>
         <source>Not taken: %1</source>
         <translation>No se tomaron: %1</translation>
     </message>
@@ -2207,508 +3178,488 @@ Software libre.</translation>
 <context>
     <name>spoonful::ui::TeachPanel</name>
     <message>
-        <location filename="../app/teachpanel.cpp" line="367"/>
+        <location filename="../app/jointjogbox.cpp" line="111"/>
         <source>Base</source>
         <translation>Base</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="367"/>
+        <location filename="../app/jointjogbox.cpp" line="111"/>
         <source>Shoulder</source>
         <translation>Hombro</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="367"/>
+        <location filename="../app/jointjogbox.cpp" line="112"/>
         <source>Elbow</source>
         <translation>Codo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="368"/>
+        <location filename="../app/jointjogbox.cpp" line="112"/>
         <source>Wrist pitch</source>
         <translation>Inclinación de muñeca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="368"/>
+        <location filename="../app/jointjogbox.cpp" line="113"/>
         <source>Wrist roll</source>
         <translation>Giro de muñeca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="368"/>
+        <location filename="../app/jointjogbox.cpp" line="113"/>
         <source>Gripper</source>
         <translation>Pinza</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="369"/>
+        <location filename="../app/jointjogbox.cpp" line="114"/>
         <source>Joints</source>
         <translation>Articulaciones</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="371"/>
+        <location filename="../app/jointjogbox.cpp" line="116"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="372"/>
+        <location filename="../app/jointjogbox.cpp" line="117"/>
         <source>−</source>
         <translation>−</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="373"/>
+        <location filename="../app/jointjogbox.cpp" line="118"/>
         <source>+</source>
         <translation>+</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="374"/>
+        <location filename="../app/jointjogbox.cpp" line="119"/>
         <source>Move %1 down</source>
         <translation>%1: mover hacia abajo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="375"/>
+        <location filename="../app/jointjogbox.cpp" line="120"/>
         <source>Move %1 up</source>
         <translation>%1: mover hacia arriba</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="376"/>
+        <location filename="../app/jointjogbox.cpp" line="121"/>
         <source>Hold to keep moving %1; let go to stop</source>
         <translation>%1: mantenga pulsado para seguir moviendo; suelte para parar</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="378"/>
+        <location filename="../app/jointjogbox.cpp" line="123"/>
         <source>%1 angle</source>
         <translation>%1: ángulo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="379"/>
+        <location filename="../app/jointjogbox.cpp" line="124"/>
         <source>Drag to move %1; it stops when you let go</source>
         <translation>%1: arrastre para mover; se detiene al soltar</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="380"/>
+        <location filename="../app/jointjogbox.cpp" line="125"/>
         <source>%1 angle now</source>
         <translation>%1: ángulo actual</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="382"/>
+        <location filename="../app/jointjogbox.cpp" line="127"/>
         <source>Step:</source>
         <translation>Paso:</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="383"/>
+        <location filename="../app/jointjogbox.cpp" line="128"/>
         <source>&amp;Fine (%1°)</source>
         <translation>&amp;Fino (%1°)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="384"/>
+        <location filename="../app/jointjogbox.cpp" line="129"/>
         <source>&amp;Coarse (%1°)</source>
         <translation>&amp;Grueso (%1°)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="385"/>
+        <location filename="../app/jointjogbox.cpp" line="130"/>
         <source>Fine steps of %1 degree</source>
         <translation>Pasos finos de %1 grado</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="386"/>
+        <location filename="../app/jointjogbox.cpp" line="131"/>
         <source>Coarse steps of %1 degrees</source>
         <translation>Pasos gruesos de %1 grados</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="387"/>
+        <location filename="../app/jointjogbox.cpp" line="132"/>
         <source>Keys: 1-6 choose a joint; Left/Right or -/+ move it (Shift with the arrows: coarse steps). Holding a button or key keeps the joint moving; letting go stops it.</source>
         <translation>Teclas: 1-6 eligen una articulación; Izquierda/Derecha o -/+ la mueven (Mayús con las flechas: pasos gruesos). Mantener pulsado un botón o una tecla sigue moviendo la articulación; al soltarlo, se detiene.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="391"/>
+        <location filename="../app/spoonjogbox.cpp" line="77"/>
         <source>Move the spoon (kept at its angle)</source>
         <translation>Mover la cuchara (manteniendo su ángulo)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="392"/>
+        <location filename="../app/spoonjogbox.cpp" line="78"/>
         <source>S&amp;tep:</source>
         <translation>Pa&amp;so:</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="394"/>
+        <location filename="../app/spoonjogbox.cpp" line="80"/>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="395"/>
+        <location filename="../app/spoonjogbox.cpp" line="81"/>
         <source>Spoon step size</source>
         <translation>Tamaño del paso de la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="396"/>
+        <location filename="../app/spoonjogbox.cpp" line="82"/>
         <source>&amp;Up</source>
         <translation>&amp;Arriba</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="397"/>
+        <location filename="../app/spoonjogbox.cpp" line="83"/>
         <source>&amp;Down</source>
         <translation>Aba&amp;jo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="398"/>
+        <location filename="../app/spoonjogbox.cpp" line="84"/>
         <source>Towards the &amp;mouth</source>
         <translation>Hacia la &amp;boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="399"/>
+        <location filename="../app/spoonjogbox.cpp" line="85"/>
         <source>&amp;Away from the mouth</source>
         <translation>&amp;Lejos de la boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="400"/>
+        <location filename="../app/spoonjogbox.cpp" line="86"/>
         <source>&amp;Left</source>
         <translation>&amp;Izquierda</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="401"/>
+        <location filename="../app/spoonjogbox.cpp" line="87"/>
         <source>&amp;Right</source>
         <translation>&amp;Derecha</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="402"/>
+        <location filename="../app/spoonjogbox.cpp" line="88"/>
         <source>Le&amp;vel the spoon</source>
         <translation>Ni&amp;velar la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="403"/>
+        <location filename="../app/spoonjogbox.cpp" line="89"/>
         <source>Spoon up</source>
         <translation>Cuchara hacia arriba</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="404"/>
+        <location filename="../app/spoonjogbox.cpp" line="90"/>
         <source>Spoon down</source>
         <translation>Cuchara hacia abajo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="405"/>
+        <location filename="../app/spoonjogbox.cpp" line="91"/>
         <source>Spoon towards the mouth</source>
         <translation>Cuchara hacia la boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="406"/>
+        <location filename="../app/spoonjogbox.cpp" line="92"/>
         <source>Spoon away from the mouth</source>
         <translation>Cuchara lejos de la boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="407"/>
+        <location filename="../app/spoonjogbox.cpp" line="93"/>
         <source>Spoon to the robot&apos;s left</source>
         <translation>Cuchara hacia la izquierda del robot</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="408"/>
+        <location filename="../app/spoonjogbox.cpp" line="94"/>
         <source>Spoon to the robot&apos;s right</source>
         <translation>Cuchara hacia la derecha del robot</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="409"/>
+        <location filename="../app/spoonjogbox.cpp" line="95"/>
         <source>Level the spoon</source>
         <translation>Nivelar la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="410"/>
+        <location filename="../app/spoonjogbox.cpp" line="96"/>
         <source>To the robot&apos;s left, looking from the robot towards the mouth</source>
         <translation>Hacia la izquierda del robot, mirando desde el robot hacia la boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="411"/>
+        <location filename="../app/spoonjogbox.cpp" line="97"/>
         <source>To the robot&apos;s right, looking from the robot towards the mouth</source>
         <translation>Hacia la derecha del robot, mirando desde el robot hacia la boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="412"/>
+        <location filename="../app/spoonjogbox.cpp" line="98"/>
         <source>Turn the spoon level without moving its tip</source>
         <translation>Poner la cuchara horizontal sin mover su punta</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="413"/>
+        <location filename="../app/spoonjogbox.cpp" line="99"/>
         <source>Spoon position</source>
         <translation>Posición de la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="415"/>
+        <location filename="../app/posesavebox.cpp" line="49"/>
         <source>Save the present pose</source>
         <translation>Guardar la pose actual</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="416"/>
+        <location filename="../app/posesavebox.cpp" line="50"/>
         <source>&amp;Pose:</source>
         <translation>&amp;Pose:</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="417"/>
+        <location filename="../app/posesavebox.cpp" line="51"/>
         <source>approach</source>
         <translation>aproximación</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="417"/>
+        <location filename="../app/posesavebox.cpp" line="51"/>
         <source>dip</source>
         <translation>inmersión</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="417"/>
+        <location filename="../app/posesavebox.cpp" line="52"/>
         <source>scoop</source>
         <translation>recogida</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="417"/>
+        <location filename="../app/posesavebox.cpp" line="52"/>
         <source>lift</source>
         <translation>elevación</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="419"/>
+        <location filename="../app/posesavebox.cpp" line="54"/>
         <source>Rest</source>
         <translation>Reposo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="420"/>
+        <location filename="../app/posesavebox.cpp" line="55"/>
         <source>Mouth</source>
         <translation>Boca</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="421"/>
-        <location filename="../app/teachpanel.cpp" line="573"/>
+        <location filename="../app/posesavebox.cpp" line="56"/>
+        <location filename="../app/trybox.cpp" line="107"/>
         <source>Bowl %1: %2</source>
         <translation>Cuenco %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="424"/>
+        <location filename="../app/posesavebox.cpp" line="61"/>
         <source>Pose to save or try</source>
         <translation>Pose que guardar o probar</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="425"/>
+        <location filename="../app/posesavebox.cpp" line="62"/>
         <source>&amp;Save pose</source>
         <translation>G&amp;uardar pose</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="426"/>
+        <location filename="../app/posesavebox.cpp" line="63"/>
         <source>Save the arm&apos;s present pose to the chosen pose</source>
         <translation>Guardar la pose actual del brazo en la pose elegida</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="427"/>
+        <location filename="../app/posesavebox.cpp" line="64"/>
         <source>The feeding cycles that use this pose are checked first: reachable, within the joint limits, above the table, spoon level while carrying food</source>
         <translation>Antes se comprueban los ciclos de alimentación que usan esta pose: alcanzable, dentro de los límites de las articulaciones, por encima de la mesa, cuchara horizontal al llevar comida</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="429"/>
+        <location filename="../app/posesavebox.cpp" line="66"/>
         <source>A saved pose goes to the robot&apos;s working memory and to this console&apos;s profile. &quot;Keep on the robot&quot; stores everything in the robot&apos;s memory.</source>
         <translation>Una pose guardada va a la memoria de trabajo del robot y al perfil de esta consola. &quot;Conservar en el robot&quot; almacena todo en la memoria del robot.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="432"/>
+        <location filename="../app/foodnamesbox.cpp" line="39"/>
         <source>Food names</source>
         <translation>Nombres de las comidas</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="434"/>
-        <source>Bowl %1:</source>
-        <translation>Cuenco %1:</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="435"/>
-        <source>Food in bowl %1</source>
-        <translation>Comida del cuenco %1</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="804"/>
-        <source>Bowl %1: %2.</source>
-        <translation>Cuenco %1: %2.</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="441"/>
+        <location filename="../app/foodnamesbox.cpp" line="40"/>
         <source>Send &amp;names</source>
         <translation>Enviar &amp;nombres</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="442"/>
+        <location filename="../app/foodnamesbox.cpp" line="41"/>
         <source>Send the changed food names to the robot</source>
         <translation>Enviar al robot los nombres de comida cambiados</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="444"/>
+        <location filename="../app/trybox.cpp" line="75"/>
         <source>Try it</source>
         <translation>Probar</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="445"/>
+        <location filename="../app/trybox.cpp" line="76"/>
         <source>Tr&amp;y speed:</source>
         <translation>Velocidad de p&amp;rueba:</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="446"/>
+        <location filename="../app/trybox.cpp" line="77"/>
         <source> deg/s</source>
         <translation> °/s</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="447"/>
+        <location filename="../app/trybox.cpp" line="78"/>
         <source>Speed for trying</source>
         <translation>Velocidad para las pruebas</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="448"/>
+        <location filename="../app/trybox.cpp" line="79"/>
         <source>&amp;Go to the chosen pose</source>
         <translation>Ir a la pose &amp;elegida</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="449"/>
+        <location filename="../app/trybox.cpp" line="80"/>
         <source>Go slowly to the chosen pose</source>
         <translation>Ir despacio a la pose elegida</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="450"/>
+        <location filename="../app/trybox.cpp" line="81"/>
         <source>&amp;Bowl:</source>
         <translation>Cuen&amp;co:</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="453"/>
+        <location filename="../app/trybox.cpp" line="84"/>
         <source>Try a &amp;whole cycle</source>
         <translation>Probar un ciclo co&amp;mpleto</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="573"/>
+        <location filename="../app/trybox.cpp" line="106"/>
         <source>Bowl %1</source>
         <translation>Cuenco %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="452"/>
+        <location filename="../app/trybox.cpp" line="83"/>
         <source>Bowl to try</source>
         <translation>Cuenco para la prueba</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="436"/>
-        <source>Up to %1 letters a-z, spaces and hyphens; not a command word such as &quot;stop&quot;, and not another bowl&apos;s name. Enter sends the changed names</source>
-        <translation>Hasta %1 letras a-z, espacios y guiones; ninguna orden como «stop» y no el nombre de otro cuenco. Intro envía los nombres cambiados</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="454"/>
+        <location filename="../app/trybox.cpp" line="85"/>
         <source>Try a whole feeding cycle slowly</source>
         <translation>Probar despacio un ciclo de alimentación completo</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="455"/>
+        <location filename="../app/trybox.cpp" line="86"/>
         <source>&amp;Keep on the robot</source>
         <translation>C&amp;onservar en el robot</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="456"/>
+        <location filename="../app/trybox.cpp" line="87"/>
         <source>Store everything the robot holds now in its memory</source>
         <translation>Almacenar en su memoria todo lo que el robot tiene ahora</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="457"/>
+        <location filename="../app/trybox.cpp" line="88"/>
         <source>A try lowers the robot&apos;s speed to the try speed, runs the pose or the cycle, and puts the speed back when it is over (the cycle is done, the move arrived, or the arm is idle again). Stop works as always.</source>
         <translation>Una prueba baja la velocidad del robot a la velocidad de prueba, ejecuta la pose o el ciclo y restablece la velocidad al terminar (el ciclo ha acabado, el movimiento ha llegado o el brazo vuelve a estar inactivo). Parar funciona como siempre.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="496"/>
+        <location filename="../app/teachpanel.cpp" line="172"/>
         <source>No robot connected: connect one to teach it.</source>
         <translation>Ningún robot conectado: conecte uno para enseñarle.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="500"/>
+        <location filename="../app/teachpanel.cpp" line="176"/>
         <source>Connecting to the robot…</source>
         <translation>Conectando con el robot…</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="503"/>
+        <location filename="../app/teachpanel.cpp" line="179"/>
         <source>This robot&apos;s firmware does not speak this console&apos;s protocol: see the connection.</source>
         <translation>El firmware de este robot no habla el protocolo de esta consola: consulte la conexión.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="507"/>
+        <location filename="../app/teachpanel.cpp" line="183"/>
         <source>Waiting for the robot&apos;s status…</source>
         <translation>Esperando el estado del robot…</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="509"/>
+        <location filename="../app/teachpanel.cpp" line="185"/>
         <source>The robot is starting up (a slow move to rest); jogging works once it is done.</source>
         <translation>El robot está arrancando (un movimiento lento a reposo); el movimiento paso a paso funcionará cuando termine.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="511"/>
+        <location filename="../app/teachpanel.cpp" line="187"/>
         <source>Ready. Selected joint: %1.</source>
         <translation>Listo. Articulación seleccionada: %1.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="524"/>
+        <location filename="../app/jointjogbox.cpp" line="150"/>
         <source>%1°</source>
         <translation>%1°</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="535"/>
+        <location filename="../app/spoonjogbox.cpp" line="117"/>
         <source>Spoon tip: x %1, y %2, z %3 in; pitch %4° (0 is level)</source>
         <translation>Punta de la cuchara: x %1, y %2, z %3 pulg.; inclinación %4° (0 es horizontal)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="551"/>
+        <location filename="../app/teachpanel.cpp" line="217"/>
         <source>The robot stopped jogging: the jog lines stopped coming in time.</source>
         <translation>El robot dejó de moverse paso a paso: las órdenes de movimiento no llegaron a tiempo.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="587"/>
+        <location filename="../app/posesavebox.cpp" line="85"/>
         <source>The robot holds: %1</source>
         <translation>El robot tiene: %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="65"/>
+        <location filename="../app/teachpanel.cpp" line="42"/>
         <source>Joint %1 is at its limit.</source>
         <translation>La articulación %1 está en su límite.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="66"/>
+        <location filename="../app/teachpanel.cpp" line="43"/>
         <source>The robot refused the jog: %1</source>
         <translation>El robot rechazó el movimiento paso a paso: %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="63"/>
+        <location filename="../app/teachpanel.cpp" line="40"/>
         <source>The robot refused the move: %1</source>
         <translation>El robot rechazó el movimiento: %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="751"/>
+        <location filename="../app/spoonjogbox.cpp" line="155"/>
         <source>Not moved: %1</source>
         <translation>No se movió: %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="776"/>
+        <location filename="../app/posesavebox.cpp" line="101"/>
         <source>Not saved: %1</source>
         <translation>No se guardó: %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="779"/>
+        <location filename="../app/posesavebox.cpp" line="104"/>
         <source>Saved the present pose as &quot;%1&quot; on the robot.</source>
         <translation>Pose actual guardada como &quot;%1&quot; en el robot.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="816"/>
+        <location filename="../app/foodnamesbox.cpp" line="68"/>
         <source>The robot has these names already.</source>
         <translation>El robot ya tiene estos nombres.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="824"/>
+        <location filename="../app/foodnamesbox.cpp" line="76"/>
         <source>Food names not sent: %1</source>
         <translation>Nombres de comida no enviados: %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="831"/>
+        <location filename="../app/foodnamesbox.cpp" line="83"/>
         <source>bowl %1 &quot;%2&quot;</source>
         <translation>cuenco %1 «%2»</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="832"/>
+        <location filename="../app/foodnamesbox.cpp" line="84"/>
         <source>The robot has the food names: %1.</source>
         <translation>El robot tiene los nombres de comida: %1.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="847"/>
+        <location filename="../app/trybox.cpp" line="141"/>
         <source>Stored: the robot keeps what it holds now after power-off.</source>
         <translation>Almacenado: el robot conserva lo que tiene ahora aunque se apague.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="848"/>
+        <location filename="../app/trybox.cpp" line="142"/>
         <source>Not stored: %1</source>
         <translation>No se almacenó: %1</translation>
     </message>
@@ -2716,22 +3667,22 @@ Software libre.</translation>
 <context>
     <name>spoonful::ui::TracePlot</name>
     <message>
-        <location filename="../app/traceplot.cpp" line="287"/>
+        <location filename="../app/traceplot.cpp" line="266"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/traceplot.cpp" line="342"/>
+        <location filename="../app/traceplot.cpp" line="320"/>
         <source>now</source>
         <translation>ahora</translation>
     </message>
     <message>
-        <location filename="../app/traceplot.cpp" line="342"/>
+        <location filename="../app/traceplot.cpp" line="320"/>
         <source>-%1 s</source>
         <translation>-%1 s</translation>
     </message>
     <message>
-        <location filename="../app/traceplot.cpp" line="361"/>
+        <location filename="../app/traceplot.cpp" line="339"/>
         <source>%1 %2</source>
         <translation>%1 %2</translation>
     </message>
