@@ -6,20 +6,12 @@
 #include <QSettings>
 
 #include "bluetoothbox.h"
-#include "bluetoothlink.h"
 #include "connection.h"
 #include "connectionstatusbox.h"
-#include "seriallink.h"
 #include "serialportbox.h"
 #include "simulatedrobotbox.h"
 
 namespace spoonful::ui {
-
-namespace {
-const char kLastKindKey[] = "connect/lastKind";
-const char kLastTargetKey[] = "connect/lastTarget";
-const char kLastNameKey[] = "connect/lastName";
-} // namespace
 
 ConnectPanel::ConnectPanel(Connection *connection, QWidget *parent) : QWidget(parent), connection_(connection)
 {
@@ -83,25 +75,22 @@ void ConnectPanel::changeEvent(QEvent *event)
 
 // --- connecting -------------------------------------------------------------------------
 
-std::unique_ptr<Link> ConnectPanel::makeLink(const LinkChoice &choice)
+void ConnectPanel::connectTo(const LinkConfig &config)
 {
-    switch (choice.kind) {
-    case LinkChoice::Kind::Serial:
-        return std::make_unique<SerialLink>(choice.path, choice.baud);
-    case LinkChoice::Kind::Bluetooth:
-        return std::make_unique<BluetoothLink>(choice.address, choice.name);
-    case LinkChoice::Kind::Simulated:
-        break;
-    }
-    return std::make_unique<SimLink>(choice.simulator);
-}
-
-void ConnectPanel::connectTo(const LinkChoice &choice)
-{
+    QString error;
     // The old link goes first: a simulated robot writes its EEPROM file when it goes, and the
     // new one must read what the old one wrote (and a serial port must be free to reopen).
     connection_->disconnectFromRobot();
-    connection_->connectTo(makeLink(choice));
+    std::unique_ptr<Link> link = makeLink(config, &error);
+    if (!link) { // the callers check what they can; this is the factory's word on the rest
+        problem_ = error;
+        refresh();
+        return;
+    }
+    connection_->connectTo(std::move(link));
+    QSettings s;
+    config.save(s);
+    beginConnecting();
 }
 
 void ConnectPanel::beginConnecting()
@@ -115,12 +104,7 @@ void ConnectPanel::beginConnecting()
 
 void ConnectPanel::connectSimulated()
 {
-    LinkChoice choice;
-    choice.kind = LinkChoice::Kind::Simulated;
-    choice.simulator = simOptions_;
-    connectTo(choice);
-    remember(QStringLiteral("simulated"), QString(), QString(), 0);
-    beginConnecting();
+    connectTo(LinkConfig::simulated(simOptions_));
 }
 
 void ConnectPanel::connectSerial(const QString &path, qint32 baud)
@@ -134,14 +118,8 @@ void ConnectPanel::connectSerial(const QString &path, qint32 baud)
     }
     serial_->setStatus(QString());
     serial_->choose(p, baud);
-    LinkChoice choice;
-    choice.kind = LinkChoice::Kind::Serial;
-    choice.path = p;
-    choice.baud = baud;
-    connectTo(choice);
-    remember(QStringLiteral("serial"), p, QString(), baud);
     QSettings().setValue(QLatin1String(SerialPortBox::kSerialPathKey), p);
-    beginConnecting();
+    connectTo(LinkConfig::serial(p, baud));
 }
 
 void ConnectPanel::connectBluetooth(const QBluetoothAddress &address, const QString &name)
@@ -153,13 +131,7 @@ void ConnectPanel::connectBluetooth(const QBluetoothAddress &address, const QStr
     }
     bluetooth_->stopScan();
     bluetooth_->setAddress(address);
-    LinkChoice choice;
-    choice.kind = LinkChoice::Kind::Bluetooth;
-    choice.address = address;
-    choice.name = name.isEmpty() ? QStringLiteral("HC-06") : name;
-    connectTo(choice);
-    remember(QStringLiteral("bluetooth"), address.toString(), choice.name, 0);
-    beginConnecting();
+    connectTo(LinkConfig::bluetooth(address.toString(), name.isEmpty() ? QStringLiteral("HC-06") : name));
 }
 
 void ConnectPanel::disconnectRobot()
@@ -179,24 +151,14 @@ void ConnectPanel::connectAtStartup()
     if (choice == QLatin1String("none"))
         return;
     if (choice == QLatin1String("last")) {
-        const QString kind = s.value(QLatin1String(kLastKindKey)).toString();
-        const QString target = s.value(QLatin1String(kLastTargetKey)).toString();
-        if (kind == QLatin1String("serial") && !target.isEmpty())
-            return connectSerial(target, s.value(QLatin1String(SerialPortBox::kBaudKey), 9600).toInt());
-        if (kind == QLatin1String("bluetooth") && !QBluetoothAddress(target).isNull())
-            return connectBluetooth(QBluetoothAddress(target), s.value(QLatin1String(kLastNameKey)).toString());
+        // Through the boxes, so that they show the robot connected to.
+        const LinkConfig last = LinkConfig::load(s); // nothing usable kept: the simulated robot
+        if (last.kind == LinkConfig::Kind::Serial)
+            return connectSerial(last.port, last.baud);
+        if (last.kind == LinkConfig::Kind::Bluetooth)
+            return connectBluetooth(QBluetoothAddress(last.address), last.name);
     }
     connectSimulated();
-}
-
-void ConnectPanel::remember(const QString &kind, const QString &target, const QString &name, qint32 baud)
-{
-    QSettings s;
-    s.setValue(QLatin1String(kLastKindKey), kind);
-    s.setValue(QLatin1String(kLastTargetKey), target);
-    s.setValue(QLatin1String(kLastNameKey), name);
-    if (baud > 0)
-        s.setValue(QLatin1String(SerialPortBox::kBaudKey), baud);
 }
 
 void ConnectPanel::refreshPorts() { serial_->refreshPorts(); }

@@ -9,7 +9,7 @@
 //
 // Each of those is its own box (ConnectionStatusBox, SimulatedRobotBox, SerialPortBox,
 // BluetoothBox), speaking in this panel's translation context (ConnectPanel::tr). The panel
-// follows the link and works out the state; every link is built in one place, makeLink().
+// follows the link and works out the state; every link is built by core's one factory (linkconfig.h).
 //
 // Preferences: "connect/startup" (simulated, last or none: what to connect to at start-up),
 // "connect/last*" (the last robot chosen), "connect/serialPath", "connect/baud".
@@ -24,6 +24,7 @@
 
 #include <memory>
 
+#include "linkconfig.h"
 #include "simlink.h"
 
 namespace spoonful {
@@ -78,22 +79,14 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    // The robot chosen: which kind of link, and what that kind needs.
-    struct LinkChoice {
-        enum class Kind { Simulated, Serial, Bluetooth } kind = Kind::Simulated;
-        spoonful::SimLink::Options simulator;
-        QString path;          // serial
-        qint32 baud = 9600;    // serial
-        QBluetoothAddress address; // Bluetooth
-        QString name;              // Bluetooth: the device's name
-    };
-    // The one place a link is built from the chosen options.
-    static std::unique_ptr<spoonful::Link> makeLink(const LinkChoice &choice);
-    void connectTo(const LinkChoice &choice);
+public:
+    // Connects to the robot config names (core's LinkConfig: the one factory of links, shared
+    // with the command line, the screenshots and the CLI) and remembers it for "last".
+    void connectTo(const spoonful::LinkConfig &config);
 
+private:
     void watchLink();     // follows the Connection onto a new link and reconnector
     void refresh();       // state, detail, problem, buttons
-    void remember(const QString &kind, const QString &target, const QString &name, qint32 baud);
     void beginConnecting();
 
     spoonful::Connection *connection_;
