@@ -2,6 +2,44 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr">
 <context>
+    <name>spoonful::ArmGeometry</name>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="27"/>
+        <source>base</source>
+        <translation>base</translation>
+    </message>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="28"/>
+        <source>shoulder</source>
+        <translation>épaule</translation>
+    </message>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="29"/>
+        <source>elbow</source>
+        <translation>coude</translation>
+    </message>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="30"/>
+        <source>wrist pitch</source>
+        <translation>inclinaison du poignet</translation>
+    </message>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="31"/>
+        <source>wrist roll</source>
+        <translation>rotation du poignet</translation>
+    </message>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="32"/>
+        <source>gripper</source>
+        <translation>pince</translation>
+    </message>
+    <message>
+        <location filename="../core/armgeometry.cpp" line="42"/>
+        <source>(%1, %2, %3) in</source>
+        <translation>(%1, %2, %3) po</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::BluetoothLink</name>
     <message>
         <location filename="../core/bluetoothlink.cpp" line="93"/>
@@ -88,22 +126,192 @@
     </message>
 </context>
 <context>
+    <name>spoonful::BluezPairing</name>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="160"/>
+        <source>The system&apos;s message bus (D-Bus) is not reachable, so Bluetooth cannot be used: log in to a desktop session, or start dbus.</source>
+        <translation>Le bus de messages du système (D-Bus) est inaccessible, le Bluetooth ne peut donc pas être utilisé : ouvrez une session de bureau, ou démarrez dbus.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="201"/>
+        <source>This computer has no Bluetooth adapter that BlueZ can use: plug one in, or unblock it with &apos;rfkill unblock bluetooth&apos;.</source>
+        <translation>Cet ordinateur n&apos;a aucun adaptateur Bluetooth que BlueZ puisse utiliser : branchez-en un, ou débloquez-le avec &apos;rfkill unblock bluetooth&apos;.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="211"/>
+        <location filename="../core/bluezpairing.cpp" line="227"/>
+        <location filename="../core/bluezpairing.cpp" line="321"/>
+        <source>Bluetooth is switched off: turn it on in the system&apos;s settings (or &apos;bluetoothctl power on&apos;), then pair again.</source>
+        <translation>Le Bluetooth est désactivé : activez-le dans les réglages du système (ou &apos;bluetoothctl power on&apos;), puis appairez de nouveau.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="224"/>
+        <source>The robot %1 is not in range, or has not been found yet: switch it on (the module&apos;s light blinks), bring it within a few metres and search again.</source>
+        <translation>Le robot %1 est hors de portée, ou n&apos;a pas encore été trouvé : allumez-le (le voyant du module clignote), rapprochez-le à quelques mètres et relancez la recherche.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="237"/>
+        <source>The console could not offer its pairing agent on D-Bus (%1).</source>
+        <translation>La console n&apos;a pas pu proposer son agent d&apos;appairage sur D-Bus (%1).</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="285"/>
+        <source>Paired with the robot %1.</source>
+        <translation>Appairé avec le robot %1.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="307"/>
+        <source>The robot refused the PIN %1. The HC-06&apos;s factory PIN is 1234; if it was changed at set-up, type that one.</source>
+        <translation>Le robot a refusé le code PIN %1. Le code PIN d&apos;usine du HC-06 est 1234 ; s&apos;il a été changé lors de l&apos;installation, saisissez celui-là.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="310"/>
+        <source>Pairing was cancelled before the robot answered: try again.</source>
+        <translation>L&apos;appairage a été annulé avant que le robot ne réponde : réessayez.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="315"/>
+        <source>The robot did not answer: check that it is switched on (the module&apos;s light blinks) and within a few metres, then pair again.</source>
+        <translation>Le robot n&apos;a pas répondu : vérifiez qu&apos;il est allumé (le voyant du module clignote) et à quelques mètres, puis appairez de nouveau.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="318"/>
+        <source>Another pairing with the robot is under way (perhaps in the system&apos;s Bluetooth settings): finish or cancel it, then pair again.</source>
+        <translation>Un autre appairage avec le robot est en cours (peut-être dans les réglages Bluetooth du système) : terminez-le ou annulez-le, puis appairez de nouveau.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="325"/>
+        <source>The Bluetooth service (BlueZ) is not running: install the &apos;bluez&apos; package and start it with &apos;sudo systemctl start bluetooth&apos;.</source>
+        <translation>Le service Bluetooth (BlueZ) ne fonctionne pas : installez le paquet &apos;bluez&apos; et démarrez-le avec &apos;sudo systemctl start bluetooth&apos;.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="328"/>
+        <source>This user may not pair Bluetooth devices: log in at the computer&apos;s own screen, or ask the administrator to allow it.</source>
+        <translation>Cet utilisateur n&apos;a pas le droit d&apos;appairer des appareils Bluetooth : ouvrez une session sur l&apos;écran de l&apos;ordinateur lui-même, ou demandez à l&apos;administrateur de l&apos;autoriser.</translation>
+    </message>
+    <message>
+        <location filename="../core/bluezpairing.cpp" line="330"/>
+        <source>Pairing failed: %1 (%2).</source>
+        <translation>L&apos;appairage a échoué : %1 (%2).</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::ConsoleModel</name>
     <message>
-        <location filename="../core/consolemodel.cpp" line="408"/>
-        <location filename="../core/consolemodel.cpp" line="426"/>
-        <location filename="../core/consolemodel.cpp" line="567"/>
-        <location filename="../core/consolemodel.cpp" line="743"/>
+        <location filename="../core/consolelibrary.cpp" line="63"/>
+        <source>My robot</source>
+        <translation>Mon robot</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="76"/>
+        <source>not created: no robot is connected to take the values from</source>
+        <translation>non créé : aucun robot n&apos;est connecté pour en récupérer les valeurs</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="83"/>
+        <source>not created: no profile is open to copy</source>
+        <translation>non créé : aucun profil n&apos;est ouvert pour être copié</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="98"/>
+        <source>not created: a profile needs a name</source>
+        <translation>non créé : un profil doit avoir un nom</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="126"/>
+        <location filename="../core/consolelibrary.cpp" line="145"/>
+        <location filename="../core/consolelibrary.cpp" line="161"/>
+        <location filename="../core/consolelibrary.cpp" line="177"/>
+        <location filename="../core/consolelibrary.cpp" line="196"/>
+        <location filename="../core/consolelibrary.cpp" line="224"/>
+        <location filename="../core/consolelibrary.cpp" line="233"/>
+        <location filename="../core/consolemodel.cpp" line="65"/>
+        <source>no profile is open</source>
+        <translation>aucun profil n&apos;est ouvert</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="128"/>
+        <source>a profile needs a name</source>
+        <translation>un profil doit avoir un nom</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="147"/>
+        <source>not a numeric setting</source>
+        <translation>ce n&apos;est pas un réglage numérique</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="163"/>
+        <location filename="../core/consolemodel.cpp" line="159"/>
+        <source>there is no such bowl</source>
+        <translation>ce bol n&apos;existe pas</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="166"/>
+        <location filename="../core/consolelibrary.cpp" line="184"/>
+        <location filename="../core/consolemodel.cpp" line="75"/>
+        <location filename="../core/consolemodel.cpp" line="186"/>
         <source>Food %1: %2</source>
         <translation>Aliment %1 : %2</translation>
     </message>
     <message>
-        <location filename="../core/consolemodel.cpp" line="784"/>
+        <location filename="../core/consolelibrary.cpp" line="198"/>
+        <location filename="../core/consolemodel.cpp" line="105"/>
+        <source>there is no such pose slot</source>
+        <translation>cet emplacement de pose n&apos;existe pas</translation>
+    </message>
+    <message>
+        <location filename="../core/consolelibrary.cpp" line="231"/>
+        <location filename="../core/consolemodel.cpp" line="63"/>
+        <location filename="../core/consolemodel.cpp" line="103"/>
+        <location filename="../core/consolemodel.cpp" line="164"/>
+        <location filename="../core/consolemodel.cpp" line="179"/>
+        <source>no robot is connected</source>
+        <translation>aucun robot n&apos;est connecté</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="67"/>
+        <source>an upload is already under way</source>
+        <translation>un envoi est déjà en cours</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="70"/>
+        <source>the profile is not valid: %1</source>
+        <translation>le profil n&apos;est pas valide : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="108"/>
+        <source>the arm is still moving: wait until it holds still</source>
+        <translation>le bras bouge encore : attendez qu&apos;il soit immobile</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="122"/>
+        <location filename="../core/consolemodel.cpp" line="204"/>
+        <location filename="../core/consolemodel.cpp" line="220"/>
+        <source>the connection is gone</source>
+        <translation>la connexion est perdue</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="125"/>
+        <source>the robot refused: %1</source>
+        <translation>le robot a refusé : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="132"/>
+        <source>%1 (the pose was put back)</source>
+        <translation>%1 (la pose précédente a été rétablie)</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="145"/>
+        <source>taught, but the profile was not saved: %1</source>
+        <translation>pose mémorisée, mais le profil n&apos;a pas été enregistré : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/consolemodel.cpp" line="227"/>
         <source>Food %1: the robot refused a stand-in name on the way to the new names: %2</source>
         <translation>Aliment %1 : le robot a refusé un nom provisoire en route vers les nouveaux noms : %2</translation>
     </message>
     <message>
-        <location filename="../core/consolemodel.cpp" line="786"/>
+        <location filename="../core/consolemodel.cpp" line="229"/>
         <source>Food %1: the robot refused: %2</source>
         <translation>Aliment %1 : le robot a refusé : %2</translation>
     </message>
@@ -157,6 +365,656 @@
     </message>
 </context>
 <context>
+    <name>spoonful::Hc06Setup</name>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="193"/>
+        <source>The module answers at %1 baud (%2 commands).</source>
+        <translation>Le module répond à %1 bauds (commandes %2).</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="195"/>
+        <source>original</source>
+        <translation>d&apos;origine</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="195"/>
+        <source>CR LF</source>
+        <translation>CR LF</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="200"/>
+        <source>The module did not answer at any baud rate. Check that it is not connected over Bluetooth (its light must blink, not glow), that its TX goes to the adapter&apos;s RX and its RX to the adapter&apos;s TX, and that it has power (docs/hc06.md).</source>
+        <translation>Le module n&apos;a répondu à aucun débit. Vérifiez qu&apos;il n&apos;est pas connecté par Bluetooth (son voyant doit clignoter, pas rester allumé), que son TX va au RX de l&apos;adaptateur et son RX au TX de l&apos;adaptateur, et qu&apos;il est alimenté (docs/hc06.md).</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="224"/>
+        <source>The module did not say its version.</source>
+        <translation>Le module n&apos;a pas indiqué sa version.</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="228"/>
+        <source>Module firmware: %1.</source>
+        <translation>Firmware du module : %1.</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="243"/>
+        <source>The module is now called &quot;%1&quot;; phones see the new name after searching again.</source>
+        <translation>Le module s&apos;appelle maintenant « %1 » ; les téléphones voient le nouveau nom après une nouvelle recherche.</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="245"/>
+        <source>The module did not take the name (it answered &quot;%1&quot;).</source>
+        <translation>Le module n&apos;a pas accepté le nom (il a répondu « %1 »).</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="261"/>
+        <source>The PIN is changed. Pair again with the new PIN: computers and phones paired before must forget the robot first.</source>
+        <translation>Le code PIN est changé. Appairez de nouveau avec le nouveau code PIN : les ordinateurs et les téléphones appairés auparavant doivent d&apos;abord oublier le robot.</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="263"/>
+        <source>The module did not take the PIN (it answered &quot;%1&quot;).</source>
+        <translation>Le module n&apos;a pas accepté le code PIN (il a répondu « %1 »).</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="280"/>
+        <source>The module did not take %1 baud (it answered &quot;%2&quot;).</source>
+        <translation>Le module n&apos;a pas accepté %1 bauds (il a répondu « %2 »).</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="292"/>
+        <source>The module took %1 baud but does not answer at it: detect it again.</source>
+        <translation>Le module a accepté %1 bauds mais ne répond pas à ce débit : détectez-le de nouveau.</translation>
+    </message>
+    <message>
+        <location filename="../core/hc06setup.cpp" line="297"/>
+        <source>The module now talks at %1 baud. The robot&apos;s firmware must use the same rate (SPOONFUL_BAUD, 9600 unless it was built otherwise).</source>
+        <translation>Le module communique maintenant à %1 bauds. Le firmware du robot doit utiliser le même débit (SPOONFUL_BAUD, 9600 sauf s&apos;il a été compilé autrement).</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::Jog</name>
+    <message>
+        <location filename="../core/armjog.cpp" line="20"/>
+        <source>the calibration is not valid (each direction must be +1 or -1, each offset within -180 to 180 degrees)</source>
+        <translation>le calibrage n&apos;est pas valide (chaque sens doit valoir +1 ou -1, chaque décalage être compris entre -180 et 180 degrés)</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="26"/>
+        <source>the jog step is not a number</source>
+        <translation>le pas de déplacement n&apos;est pas un nombre</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="38"/>
+        <source>the spoon tip cannot go to %1 with the spoon at %2: that is out of the arm&apos;s reach</source>
+        <translation>la pointe de la cuillère ne peut pas atteindre %1 avec la cuillère inclinée à %2 : c&apos;est hors de portée du bras</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="43"/>
+        <source>the spoon tip cannot go to %1 with the spoon at %2: the %3 would be outside its limits</source>
+        <translation>la pointe de la cuillère ne peut pas atteindre %1 avec la cuillère inclinée à %2 : l&apos;articulation « %3 » sortirait de ses limites</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="48"/>
+        <source>the spoon tip cannot go to %1 with the spoon at %2: no pose within the joint limits gets there</source>
+        <translation>la pointe de la cuillère ne peut pas atteindre %1 avec la cuillère inclinée à %2 : aucune pose dans les limites des articulations n&apos;y parvient</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="78"/>
+        <source>the spoon tip strays %1 in from the straight line</source>
+        <translation>la pointe de la cuillère s&apos;écarte de %1 po de la ligne droite</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="81"/>
+        <source>the wrist or elbow moves %1 in for a %2 in step</source>
+        <translation>le poignet ou le coude se déplace de %1 po pour un pas de %2 po</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="84"/>
+        <source>the arm would have to swing to get there (%1): jog in smaller steps</source>
+        <translation>le bras devrait faire un grand mouvement pour y arriver (%1) : déplacez-le par pas plus petits</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="93"/>
+        <source>at %1 of the jog %2</source>
+        <translation>à %1 du déplacement, %2</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="114"/>
+        <location filename="../core/armjog.cpp" line="136"/>
+        <source>the jog step or the calibration is not valid</source>
+        <translation>le pas de déplacement ou le calibrage n&apos;est pas valide</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="122"/>
+        <source>the spoon tip is straight above or below the mouth pose&apos;s tip: there is no horizontal direction towards the mouth</source>
+        <translation>la pointe de la cuillère est juste au-dessus ou au-dessous de celle de la pose de la bouche : il n&apos;y a pas de direction horizontale vers la bouche</translation>
+    </message>
+    <message>
+        <location filename="../core/armjog.cpp" line="149"/>
+        <source>there is no horizontal direction to move sideways to</source>
+        <translation>il n&apos;y a pas de direction horizontale pour se déplacer de côté</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::LinkConfig</name>
+    <message>
+        <location filename="../core/linkconfig.cpp" line="54"/>
+        <source>The simulated robot&apos;s speed must be above 0 and at most %1 (1 is real time), not %2.</source>
+        <translation>La vitesse du robot simulé doit être supérieure à 0 et au plus égale à %1 (1 correspond au temps réel), et non %2.</translation>
+    </message>
+    <message>
+        <location filename="../core/linkconfig.cpp" line="62"/>
+        <source>No serial port given: choose the robot&apos;s port (such as /dev/ttyACM0 or /dev/rfcomm0).</source>
+        <translation>Aucun port série indiqué : choisissez le port du robot (par ex. /dev/ttyACM0 ou /dev/rfcomm0).</translation>
+    </message>
+    <message>
+        <location filename="../core/linkconfig.cpp" line="66"/>
+        <source>%1 is not a baud rate for the serial port: the robot speaks at 9600.</source>
+        <translation>%1 n&apos;est pas un débit valable pour le port série : le robot communique à 9600 bauds.</translation>
+    </message>
+    <message>
+        <location filename="../core/linkconfig.cpp" line="73"/>
+        <source>&quot;%1&quot; is not a Bluetooth address: it is written like 98:D3:31:FB:12:34.</source>
+        <translation>« %1 » n&apos;est pas une adresse Bluetooth : elle s&apos;écrit comme 98:D3:31:FB:12:34.</translation>
+    </message>
+    <message>
+        <location filename="../core/linkconfig.cpp" line="79"/>
+        <source>Unknown kind of link.</source>
+        <translation>Type de liaison inconnu.</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::PathCheck</name>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="42"/>
+        <source>the elbow</source>
+        <translation>le coude</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="43"/>
+        <source>the wrist</source>
+        <translation>le poignet</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="44"/>
+        <source>the spoon tip</source>
+        <translation>la pointe de la cuillère</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="87"/>
+        <source>the %1 servo is at %2, outside its limits %3-%4</source>
+        <translation>le servo « %1 » est à %2, hors de ses limites %3-%4</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="94"/>
+        <source>%1 is %2 in below the table</source>
+        <translation>%1 est à %2 po sous la table</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="99"/>
+        <source>the spoon tilts %1 from level while carrying food (tolerance %2)</source>
+        <translation>la cuillère penche de %1 par rapport à l&apos;horizontale pendant le transport de nourriture (tolérance %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="126"/>
+        <source>the calibration is not valid</source>
+        <translation>le calibrage n&apos;est pas valide</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="133"/>
+        <source>the table height or the pitch tolerance is not valid</source>
+        <translation>la hauteur de la table ou la tolérance d&apos;inclinaison n&apos;est pas valide</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="138"/>
+        <source>there are no poses to check</source>
+        <translation>il n&apos;y a aucune pose à vérifier</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="142"/>
+        <source>pose %1</source>
+        <translation>pose %1</translation>
+    </message>
+    <message>
+        <location filename="../core/pathcheck.cpp" line="156"/>
+        <source>segment %1 (%2 -&gt; %3) at %4: %5</source>
+        <translation>segment %1 (%2 -&gt; %3) à %4 : %5</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::Profile</name>
+    <message>
+        <location filename="../core/profile.cpp" line="38"/>
+        <location filename="../core/profile.cpp" line="220"/>
+        <location filename="../core/profilereader.cpp" line="216"/>
+        <source>setting %1</source>
+        <translation>réglage %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="42"/>
+        <source>%1: %2 is not %3</source>
+        <translation>%1 : %2 n&apos;est pas %3</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="46"/>
+        <source>%1: %2 is outside %3 to %4</source>
+        <translation>%1 : %2 est hors de la plage %3 à %4</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="96"/>
+        <source>%1%2.%3</source>
+        <translation>%1%2.%3</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="97"/>
+        <source>-</source>
+        <translation>-</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="159"/>
+        <location filename="../core/profile.cpp" line="216"/>
+        <location filename="../core/profilereader.cpp" line="138"/>
+        <source>pose %1</source>
+        <translation>pose %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="163"/>
+        <source>%1: joint %2 is %3, beyond %4</source>
+        <translation>%1 : l&apos;articulation %2 est à %3, au-delà de %4</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="169"/>
+        <source>%1: joint %2 is %3, below %4</source>
+        <translation>%1 : l&apos;articulation %2 est à %3, en dessous de %4</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="176"/>
+        <source>%1: refused by the firmware&apos;s pose check</source>
+        <translation>%1 : refusée par la vérification des poses du firmware</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="185"/>
+        <source>food %1: &quot;%2&quot; is not a food name (up to %3 of a-z, space and -, no space at either end)</source>
+        <translation>aliment %1 : « %2 » n&apos;est pas un nom d&apos;aliment (jusqu&apos;à %3 caractères parmi a-z, espace et -, sans espace au début ni à la fin)</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="197"/>
+        <source>food %1: &quot;%2&quot;: %3</source>
+        <translation>aliment %1 : « %2 » : %3</translation>
+    </message>
+    <message>
+        <location filename="../core/profile.cpp" line="226"/>
+        <source>food %1</source>
+        <translation>aliment %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="56"/>
+        <source>not valid JSON at line %1, column %2 (byte %3): %4</source>
+        <translation>JSON non valide à la ligne %1, colonne %2 (octet %3) : %4</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="98"/>
+        <source>empty file</source>
+        <translation>fichier vide</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="102"/>
+        <source>%1 bytes, too large to be a profile (at most %2)</source>
+        <translation>%1 octets, trop gros pour être un profil (au plus %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="116"/>
+        <source>expected a JSON object at the top, found a list</source>
+        <translation>un objet JSON était attendu au premier niveau, une liste a été trouvée</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="125"/>
+        <source>schema: missing (a profile says which schema it follows)</source>
+        <translation>schema : introuvable (un profil indique quel schéma il suit)</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="133"/>
+        <source>schema %1 is newer than this console reads (up to %2): open it with a newer Spoonful</source>
+        <translation>le schéma %1 est plus récent que ce que cette console sait lire (jusqu&apos;à %2) : ouvrez-le avec une version plus récente de Spoonful</translation>
+    </message>
+    <message>
+        <location filename="../core/profilejson.cpp" line="142"/>
+        <source>schema %1 is no profile schema</source>
+        <translation>le schéma %1 n&apos;est pas un schéma de profil</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="27"/>
+        <source>null</source>
+        <translation>null</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="28"/>
+        <source>true/false</source>
+        <translation>true/false</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="29"/>
+        <source>a number</source>
+        <translation>un nombre</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="30"/>
+        <source>a string</source>
+        <translation>un texte</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="31"/>
+        <source>a list</source>
+        <translation>une liste</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="32"/>
+        <source>an object</source>
+        <translation>un objet</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="33"/>
+        <source>nothing</source>
+        <translation>rien</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="46"/>
+        <source>%1unknown key &quot;%2&quot; (it would be lost on saving)</source>
+        <translation>%1clé inconnue « %2 » (elle serait perdue à l&apos;enregistrement)</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="59"/>
+        <location filename="../core/profilereader.cpp" line="141"/>
+        <source>%1: missing</source>
+        <translation>%1 : introuvable</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="63"/>
+        <source>%1: expected text, found %2</source>
+        <translation>%1 : texte attendu, trouvé : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="75"/>
+        <location filename="../core/profilereader.cpp" line="82"/>
+        <source>%1: expected a whole number, found %2</source>
+        <translation>%1 : nombre entier attendu, trouvé : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="95"/>
+        <source>%1: expected a number, found %2</source>
+        <translation>%1 : nombre attendu, trouvé : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="102"/>
+        <source>%1: %2 is no angle</source>
+        <translation>%1 : %2 n&apos;est pas un angle</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="109"/>
+        <source>%1: %2 has more decimals than the format allows (%3)</source>
+        <translation>%1 : %2 a plus de décimales que le format ne le permet (%3)</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="113"/>
+        <source>whole degrees</source>
+        <translation>degrés entiers</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="114"/>
+        <source>one decimal</source>
+        <translation>une décimale</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="124"/>
+        <source>poses: %1</source>
+        <translation>poses : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="126"/>
+        <location filename="../core/profilereader.cpp" line="174"/>
+        <location filename="../core/profilereader.cpp" line="234"/>
+        <source>missing</source>
+        <translation>introuvable</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="127"/>
+        <location filename="../core/profilereader.cpp" line="235"/>
+        <source>expected an object, found %1</source>
+        <translation>objet attendu, trouvé : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="147"/>
+        <source>%1: expected a list of %2 angles, found %3</source>
+        <translation>%1 : liste de %2 angles attendue, trouvé : %3</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="151"/>
+        <source>%1 values</source>
+        <translation>%1 valeurs</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="159"/>
+        <source>%1: joint %2</source>
+        <translation>%1 : articulation %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="171"/>
+        <source>foods: %1</source>
+        <translation>foods (aliments) : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="176"/>
+        <source>expected %1 names, found %2</source>
+        <translation>%1 noms attendus, %2 trouvés</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="180"/>
+        <source>expected a list of names, found %1</source>
+        <translation>liste de noms attendue, trouvé : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="187"/>
+        <source>food %1: expected text, found %2</source>
+        <translation>aliment %1 : texte attendu, trouvé : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="211"/>
+        <source>setting %1: missing</source>
+        <translation>réglage %1 : introuvable</translation>
+    </message>
+    <message>
+        <location filename="../core/profilereader.cpp" line="232"/>
+        <source>settings: %1</source>
+        <translation>settings (réglages) : %1</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ProfileStore</name>
+    <message>
+        <location filename="../core/profilestore.cpp" line="111"/>
+        <source>not a regular file</source>
+        <translation>n&apos;est pas un fichier ordinaire</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="115"/>
+        <source>%1 bytes, too large to be a profile (at most %2)</source>
+        <translation>%1 octets, trop gros pour être un profil (au plus %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="121"/>
+        <source>cannot be read: %1</source>
+        <translation>ne peut pas être lu : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="136"/>
+        <source>%1 is not a directory</source>
+        <translation>%1 n&apos;est pas un dossier</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="147"/>
+        <source>not a profile file name (a-z, 0-9 and - before .json)</source>
+        <translation>ce n&apos;est pas un nom de fichier de profil (a-z, 0-9 et - avant .json)</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="171"/>
+        <location filename="../core/profilestore.cpp" line="268"/>
+        <source>&quot;%1&quot; is not a profile id</source>
+        <translation>« %1 » n&apos;est pas un identifiant de profil</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="178"/>
+        <source>%1: no such profile in %2</source>
+        <translation>%1 : ce profil n&apos;existe pas dans %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="195"/>
+        <source>not saved: %1</source>
+        <translation>non enregistré : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="199"/>
+        <source>not saved: &quot;%1&quot; is not a profile id</source>
+        <translation>non enregistré : « %1 » n&apos;est pas un identifiant de profil</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="210"/>
+        <source>not saved: cannot create the directory %1</source>
+        <translation>non enregistré : impossible de créer le dossier %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="216"/>
+        <source>not saved: %1 %2; it is left as it is</source>
+        <translation>non enregistré : %1 %2 ; il est laissé tel quel</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="220"/>
+        <source>not saved: %1 is damaged (%2) and is left untouched; repair or remove it by hand, or save under another name</source>
+        <translation>non enregistré : %1 est endommagé (%2) et n&apos;a pas été modifié ; réparez-le ou supprimez-le à la main, ou enregistrez sous un autre nom</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="232"/>
+        <source>not saved: cannot write in %1: %2</source>
+        <translation>non enregistré : impossible d&apos;écrire dans %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="237"/>
+        <location filename="../core/profilestore.cpp" line="254"/>
+        <source>not saved: writing %1 failed: %2; the previous version is unchanged</source>
+        <translation>non enregistré : l&apos;écriture de %1 a échoué : %2 ; la version précédente est inchangée</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="247"/>
+        <source>not saved: cannot keep the previous version of %1: %2</source>
+        <translation>non enregistré : impossible de conserver la version précédente de %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="259"/>
+        <source>saved, but the previous version could not become %1.bak (%2); it is in %1.bak.new</source>
+        <translation>enregistré, mais la version précédente n&apos;a pas pu devenir %1.bak (%2) ; elle se trouve dans %1.bak.new</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="273"/>
+        <source>%1: no such profile</source>
+        <translation>%1 : ce profil n&apos;existe pas</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="275"/>
+        <source>%1 is damaged (%2) and is left untouched; repair or remove it by hand</source>
+        <translation>%1 est endommagé (%2) et n&apos;a pas été modifié ; réparez-le ou supprimez-le à la main</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="279"/>
+        <source>cannot remove %1: %2</source>
+        <translation>impossible de supprimer %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="289"/>
+        <source>not imported: %1: no such file</source>
+        <translation>non importé : %1 : ce fichier n&apos;existe pas</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="291"/>
+        <location filename="../core/profilestore.cpp" line="293"/>
+        <source>not imported: %1: %2</source>
+        <translation>non importé : %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="300"/>
+        <source>not imported: %1 appeared meanwhile</source>
+        <translation>non importé : %1 est apparu entre-temps</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="310"/>
+        <source>not exported: %1</source>
+        <translation>non exporté : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="314"/>
+        <source>not exported: cannot write %1: %2</source>
+        <translation>non exporté : impossible d&apos;écrire %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/profilestore.cpp" line="318"/>
+        <location filename="../core/profilestore.cpp" line="321"/>
+        <source>not exported: writing %1 failed: %2</source>
+        <translation>non exporté : l&apos;écriture de %1 a échoué : %2</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ProfileUpload</name>
+    <message>
+        <location filename="../core/profileupload.cpp" line="24"/>
+        <source>setting %1</source>
+        <translation>réglage %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="26"/>
+        <source>food %1 (a stand-in name while bowls trade names)</source>
+        <translation>aliment %1 (nom provisoire pendant que les bols échangent leurs noms)</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="28"/>
+        <source>food %1</source>
+        <translation>aliment %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="29"/>
+        <source>pose %1</source>
+        <translation>pose %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="84"/>
+        <source>the connection is gone</source>
+        <translation>la connexion est perdue</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="87"/>
+        <source>not uploaded: %1</source>
+        <translation>non envoyé : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="98"/>
+        <source>%1 change(s) sent and saved on the robot</source>
+        <translation>%1 modification(s) envoyée(s) et enregistrée(s) sur le robot</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="100"/>
+        <source>the robot did not save: %1</source>
+        <translation>le robot n&apos;a pas enregistré : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="121"/>
+        <source>%1: %2 (the robot keeps the arm and every pose above its table plane)</source>
+        <translation>%1 : %2 (le robot garde le bras et chaque pose au-dessus de son plan de table)</translation>
+    </message>
+    <message>
+        <location filename="../core/profileupload.cpp" line="125"/>
+        <source>upload stopped at %1: %2 (%3); what was sent before it is in the robot&apos;s working memory, not saved</source>
+        <translation>envoi arrêté à %1 : %2 (%3) ; ce qui a été envoyé avant se trouve dans la mémoire de travail du robot, sans être enregistré</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::QtBluetoothBackend</name>
     <message>
         <location filename="../core/bluetoothbackend.cpp" line="94"/>
@@ -165,166 +1023,217 @@
     </message>
 </context>
 <context>
+    <name>spoonful::RobotClient</name>
+    <message>
+        <location filename="../core/robotclient.cpp" line="21"/>
+        <source>the robot went away before it answered</source>
+        <translation>le robot s&apos;est déconnecté avant de répondre</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="23"/>
+        <source>the robot did not answer in time</source>
+        <translation>le robot n&apos;a pas répondu à temps</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="24"/>
+        <source>error %1: %2</source>
+        <translation>erreur %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="92"/>
+        <source>no handshake: %1</source>
+        <translation>échec de la négociation : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="99"/>
+        <source>This robot runs firmware %1 speaking protocol %2; this console speaks protocol %3. Update the robot&apos;s firmware (or the console) so that both match.</source>
+        <translation>Ce robot utilise le firmware %1, qui parle le protocole %2 ; cette console parle le protocole %3. Mettez à jour le firmware du robot (ou la console) pour qu&apos;ils correspondent.</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="102"/>
+        <source>(unknown)</source>
+        <translation>(inconnu)</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="114"/>
+        <source>could not read the robot&apos;s settings: %1</source>
+        <translation>impossible de lire les réglages du robot : %1</translation>
+    </message>
+    <message>
+        <location filename="../core/robotclient.cpp" line="274"/>
+        <source>the robot stopped sending status for %1 ms</source>
+        <translation>le robot a cessé d&apos;envoyer son état pendant %1 ms</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::RobotWords</name>
     <message>
-        <location filename="../core/robotwords.cpp" line="17"/>
+        <location filename="../core/robotwords.cpp" line="20"/>
         <source>No error</source>
         <translation>Aucune erreur</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="19"/>
+        <location filename="../core/robotwords.cpp" line="22"/>
         <source>The robot does not know that command or setting</source>
         <translation>Le robot ne connaît pas cette commande ou ce réglage</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="21"/>
+        <location filename="../core/robotwords.cpp" line="24"/>
         <source>The command was not written as the robot expects</source>
         <translation>La commande n’est pas écrite comme le robot l’attend</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="23"/>
+        <location filename="../core/robotwords.cpp" line="26"/>
         <source>A value is outside what the robot allows (joint limits included)</source>
         <translation>Une valeur sort de ce que le robot permet (limites des articulations comprises)</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="26"/>
+        <location filename="../core/robotwords.cpp" line="29"/>
         <source>The line was too long for the robot</source>
         <translation>La ligne était trop longue pour le robot</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="28"/>
+        <location filename="../core/robotwords.cpp" line="31"/>
         <source>The line held a character the robot does not take</source>
         <translation>La ligne contenait un caractère que le robot n’accepte pas</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="31"/>
+        <location filename="../core/robotwords.cpp" line="34"/>
         <source>The robot understood no food and no command</source>
         <translation>Le robot n’a compris aucun aliment ni aucun ordre</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="33"/>
+        <location filename="../core/robotwords.cpp" line="36"/>
         <source>The words name two foods equally well: the robot moves nothing</source>
         <translation>Les mots désignent deux aliments aussi bien l’un que l’autre : le robot ne bouge pas</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="36"/>
+        <location filename="../core/robotwords.cpp" line="39"/>
         <source>The arm is busy with a cycle or a move: stop it first</source>
         <translation>Le bras est occupé par un cycle ou un mouvement : arrêtez-le d’abord</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="39"/>
+        <location filename="../core/robotwords.cpp" line="42"/>
         <source>The face sensor is not working: the arm does not go to the mouth</source>
         <translation>Le capteur du visage ne fonctionne pas : le bras ne va pas à la bouche</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="42"/>
+        <location filename="../core/robotwords.cpp" line="45"/>
         <source>The robot is still starting up</source>
         <translation>Le robot est encore en train de démarrer</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="44"/>
+        <location filename="../core/robotwords.cpp" line="47"/>
         <source>The spoon would go below the table</source>
         <translation>La cuillère passerait sous la table</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="46"/>
+        <location filename="../core/robotwords.cpp" line="49"/>
         <source>The robot&apos;s memory did not keep what was written</source>
         <translation>La mémoire du robot n’a pas gardé ce qui a été écrit</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="49"/>
+        <location filename="../core/robotwords.cpp" line="52"/>
         <source>There is nothing to resume</source>
         <translation>Il n’y a rien à reprendre</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="51"/>
+        <location filename="../core/robotwords.cpp" line="54"/>
         <source>Part of the line was lost on the way: the robot ignored it</source>
         <translation>Une partie de la ligne s’est perdue en route : le robot l’a ignorée</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="54"/>
+        <location filename="../core/robotwords.cpp" line="57"/>
         <source>The person is at the spoon: the arm waits until they have drawn back</source>
         <translation>La personne est à la cuillère : le bras attend qu’elle se soit retirée</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="57"/>
+        <location filename="../core/robotwords.cpp" line="60"/>
         <source>That name cannot be a food: it must hold a letter, be no command word such as &quot;stop&quot; or &quot;resume&quot;, and differ from the other bowls&apos; names</source>
         <translation>Ce nom ne peut pas être un aliment : il doit contenir une lettre, ne pas être un ordre comme « stop » ou « resume » et différer des noms des autres bols</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="61"/>
+        <location filename="../core/robotwords.cpp" line="64"/>
         <source>The robot answered error %1, which this console does not know</source>
         <translation>Le robot a répondu par l’erreur %1, que cette console ne connaît pas</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="71"/>
+        <location filename="../core/robotwords.cpp" line="74"/>
         <source>The robot went away before it answered</source>
         <translation>Le robot s’est déconnecté avant de répondre</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="73"/>
+        <location filename="../core/robotwords.cpp" line="76"/>
         <source>The robot did not answer in time</source>
         <translation>Le robot n’a pas répondu à temps</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="82"/>
+        <location filename="../core/robotwords.cpp" line="88"/>
         <source>The arm stopped short of the mouth: the face is closer than the taught mouth</source>
         <translation>Le bras s’est arrêté avant la bouche : le visage est plus près que la bouche apprise</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="84"/>
+        <location filename="../core/robotwords.cpp" line="90"/>
         <source>The arm stopped</source>
         <translation>Le bras s’est arrêté</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="86"/>
+        <location filename="../core/robotwords.cpp" line="92"/>
         <source>The arm carries on</source>
         <translation>Le bras continue</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="88"/>
+        <location filename="../core/robotwords.cpp" line="94"/>
         <source>The robot was reset: it holds where it is</source>
         <translation>Le robot a été réinitialisé : il reste où il est</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="90"/>
+        <location filename="../core/robotwords.cpp" line="96"/>
         <source>The arm stopped: the spoon would have gone below the table</source>
         <translation>Le bras s’est arrêté : la cuillère serait passée sous la table</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="92"/>
+        <location filename="../core/robotwords.cpp" line="98"/>
         <source>Jogging stopped: the jog commands stopped coming</source>
         <translation>Le déplacement manuel s’est arrêté : les ordres ont cessé d’arriver</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="95"/>
+        <location filename="../core/robotwords.cpp" line="101"/>
         <source>The robot restarted after a fault: the arm holds where it was</source>
         <translation>Le robot a redémarré après une panne : le bras reste où il était</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="97"/>
+        <location filename="../core/robotwords.cpp" line="103"/>
         <source>The robot restarted: the arm holds where it was</source>
         <translation>Le robot a redémarré : le bras reste où il était</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="98"/>
+        <location filename="../core/robotwords.cpp" line="104"/>
         <source>The robot was switched on</source>
         <translation>Le robot a été allumé</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="104"/>
+        <location filename="../core/robotwords.cpp" line="107"/>
         <source>Bowl %1: the face is closer than the taught mouth, so the spoon stopped there</source>
         <translation>Bol %1 : le visage est plus près que la bouche apprise, la cuillère s’est donc arrêtée là</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="107"/>
+        <location filename="../core/robotwords.cpp" line="109"/>
         <source>Bowl %1: the spoonful was abandoned</source>
         <translation>Bol %1 : la cuillerée a été abandonnée</translation>
     </message>
     <message>
-        <location filename="../core/robotwords.cpp" line="109"/>
+        <location filename="../core/robotwords.cpp" line="111"/>
         <source>Bowl %1: nobody came to the spoon in time; the arm goes back</source>
         <translation>Bol %1 : personne n’est venu à la cuillère à temps ; le bras revient</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::SafeFile</name>
+    <message>
+        <location filename="../core/safefile.cpp" line="21"/>
+        <source>system error</source>
+        <translation>erreur système</translation>
     </message>
 </context>
 <context>
@@ -379,89 +1288,107 @@
     </message>
 </context>
 <context>
+    <name>spoonful::TaughtCycle</name>
+    <message>
+        <location filename="../core/taughtcycle.cpp" line="53"/>
+        <source>%1 (new)</source>
+        <translation>%1 (nouvelle)</translation>
+    </message>
+    <message>
+        <location filename="../core/taughtcycle.cpp" line="84"/>
+        <source>there is no such pose slot</source>
+        <translation>cet emplacement de pose n&apos;existe pas</translation>
+    </message>
+    <message>
+        <location filename="../core/taughtcycle.cpp" line="90"/>
+        <source>bowl %1: %2</source>
+        <translation>bol %1 : %2</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::ui::ArmView</name>
     <message>
-        <location filename="../app/armview.cpp" line="68"/>
+        <location filename="../app/armview.cpp" line="25"/>
         <source>Arm drawing</source>
         <translation>Dessin du bras</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="69"/>
+        <location filename="../app/armview.cpp" line="26"/>
         <source>The arm seen from the side and from above, with the spoon and the taught poses</source>
         <translation>Le bras vu de côté et de dessus, avec la cuillère et les poses mémorisées</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="71"/>
+        <location filename="../app/armview.cpp" line="28"/>
         <source>Side view: the arm&apos;s own plane (reach against height). Top view: seen from above. Faint dots are the taught poses.</source>
         <translation>Vue de côté : le plan propre du bras (portée en fonction de la hauteur). Vue de dessus : vu d&apos;en haut. Les points pâles sont les poses mémorisées.</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="147"/>
+        <location filename="../app/armview.cpp" line="104"/>
         <source>rest</source>
         <translation>repos</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="149"/>
+        <location filename="../app/armview.cpp" line="106"/>
         <source>mouth</source>
         <translation>bouche</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="152"/>
+        <location filename="../app/armview.cpp" line="109"/>
         <source>bowl %1 approach</source>
         <translation>bol %1 : approche</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="153"/>
+        <location filename="../app/armview.cpp" line="110"/>
         <source>bowl %1 dip</source>
         <translation>bol %1 : plongée</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="154"/>
+        <location filename="../app/armview.cpp" line="111"/>
         <source>bowl %1 scoop</source>
         <translation>bol %1 : ramassage</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="155"/>
+        <location filename="../app/armview.cpp" line="112"/>
         <source>bowl %1 lift</source>
         <translation>bol %1 : remontée</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="231"/>
+        <location filename="../app/armdrawing.cpp" line="61"/>
         <source>Side view</source>
         <translation>Vue de côté</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="275"/>
+        <location filename="../app/armdrawing.cpp" line="105"/>
         <source>table</source>
         <translation>table</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="298"/>
+        <location filename="../app/armdrawing.cpp" line="128"/>
         <source>dip</source>
         <translation>plongée</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="299"/>
+        <location filename="../app/armdrawing.cpp" line="129"/>
         <source>lift</source>
         <translation>remontée</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="323"/>
+        <location filename="../app/armdrawing.cpp" line="153"/>
         <source>Waiting for the arm&apos;s position</source>
         <translation>En attente de la position du bras</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="356"/>
+        <location filename="../app/armdrawing.cpp" line="185"/>
         <source>5 in</source>
         <translation>5 po</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="373"/>
+        <location filename="../app/armdrawing.cpp" line="201"/>
         <source>Top view</source>
         <translation>Vue de dessus</translation>
     </message>
     <message>
-        <location filename="../app/armview.cpp" line="414"/>
+        <location filename="../app/armdrawing.cpp" line="242"/>
         <source>bowl %1</source>
         <translation>bol %1</translation>
     </message>
@@ -469,67 +1396,67 @@
 <context>
     <name>spoonful::ui::BluetoothScan</name>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="16"/>
+        <location filename="../app/bluetoothscan.cpp" line="18"/>
         <source>The search took too long and was stopped. Switch the robot on, make sure no phone is connected to it, and search again.</source>
         <translation>La recherche prenait trop de temps et a été arrêtée. Allumez le robot, vérifiez qu&apos;aucun téléphone n&apos;y est connecté et relancez la recherche.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="42"/>
+        <location filename="../app/bluetoothscan.cpp" line="44"/>
         <source>%1 is not paired.</source>
         <translation>%1 n&apos;est pas appairé.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="44"/>
+        <location filename="../app/bluetoothscan.cpp" line="46"/>
         <source>Paired with %1. Now press Connect.</source>
         <translation>Appairé avec %1. Appuyez maintenant sur Connecter.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="49"/>
+        <location filename="../app/bluetoothscan.cpp" line="51"/>
         <source>Pairing failed. Check that the robot is on and near, that its PIN is 1234 (the HC-06&apos;s default), or pair it in the system&apos;s Bluetooth settings instead.</source>
         <translation>L&apos;appairage a échoué. Vérifiez que le robot est allumé et proche, que son code PIN est 1234 (celui du HC-06 par défaut), ou appairez-le depuis les réglages Bluetooth du système.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="53"/>
+        <location filename="../app/bluetoothscan.cpp" line="55"/>
         <source>Bluetooth reported an error. Check that Bluetooth is switched on, then try again.</source>
         <translation>Le Bluetooth a signalé une erreur. Vérifiez qu&apos;il est activé, puis réessayez.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="58"/>
+        <location filename="../app/bluetoothscan.cpp" line="60"/>
         <source>This computer has no Bluetooth adapter, or it is switched off. Plug in an adapter or switch Bluetooth on; a USB cable to the robot (Serial port) or the simulated robot work without one.</source>
         <translation>Cet ordinateur n&apos;a pas d&apos;adaptateur Bluetooth, ou il est éteint. Branchez un adaptateur ou activez le Bluetooth ; un câble USB vers le robot (Port série) ou le robot simulé fonctionnent sans.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="67"/>
+        <location filename="../app/bluetoothscan.cpp" line="69"/>
         <source>Bluetooth is switched off on this computer. Switch it on (in the system settings, or: bluetoothctl power on), then search again.</source>
         <translation>Le Bluetooth est désactivé sur cet ordinateur. Activez-le (dans les réglages du système, ou : bluetoothctl power on), puis relancez la recherche.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="93"/>
+        <location filename="../app/bluetoothscan.cpp" line="95"/>
         <source>Bluetooth is switched off on this computer. Switch it on, then search again.</source>
         <translation>Le Bluetooth est désactivé sur cet ordinateur. Activez-le, puis relancez la recherche.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="96"/>
+        <location filename="../app/bluetoothscan.cpp" line="98"/>
         <source>This computer has no Bluetooth adapter, or it is switched off. Plug in an adapter or switch Bluetooth on.</source>
         <translation>Cet ordinateur n&apos;a pas d&apos;adaptateur Bluetooth, ou il est éteint. Branchez un adaptateur ou activez le Bluetooth.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="99"/>
+        <location filename="../app/bluetoothscan.cpp" line="101"/>
         <source>The Bluetooth search failed (%1). Try again; if it keeps failing, pair the robot in the system&apos;s Bluetooth settings.</source>
         <translation>La recherche Bluetooth a échoué (%1). Réessayez ; si elle échoue encore, appairez le robot depuis les réglages Bluetooth du système.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="111"/>
+        <location filename="../app/bluetoothscan.cpp" line="113"/>
         <source>Searching for Bluetooth devices (about 15 s). Switch the robot on; its module is usually called HC-06.</source>
         <translation>Recherche d&apos;appareils Bluetooth (environ 15 s). Allumez le robot ; son module s&apos;appelle en général HC-06.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="155"/>
+        <location filename="../app/bluetoothscan.cpp" line="157"/>
         <source>No Bluetooth device answered. Switch the robot on, keep it within a few metres, make sure no phone is connected to it, and search again.</source>
         <translation>Aucun appareil Bluetooth n&apos;a répondu. Allumez le robot, gardez-le à quelques mètres, vérifiez qu&apos;aucun téléphone n&apos;y est connecté et relancez la recherche.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/bluetoothscan.cpp" line="158"/>
+        <location filename="../app/bluetoothscan.cpp" line="160"/>
         <source>Search finished: %n device(s) found. Choose the robot, pair it if it is not paired yet, then connect.</source>
         <translation>
             <numerusform>Recherche terminée : %n appareil trouvé. Choisissez le robot, appairez-le s&apos;il ne l&apos;est pas encore, puis connectez-vous.</numerusform>
@@ -537,290 +1464,320 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="176"/>
+        <location filename="../app/bluetoothscan.cpp" line="178"/>
         <source>Choose a device to pair first.</source>
         <translation>Choisissez d&apos;abord l&apos;appareil à appairer.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothscan.cpp" line="181"/>
-        <source>Pairing with %1: if the system asks for a PIN, the HC-06&apos;s is 1234.</source>
-        <translation>Appairage avec %1 : si le système demande un code PIN, celui du HC-06 est 1234.</translation>
+        <location filename="../app/bluetoothscan.cpp" line="188"/>
+        <source>Now press Connect.</source>
+        <translation>Appuyez maintenant sur Connecter.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="195"/>
+        <source>A PIN is 1 to 16 letters or digits, without spaces (the HC-06&apos;s is 1234 unless it was changed).</source>
+        <translation>Un code PIN compte de 1 à 16 lettres ou chiffres, sans espace (celui du HC-06 est 1234, sauf s&apos;il a été changé).</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="200"/>
+        <source>A pairing is already under way: wait for it to finish.</source>
+        <translation>Un appairage est déjà en cours : attendez qu&apos;il se termine.</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothscan.cpp" line="203"/>
+        <source>Pairing with %1 (PIN %2)...</source>
+        <translation>Appairage avec %1 (code PIN %2)...</translation>
     </message>
 </context>
 <context>
     <name>spoonful::ui::ConnectPanel</name>
     <message>
-        <location filename="../app/connectpanel.cpp" line="266"/>
+        <location filename="../app/bluetoothbox.cpp" line="72"/>
         <source>Type or choose the robot&apos;s Bluetooth address first (six pairs of hex digits, e.g. 98:D3:31:FB:2C:11).</source>
         <translation>Saisissez ou choisissez d&apos;abord l&apos;adresse Bluetooth du robot (six paires de chiffres hexadécimaux, par ex. 98:D3:31:FB:2C:11).</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="276"/>
+        <location filename="../app/connectionstatusbox.cpp" line="100"/>
         <source>Connection</source>
         <translation>Connexion</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="277"/>
+        <location filename="../app/connectionstatusbox.cpp" line="101"/>
         <source>&amp;Disconnect</source>
         <translation>&amp;Déconnecter</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="278"/>
+        <location filename="../app/connectionstatusbox.cpp" line="102"/>
         <source>Disconnect from the robot</source>
         <translation>Se déconnecter du robot</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="279"/>
+        <location filename="../app/connectionstatusbox.cpp" line="103"/>
         <source>Close the connection; the console stops trying to reconnect</source>
         <translation>Ferme la connexion ; la console cesse d&apos;essayer de se reconnecter</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="282"/>
+        <location filename="../app/connectionstatusbox.cpp" line="105"/>
         <source>Connection problem</source>
         <translation>Problème de connexion</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="283"/>
+        <location filename="../app/connectionstatusbox.cpp" line="106"/>
         <source>Connection state</source>
         <translation>État de la connexion</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="284"/>
+        <location filename="../app/connectionstatusbox.cpp" line="107"/>
         <source>Connection details</source>
         <translation>Détails de la connexion</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="285"/>
+        <location filename="../app/connectionstatusbox.cpp" line="108"/>
         <source>At start-up, connect &amp;to:</source>
         <translation>Au démarrage, se connec&amp;ter à :</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="288"/>
+        <location filename="../app/connectionstatusbox.cpp" line="111"/>
         <source>the simulated robot</source>
         <translation>le robot simulé</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="289"/>
+        <location filename="../app/connectionstatusbox.cpp" line="112"/>
         <source>the last robot used</source>
         <translation>le dernier robot utilisé</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="290"/>
+        <location filename="../app/connectionstatusbox.cpp" line="113"/>
         <source>nothing</source>
         <translation>rien</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="292"/>
+        <location filename="../app/connectionstatusbox.cpp" line="115"/>
         <source>What to connect to at start-up</source>
         <translation>À quoi se connecter au démarrage</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="294"/>
+        <location filename="../app/simulatedrobotbox.cpp" line="32"/>
         <source>Simulated robot</source>
         <translation>Robot simulé</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="295"/>
+        <location filename="../app/simulatedrobotbox.cpp" line="33"/>
         <source>The robot&apos;s own firmware running on this computer, with a simulated arm, sensor and person: try everything without hardware.</source>
         <translation>Le firmware du robot lui-même, exécuté sur cet ordinateur, avec un bras, un capteur et une personne simulés : essayez tout sans matériel.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="297"/>
+        <location filename="../app/simulatedrobotbox.cpp" line="35"/>
         <source>Connect to the &amp;simulated robot</source>
         <translation>Se connecter au robot &amp;simulé</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="298"/>
+        <location filename="../app/simulatedrobotbox.cpp" line="36"/>
         <source>Connect to the simulated robot</source>
         <translation>Se connecter au robot simulé</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="300"/>
+        <location filename="../app/serialportbox.cpp" line="93"/>
         <source>Serial port (USB cable, /dev/rfcomm0)</source>
         <translation>Port série (câble USB, /dev/rfcomm0)</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="301"/>
+        <location filename="../app/serialportbox.cpp" line="94"/>
         <source>Serial ports found</source>
         <translation>Ports série trouvés</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="303"/>
+        <location filename="../app/serialportbox.cpp" line="96"/>
         <source>Refresh the list of serial ports</source>
         <translation>Rafraîchir la liste des ports série</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="304"/>
+        <location filename="../app/serialportbox.cpp" line="97"/>
         <source>&amp;Port:</source>
         <translation>&amp;Port :</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="305"/>
+        <location filename="../app/serialportbox.cpp" line="98"/>
         <source>/dev/ttyACM0, /dev/rfcomm0, /dev/pts/3 ...</source>
         <translation>/dev/ttyACM0, /dev/rfcomm0, /dev/pts/3 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="306"/>
+        <location filename="../app/serialportbox.cpp" line="99"/>
         <source>Serial port path</source>
         <translation>Chemin du port série</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="307"/>
+        <location filename="../app/serialportbox.cpp" line="100"/>
         <source>Any serial device, pseudo-terminals and /dev/rfcomm0 included; Enter connects</source>
         <translation>Tout périphérique série, pseudo-terminaux et /dev/rfcomm0 compris ; Entrée connecte</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="308"/>
+        <location filename="../app/serialportbox.cpp" line="101"/>
         <source>&amp;Baud rate:</source>
         <translation>Dé&amp;bit (bauds) :</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="309"/>
+        <location filename="../app/serialportbox.cpp" line="102"/>
         <source>Baud rate</source>
         <translation>Débit en bauds</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="311"/>
+        <location filename="../app/serialportbox.cpp" line="104"/>
         <source>Connect to the serial port</source>
         <translation>Se connecter au port série</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="312"/>
+        <location filename="../app/serialportbox.cpp" line="105"/>
         <source>Serial port status</source>
         <translation>État du port série</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="316"/>
+        <location filename="../app/bluetoothbox.cpp" line="123"/>
         <source>Bluetooth (HC-06)</source>
         <translation>Bluetooth (HC-06)</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="302"/>
+        <location filename="../app/serialportbox.cpp" line="95"/>
         <source>Re&amp;fresh list</source>
         <translation>Ra&amp;fraîchir la liste</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="310"/>
+        <location filename="../app/serialportbox.cpp" line="103"/>
         <source>Connect to this p&amp;ort</source>
         <translation>Se c&amp;onnecter à ce port</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="336"/>
+        <location filename="../app/bluetoothbox.cpp" line="153"/>
         <source>Stop sear&amp;ching</source>
         <translation>Arrêter la re&amp;cherche</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="336"/>
+        <location filename="../app/bluetoothbox.cpp" line="153"/>
         <source>Search for devi&amp;ces</source>
         <translation>Re&amp;chercher des appareils</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="337"/>
+        <location filename="../app/bluetoothbox.cpp" line="154"/>
         <source>Stop the Bluetooth search</source>
         <translation>Arrêter la recherche Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="337"/>
+        <location filename="../app/bluetoothbox.cpp" line="155"/>
         <source>Search for Bluetooth devices</source>
         <translation>Rechercher des appareils Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="318"/>
+        <location filename="../app/bluetoothbox.cpp" line="125"/>
         <source>Bluetooth devices found</source>
         <translation>Appareils Bluetooth trouvés</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="319"/>
+        <location filename="../app/bluetoothbox.cpp" line="126"/>
         <source>Addr&amp;ess:</source>
         <translation>Adr&amp;esse :</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="320"/>
+        <location filename="../app/bluetoothbox.cpp" line="127"/>
         <source>98:D3:31:FB:2C:11</source>
         <translation>98:D3:31:FB:2C:11</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="321"/>
+        <location filename="../app/bluetoothbox.cpp" line="128"/>
         <source>Bluetooth address</source>
         <translation>Adresse Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="322"/>
+        <location filename="../app/bluetoothbox.cpp" line="129"/>
+        <source>P&amp;IN:</source>
+        <translation>Co&amp;de PIN :</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothbox.cpp" line="131"/>
+        <source>The module&apos;s PIN</source>
+        <translation>Code PIN du module</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothbox.cpp" line="132"/>
+        <source>The PIN the robot&apos;s module asks for when pairing: 1234 unless it was changed at set-up</source>
+        <translation>Le code PIN que demande le module du robot lors de l&apos;appairage : 1234, sauf s&apos;il a été changé lors de l&apos;installation</translation>
+    </message>
+    <message>
+        <location filename="../app/bluetoothbox.cpp" line="133"/>
         <source>P&amp;air</source>
         <translation>Appa&amp;irer</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="323"/>
+        <location filename="../app/bluetoothbox.cpp" line="134"/>
         <source>Pair with the Bluetooth device</source>
         <translation>Appairer avec l&apos;appareil Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="324"/>
+        <location filename="../app/bluetoothbox.cpp" line="135"/>
         <source>Co&amp;nnect</source>
         <translation>Co&amp;nnecter</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="325"/>
+        <location filename="../app/bluetoothbox.cpp" line="136"/>
         <source>Connect over Bluetooth</source>
         <translation>Se connecter par Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="326"/>
+        <location filename="../app/bluetoothbox.cpp" line="137"/>
         <source>Bluetooth status</source>
         <translation>État du Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="328"/>
+        <location filename="../app/bluetoothbox.cpp" line="139"/>
         <source>Pair the robot&apos;s module once (PIN 1234), then connect.</source>
         <translation>Appairez le module du robot une fois (code PIN 1234), puis connectez-vous.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="381"/>
+        <location filename="../app/connectpanel.cpp" line="131"/>
         <source>Type the serial port&apos;s name first, e.g. /dev/ttyACM0, /dev/ttyUSB0 or /dev/rfcomm0.</source>
         <translation>Saisissez d&apos;abord le nom du port série, par ex. /dev/ttyACM0, /dev/ttyUSB0 ou /dev/rfcomm0.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="404"/>
+        <location filename="../app/connectpanel.cpp" line="150"/>
         <source>That is not a Bluetooth address: it has six pairs of hex digits, e.g. 98:D3:31:FB:2C:11.</source>
         <translation>Ce n&apos;est pas une adresse Bluetooth : elle compte six paires de chiffres hexadécimaux, par ex. 98:D3:31:FB:2C:11.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="520"/>
+        <location filename="../app/connectpanel.cpp" line="262"/>
         <source>Disconnected</source>
         <translation>Déconnecté</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="522"/>
+        <location filename="../app/connectpanel.cpp" line="264"/>
         <source>Connecting</source>
         <translation>Connexion en cours</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="524"/>
+        <location filename="../app/connectpanel.cpp" line="266"/>
         <source>Handshaking</source>
         <translation>Négociation</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="526"/>
+        <location filename="../app/connectpanel.cpp" line="268"/>
         <source>Syncing</source>
         <translation>Synchronisation</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="528"/>
+        <location filename="../app/connectpanel.cpp" line="270"/>
         <source>Ready</source>
         <translation>Prêt</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="530"/>
+        <location filename="../app/connectpanel.cpp" line="272"/>
         <source>Incompatible</source>
         <translation>Incompatible</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="542"/>
+        <location filename="../app/connectpanel.cpp" line="284"/>
         <source>Not connected. Choose a robot below.</source>
         <translation>Non connecté. Choisissez un robot ci-dessous.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/connectpanel.cpp" line="546"/>
+        <location filename="../app/connectpanel.cpp" line="288"/>
         <source>Trying %1 again in %n s (attempt %2).</source>
         <translation>
             <numerusform>Nouvel essai de %1 dans %n s (tentative %2).</numerusform>
@@ -828,507 +1785,541 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="549"/>
+        <location filename="../app/connectpanel.cpp" line="291"/>
         <source>%1 is closed.</source>
         <translation>%1 est fermé.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="552"/>
+        <location filename="../app/connectpanel.cpp" line="294"/>
         <source>Opening %1 ...</source>
         <translation>Ouverture de %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="554"/>
+        <location filename="../app/connectpanel.cpp" line="296"/>
         <source>Checking which firmware %1 runs ...</source>
         <translation>Vérification du firmware de %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="556"/>
+        <location filename="../app/connectpanel.cpp" line="298"/>
         <source>Reading the settings and poses of %1 ...</source>
         <translation>Lecture des réglages et des poses de %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="558"/>
+        <location filename="../app/connectpanel.cpp" line="300"/>
         <source>Connected to %1, firmware %2.</source>
         <translation>Connecté à %1, firmware %2.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="560"/>
+        <location filename="../app/connectpanel.cpp" line="302"/>
         <source>The console sends nothing to %1: its firmware speaks another protocol.</source>
         <translation>La console n&apos;envoie rien à %1 : son firmware parle un autre protocole.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="569"/>
-        <location filename="../app/connectpanel.cpp" line="570"/>
+        <location filename="../app/connectpanel.cpp" line="311"/>
+        <location filename="../app/connectpanel.cpp" line="312"/>
         <source>%1: %2</source>
         <translation>%1&#xa0;: %2</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="590"/>
+        <location filename="../app/connectpanel.cpp" line="327"/>
         <source>Nothing will be sent to this robot until its firmware matches.</source>
         <translation>Rien ne sera envoyé à ce robot tant que son firmware ne correspond pas.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="592"/>
+        <location filename="../app/connectpanel.cpp" line="329"/>
         <source>The console keeps trying by itself. To use another robot, choose it below.</source>
         <translation>La console continue d&apos;essayer d&apos;elle-même. Pour utiliser un autre robot, choisissez-le ci-dessous.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="595"/>
+        <location filename="../app/connectpanel.cpp" line="332"/>
         <source>Choose a robot below to try again.</source>
         <translation>Choisissez un robot ci-dessous pour réessayer.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="632"/>
+        <location filename="../app/serialportbox.cpp" line="150"/>
         <source>No serial ports found. Plug in the robot&apos;s USB cable and refresh, or type a port below.</source>
         <translation>Aucun port série trouvé. Branchez le câble USB du robot et rafraîchissez, ou saisissez un port ci-dessous.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="644"/>
+        <location filename="../app/bluetoothbox.cpp" line="96"/>
         <source>Search stopped.</source>
         <translation>Recherche arrêtée.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="655"/>
+        <location filename="../app/bluetoothbox.cpp" line="163"/>
         <source>(no name)</source>
         <translation>(sans nom)</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="658"/>
+        <location filename="../app/bluetoothbox.cpp" line="166"/>
         <source>(paired)</source>
         <translation>(appairé)</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="660"/>
+        <location filename="../app/bluetoothbox.cpp" line="168"/>
         <source>- probably the robot</source>
         <translation>- sans doute le robot</translation>
     </message>
 </context>
 <context>
+    <name>spoonful::ui::FoodNameFields</name>
+    <message>
+        <location filename="../app/foodnamefields.cpp" line="65"/>
+        <source>Bowl %1: %2.</source>
+        <translation>Bol %1 : %2.</translation>
+    </message>
+    <message>
+        <location filename="../app/foodnamefields.cpp" line="81"/>
+        <source>Food in bowl %1</source>
+        <translation>Aliment du bol %1</translation>
+    </message>
+    <message>
+        <location filename="../app/foodnamefields.cpp" line="83"/>
+        <source>Bowl %1:</source>
+        <translation>Bol %1 :</translation>
+    </message>
+    <message>
+        <location filename="../app/foodnamefields.cpp" line="84"/>
+        <source>Up to %1 letters a-z, spaces and hyphens; not a command word such as &quot;stop&quot;, and not another bowl&apos;s name. Enter sends the changed names</source>
+        <translation>Jusqu’à %1 lettres a-z, espaces et traits d’union ; aucun ordre comme « stop », pas le nom d’un autre bol. Entrée envoie les noms modifiés</translation>
+    </message>
+    <message>
+        <location filename="../app/foodnamefields.cpp" line="88"/>
+        <source>Food in bowl %1:</source>
+        <translation>Aliment du bol %1 :</translation>
+    </message>
+    <message>
+        <location filename="../app/foodnamefields.cpp" line="89"/>
+        <source>How the person orders this bowl: up to %1 letters a-z, spaces and hyphens, no command word such as &quot;stop&quot;, not another bowl&apos;s name</source>
+        <translation>Comment la personne demande ce bol : jusqu’à %1 lettres a-z, espaces et traits d’union, aucun ordre comme « stop », pas le nom d’un autre bol</translation>
+    </message>
+</context>
+<context>
     <name>spoonful::ui::LivePanel</name>
     <message>
-        <location filename="../app/livepanel.cpp" line="267"/>
+        <location filename="../app/livepanel.cpp" line="197"/>
         <source>Starting</source>
         <translation>Démarrage</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="268"/>
+        <location filename="../app/livepanel.cpp" line="198"/>
         <source>Idle</source>
         <translation>Inactif</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="269"/>
+        <location filename="../app/livepanel.cpp" line="199"/>
         <source>Jogging</source>
         <translation>Déplacement manuel</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="270"/>
+        <location filename="../app/livepanel.cpp" line="200"/>
         <source>Moving</source>
         <translation>En mouvement</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="271"/>
+        <location filename="../app/livepanel.cpp" line="201"/>
         <source>Scooping</source>
         <translation>Ramassage</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="272"/>
+        <location filename="../app/livepanel.cpp" line="202"/>
         <source>Carrying</source>
         <translation>Transport</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="273"/>
+        <location filename="../app/livepanel.cpp" line="203"/>
         <source>Approaching</source>
         <translation>Approche</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="274"/>
+        <location filename="../app/livepanel.cpp" line="204"/>
         <source>At the mouth (waiting)</source>
         <translation>À la bouche (en attente)</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="275"/>
+        <location filename="../app/livepanel.cpp" line="205"/>
         <source>Eating</source>
         <translation>Repas en cours</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="276"/>
+        <location filename="../app/livepanel.cpp" line="206"/>
         <source>Returning</source>
         <translation>Retour</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="277"/>
+        <location filename="../app/livepanel.cpp" line="207"/>
         <source>Held</source>
         <translation>En pause</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="279"/>
-        <location filename="../app/livepanel.cpp" line="375"/>
+        <location filename="../app/livepanel.cpp" line="209"/>
+        <location filename="../app/livereadouts.cpp" line="106"/>
         <source>Unknown state</source>
         <translation>État inconnu</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="361"/>
+        <location filename="../app/livereadouts.cpp" line="96"/>
+        <location filename="../app/livereadouts.cpp" line="195"/>
         <source>–</source>
         <translation>–</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="363"/>
-        <location filename="../app/livepanel.cpp" line="388"/>
+        <location filename="../app/livereadouts.cpp" line="97"/>
+        <location filename="../app/livereadouts.cpp" line="117"/>
         <source>No spoonful yet</source>
         <translation>Aucune cuillerée pour l&apos;instant</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="364"/>
+        <location filename="../app/livereadouts.cpp" line="98"/>
         <source>Presence: unknown</source>
         <translation>Présence : inconnue</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="365"/>
+        <location filename="../app/livereadouts.cpp" line="99"/>
         <source>Distance sensor: unknown</source>
         <translation>Capteur de distance : inconnu</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="366"/>
+        <location filename="../app/livereadouts.cpp" line="100"/>
         <source>Settings: unknown</source>
         <translation>Réglages : inconnus</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="367"/>
+        <location filename="../app/livereadouts.cpp" line="101"/>
         <source>Robot memory: unknown</source>
         <translation>Mémoire du robot : inconnue</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="370"/>
+        <location filename="../app/livepanel.cpp" line="293"/>
         <source>Distance: –</source>
         <translation>Distance : –</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="371"/>
+        <location filename="../app/livepanel.cpp" line="294"/>
         <source>Spoon: –</source>
         <translation>Cuillère : –</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="383"/>
+        <location filename="../app/livereadouts.cpp" line="111"/>
         <source>Bowl %1</source>
         <translation>Bol %1</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="383"/>
+        <location filename="../app/livereadouts.cpp" line="112"/>
         <source>Bowl %1: %2</source>
         <translation>Bol %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="385"/>
+        <location filename="../app/livereadouts.cpp" line="114"/>
         <source>Last spoonful: bowl %1</source>
         <translation>Dernière cuillerée : bol %1</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="386"/>
+        <location filename="../app/livereadouts.cpp" line="115"/>
         <source>Last spoonful: bowl %1 (%2)</source>
         <translation>Dernière cuillerée : bol %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="393"/>
+        <location filename="../app/livereadouts.cpp" line="122"/>
         <source>Presence: unknown (no sensor reading)</source>
         <translation>Présence : inconnue (aucune mesure du capteur)</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="395"/>
+        <location filename="../app/livereadouts.cpp" line="124"/>
         <source>Someone is at the spoon</source>
         <translation>Quelqu&apos;un est devant la cuillère</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="396"/>
+        <location filename="../app/livereadouts.cpp" line="125"/>
         <source>Nobody at the spoon</source>
         <translation>Personne devant la cuillère</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="397"/>
+        <location filename="../app/livereadouts.cpp" line="126"/>
         <source>Distance sensor working</source>
         <translation>Capteur de distance opérationnel</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="398"/>
+        <location filename="../app/livereadouts.cpp" line="127"/>
         <source>⚠ Distance sensor not answering: the arm will not go to the mouth</source>
         <translation>⚠ Le capteur de distance ne répond pas : le bras n&apos;ira pas à la bouche</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="399"/>
+        <location filename="../app/livereadouts.cpp" line="129"/>
         <source>⚠ Unsaved changes: not yet stored on the robot</source>
         <translation>⚠ Modifications non enregistrées : pas encore stockées sur le robot</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="400"/>
+        <location filename="../app/livereadouts.cpp" line="130"/>
         <source>Settings stored on the robot</source>
         <translation>Réglages enregistrés sur le robot</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="402"/>
+        <location filename="../app/livereadouts.cpp" line="132"/>
         <source>⚠ The robot&apos;s memory was bad at start-up: it is using defaults</source>
         <translation>⚠ La mémoire du robot était corrompue au démarrage : il utilise les valeurs par défaut</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="403"/>
+        <location filename="../app/livereadouts.cpp" line="133"/>
         <source>Robot memory good</source>
         <translation>Mémoire du robot correcte</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="411"/>
+        <location filename="../app/livereadouts.cpp" line="194"/>
         <source>%1°</source>
         <translation>%1°</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="412"/>
+        <location filename="../app/livepanel.cpp" line="298"/>
         <source>Distance: %1</source>
         <translation>Distance : %1</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="413"/>
+        <location filename="../app/livepanel.cpp" line="299"/>
         <source>Distance: nothing in range</source>
         <translation>Distance : rien à portée</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="415"/>
+        <location filename="../app/livepanel.cpp" line="301"/>
         <source>Spoon: x %1 in, y %2 in, z %3 in</source>
         <translation>Cuillère : x %1 po, y %2 po, z %3 po</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="431"/>
+        <location filename="../app/livepanel.cpp" line="317"/>
         <source>Connecting to the robot…</source>
         <translation>Connexion au robot…</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="432"/>
+        <location filename="../app/livepanel.cpp" line="318"/>
         <source>Reading the robot&apos;s settings.</source>
         <translation>Lecture des réglages du robot.</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="435"/>
+        <location filename="../app/livepanel.cpp" line="321"/>
         <source>This robot&apos;s firmware does not match the console</source>
         <translation>Le micrologiciel de ce robot ne correspond pas à la console</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="439"/>
+        <location filename="../app/livepanel.cpp" line="325"/>
         <source>No robot connected</source>
         <translation>Aucun robot connecté</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="441"/>
+        <location filename="../app/livepanel.cpp" line="327"/>
         <source>Trying to reach the robot…</source>
         <translation>Tentative de connexion au robot…</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="442"/>
+        <location filename="../app/livepanel.cpp" line="328"/>
         <source>Trying again: %1</source>
         <translation>Nouvelle tentative : %1</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="444"/>
+        <location filename="../app/livepanel.cpp" line="330"/>
         <source>Connect to a robot (or the simulated robot) to watch it work.</source>
         <translation>Connectez-vous à un robot (ou au robot simulé) pour le voir travailler.</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="455"/>
+        <location filename="../app/livepanel.cpp" line="341"/>
         <source>Connection</source>
         <translation>Connexion</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="456"/>
+        <location filename="../app/livepanel.cpp" line="342"/>
         <source>Connection details</source>
         <translation>Détails de la connexion</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="457"/>
-        <location filename="../app/livepanel.cpp" line="458"/>
+        <location filename="../app/livereadouts.cpp" line="75"/>
+        <location filename="../app/livereadouts.cpp" line="76"/>
         <source>Feeding cycle</source>
         <translation>Cycle de repas</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="459"/>
+        <location filename="../app/livereadouts.cpp" line="77"/>
         <source>Cycle state</source>
         <translation>État du cycle</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="460"/>
+        <location filename="../app/livereadouts.cpp" line="78"/>
         <source>Bowl and food</source>
         <translation>Bol et aliment</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="461"/>
+        <location filename="../app/livereadouts.cpp" line="79"/>
         <source>Presence</source>
         <translation>Présence</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="462"/>
+        <location filename="../app/livereadouts.cpp" line="80"/>
         <source>Distance sensor</source>
         <translation>Capteur de distance</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="463"/>
+        <location filename="../app/livereadouts.cpp" line="81"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="464"/>
+        <location filename="../app/livereadouts.cpp" line="82"/>
         <source>Robot memory</source>
         <translation>Mémoire du robot</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="466"/>
-        <location filename="../app/livepanel.cpp" line="467"/>
+        <location filename="../app/livereadouts.cpp" line="200"/>
+        <location filename="../app/livereadouts.cpp" line="201"/>
         <source>Joints</source>
         <translation>Articulations</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="468"/>
+        <location filename="../app/livereadouts.cpp" line="202"/>
         <source>Base</source>
         <translation>Base</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="468"/>
+        <location filename="../app/livereadouts.cpp" line="202"/>
         <source>Shoulder</source>
         <translation>Épaule</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="468"/>
+        <location filename="../app/livereadouts.cpp" line="203"/>
         <source>Elbow</source>
         <translation>Coude</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="469"/>
+        <location filename="../app/livereadouts.cpp" line="203"/>
         <source>Wrist pitch</source>
         <translation>Inclinaison du poignet</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="469"/>
+        <location filename="../app/livereadouts.cpp" line="204"/>
         <source>Wrist roll</source>
         <translation>Rotation du poignet</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="469"/>
+        <location filename="../app/livereadouts.cpp" line="204"/>
         <source>Gripper</source>
         <translation>Pince</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="472"/>
+        <location filename="../app/livereadouts.cpp" line="208"/>
         <source>%1 joint</source>
         <translation>Articulation : %1</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="473"/>
+        <location filename="../app/livereadouts.cpp" line="209"/>
         <source>%1 angle</source>
         <translation>%1 : angle</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="474"/>
+        <location filename="../app/livereadouts.cpp" line="210"/>
         <source>%1 angle gauge</source>
         <translation>%1 : jauge d&apos;angle</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="476"/>
+        <location filename="../app/livereadouts.cpp" line="211"/>
         <source>%1: %2° to %3°</source>
         <translation>%1 : de %2° à %3°</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="481"/>
-        <location filename="../app/livepanel.cpp" line="490"/>
+        <location filename="../app/livepanel.cpp" line="343"/>
+        <location filename="../app/livepanel.cpp" line="352"/>
         <source>ZX distance</source>
         <translation>Distance ZX</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="482"/>
+        <location filename="../app/livepanel.cpp" line="344"/>
         <source>sensor units, larger is farther</source>
         <translation>unités du capteur, plus grand = plus loin</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="483"/>
+        <location filename="../app/livepanel.cpp" line="345"/>
         <source>distance</source>
         <translation>distance</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="484"/>
+        <location filename="../app/livepanel.cpp" line="346"/>
         <source>presence</source>
         <translation>présence</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="485"/>
+        <location filename="../app/livepanel.cpp" line="347"/>
         <source>mouth stop</source>
         <translation>arrêt à la bouche</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="486"/>
+        <location filename="../app/livepanel.cpp" line="348"/>
         <source>ZX distance plot</source>
         <translation>Courbe de la distance ZX</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="488"/>
+        <location filename="../app/livepanel.cpp" line="350"/>
         <source>The ZX sensor&apos;s distance over time; the dashed lines are the presence threshold and the taught mouth distance; gaps mean nothing was in range</source>
         <translation>La distance mesurée par le capteur ZX au fil du temps ; les lignes pointillées sont le seuil de présence et la distance de la bouche mémorisée ; les interruptions signifient que rien n&apos;était à portée</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="492"/>
-        <location filename="../app/livepanel.cpp" line="499"/>
+        <location filename="../app/livepanel.cpp" line="354"/>
+        <location filename="../app/livepanel.cpp" line="361"/>
         <source>Spoon position</source>
         <translation>Position de la cuillère</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="493"/>
+        <location filename="../app/livepanel.cpp" line="355"/>
         <source>inches</source>
         <translation>pouces</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="494"/>
+        <location filename="../app/livepanel.cpp" line="356"/>
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="495"/>
+        <location filename="../app/livepanel.cpp" line="357"/>
         <source>y</source>
         <translation>y</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="496"/>
+        <location filename="../app/livepanel.cpp" line="358"/>
         <source>z</source>
         <translation>z</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="497"/>
+        <location filename="../app/livepanel.cpp" line="359"/>
         <source>Spoon position plot</source>
         <translation>Courbe de la position de la cuillère</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="498"/>
+        <location filename="../app/livepanel.cpp" line="360"/>
         <source>The spoon tip&apos;s x, y and z over time, in the arm&apos;s base frame</source>
         <translation>Les coordonnées x, y et z de la pointe de la cuillère au fil du temps, dans le repère de la base du bras</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="501"/>
+        <location filename="../app/livepanel.cpp" line="363"/>
         <source>Plot &amp;history:</source>
         <translation>&amp;Historique des courbes :</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="502"/>
+        <location filename="../app/livepanel.cpp" line="364"/>
         <source>Plot history</source>
         <translation>Historique des courbes</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="503"/>
+        <location filename="../app/livepanel.cpp" line="365"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="504"/>
+        <location filename="../app/livepanel.cpp" line="366"/>
         <source>Plot history in seconds</source>
         <translation>Historique des courbes en secondes</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="505"/>
+        <location filename="../app/livepanel.cpp" line="367"/>
         <source>How many seconds the plots show</source>
         <translation>Nombre de secondes affichées par les courbes</translation>
     </message>
     <message>
-        <location filename="../app/livepanel.cpp" line="506"/>
+        <location filename="../app/livepanel.cpp" line="368"/>
         <source>Live view</source>
         <translation>Vue en direct</translation>
     </message>
@@ -1505,535 +2496,515 @@ Logiciel libre.</translation>
 <context>
     <name>spoonful::ui::SettingsPanel</name>
     <message>
-        <location filename="../app/settingspanel.cpp" line="69"/>
+        <location filename="../app/settingspanel.cpp" line="31"/>
         <source>No profile could be opened or made: %1</source>
         <translation>Aucun profil n&apos;a pu être ouvert ni créé : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="81"/>
+        <location filename="../app/settingspanel.cpp" line="43"/>
         <source>Uploading: %1 of %2 changes sent…</source>
         <translation>Envoi : %1 modifications sur %2 envoyées…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="301"/>
+        <location filename="../app/settinggroupbox.cpp" line="50"/>
         <source>Servo &amp;speed:</source>
         <translation>&amp;Vitesse des servos :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="302"/>
+        <location filename="../app/settinggroupbox.cpp" line="51"/>
         <source>Slower &amp;approach near the mouth:</source>
         <translation>&amp;Approche ralentie près de la bouche :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="304"/>
+        <location filename="../app/settinggroupbox.cpp" line="53"/>
         <source>&amp;Presence threshold (ZX distance):</source>
         <translation>Seuil de présence (distance &amp;ZX) :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="305"/>
+        <location filename="../app/settinggroupbox.cpp" line="54"/>
         <source>&amp;Draw-back time:</source>
         <translation>&amp;Délai de recul :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="306"/>
+        <location filename="../app/settinggroupbox.cpp" line="55"/>
         <source>Closest face at the &amp;mouth (ZX distance, 0: off):</source>
         <translation>Visage le plus proche à la &amp;bouche (distance ZX, 0 : désactivé) :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="307"/>
+        <location filename="../app/settinggroupbox.cpp" line="56"/>
         <source>&amp;Wait at the mouth (0: for ever):</source>
         <translation>Attente à la bouche (0 : &amp;sans limite) :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="308"/>
+        <location filename="../app/settinggroupbox.cpp" line="57"/>
         <source>&amp;Bowls in use:</source>
         <translation>Bols &amp;utilisés :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="309"/>
+        <location filename="../app/settinggroupbox.cpp" line="58"/>
         <source>&amp;Table plane (height in the base frame):</source>
         <translation>Plan de la table (&amp;hauteur dans le repère de la base) :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="310"/>
+        <location filename="../app/settinggroupbox.cpp" line="59"/>
         <source>Base offset:</source>
         <translation>Décalage de la base :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="311"/>
+        <location filename="../app/settinggroupbox.cpp" line="60"/>
         <source>Shoulder offset:</source>
         <translation>Décalage de l&apos;épaule :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="312"/>
+        <location filename="../app/settinggroupbox.cpp" line="61"/>
         <source>Elbow offset:</source>
         <translation>Décalage du coude :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="313"/>
+        <location filename="../app/settinggroupbox.cpp" line="62"/>
         <source>Wrist offset:</source>
         <translation>Décalage du poignet :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="314"/>
+        <location filename="../app/settinggroupbox.cpp" line="63"/>
         <source>Base direction:</source>
         <translation>Sens de la base :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="315"/>
+        <location filename="../app/settinggroupbox.cpp" line="64"/>
         <source>Shoulder direction:</source>
         <translation>Sens de l&apos;épaule :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="316"/>
+        <location filename="../app/settinggroupbox.cpp" line="65"/>
         <source>Elbow direction:</source>
         <translation>Sens du coude :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="317"/>
+        <location filename="../app/settinggroupbox.cpp" line="66"/>
         <source>Wrist direction:</source>
         <translation>Sens du poignet :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="326"/>
+        <location filename="../app/settinggroupbox.cpp" line="75"/>
         <source> deg/s</source>
         <translation> °/s</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="327"/>
+        <location filename="../app/settinggroupbox.cpp" line="76"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="328"/>
+        <location filename="../app/settinggroupbox.cpp" line="77"/>
         <source> ms</source>
         <translation> ms</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="329"/>
+        <location filename="../app/settinggroupbox.cpp" line="78"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="330"/>
+        <location filename="../app/settinggroupbox.cpp" line="79"/>
         <source> in</source>
         <translation> po</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="334"/>
+        <location filename="../app/settinggroupbox.cpp" line="83"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="342"/>
-        <source>Food in bowl %1:</source>
-        <translation>Aliment du bol %1 :</translation>
-    </message>
-    <message>
-        <location filename="../app/settingspanel.cpp" line="343"/>
-        <source>Food in bowl %1</source>
-        <translation>Aliment du bol %1</translation>
-    </message>
-    <message>
-        <location filename="../app/settingspanel.cpp" line="344"/>
-        <source>How the person orders this bowl: up to %1 letters a-z, spaces and hyphens, no command word such as &quot;stop&quot;, not another bowl&apos;s name</source>
-        <translation>Comment la personne demande ce bol : jusqu’à %1 lettres a-z, espaces et traits d’union, aucun ordre comme « stop », pas le nom d’un autre bol</translation>
-    </message>
-    <message>
-        <location filename="../app/settingspanel.cpp" line="349"/>
+        <location filename="../app/profilebox.cpp" line="91"/>
         <source>Profile</source>
         <translation>Profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="351"/>
+        <location filename="../app/profilebox.cpp" line="93"/>
         <source>Profile in use</source>
         <translation>Profil utilisé</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="352"/>
+        <location filename="../app/profilebox.cpp" line="94"/>
         <source>Switch to another profile (person and setting)</source>
         <translation>Passer à un autre profil (personne et lieu)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="353"/>
+        <location filename="../app/profilebox.cpp" line="95"/>
         <source>&amp;Name:</source>
         <translation>&amp;Nom :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="356"/>
+        <location filename="../app/profilebox.cpp" line="98"/>
         <source>N&amp;otes:</source>
         <translation>N&amp;otes :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="357"/>
+        <location filename="../app/profilebox.cpp" line="99"/>
         <source>Profile name</source>
         <translation>Nom du profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="358"/>
+        <location filename="../app/profilebox.cpp" line="100"/>
         <source>Person</source>
         <translation>Personne</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="359"/>
+        <location filename="../app/profilebox.cpp" line="101"/>
         <source>Setting, e.g. bed or wheelchair</source>
         <translation>Lieu, par ex. lit ou fauteuil roulant</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="360"/>
+        <location filename="../app/profilebox.cpp" line="102"/>
         <source>bed, wheelchair, table…</source>
         <translation>lit, fauteuil roulant, table…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="361"/>
+        <location filename="../app/profilebox.cpp" line="103"/>
         <source>Notes</source>
         <translation>Notes</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="363"/>
+        <location filename="../app/profilebox.cpp" line="105"/>
         <source>Name of the new profile</source>
         <translation>Nom du nouveau profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="364"/>
+        <location filename="../app/profilebox.cpp" line="106"/>
         <source>name</source>
         <translation>nom</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="366"/>
+        <location filename="../app/profilebox.cpp" line="108"/>
         <source>the robot&apos;s values</source>
         <translation>les valeurs du robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="367"/>
+        <location filename="../app/profilebox.cpp" line="109"/>
         <source>a copy of this profile</source>
         <translation>une copie de ce profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="368"/>
+        <location filename="../app/profilebox.cpp" line="110"/>
         <source>factory defaults</source>
         <translation>les réglages d&apos;usine</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="369"/>
+        <location filename="../app/profilebox.cpp" line="111"/>
         <source>What the new profile starts from</source>
         <translation>Point de départ du nouveau profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="370"/>
+        <location filename="../app/profilebox.cpp" line="112"/>
         <source>&amp;Create</source>
         <translation>&amp;Créer</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="371"/>
+        <location filename="../app/profilebox.cpp" line="113"/>
         <source>Create the new profile</source>
         <translation>Créer le nouveau profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="372"/>
+        <location filename="../app/profilebox.cpp" line="114"/>
         <source>&amp;Import…</source>
         <translation>I&amp;mporter…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="373"/>
+        <location filename="../app/profilebox.cpp" line="115"/>
         <source>Import a profile file</source>
         <translation>Importer un fichier de profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="374"/>
+        <location filename="../app/profilebox.cpp" line="116"/>
         <source>E&amp;xport…</source>
         <translation>E&amp;xporter…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="375"/>
+        <location filename="../app/profilebox.cpp" line="117"/>
         <source>Export this profile to a file</source>
         <translation>Exporter ce profil dans un fichier</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="377"/>
+        <location filename="../app/settinggroupbox.cpp" line="147"/>
         <source>Motion</source>
         <translation>Mouvement</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="377"/>
+        <location filename="../app/settinggroupbox.cpp" line="147"/>
         <source>At the mouth</source>
         <translation>À la bouche</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="377"/>
+        <location filename="../app/settinggroupbox.cpp" line="148"/>
         <source>Bowls and table</source>
         <translation>Bols et table</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="377"/>
+        <location filename="../app/settinggroupbox.cpp" line="148"/>
         <source>Calibration</source>
         <translation>Calibrage</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="380"/>
+        <location filename="../app/settinggroupbox.cpp" line="151"/>
         <source>Servo reading at which each joint&apos;s model angle is zero, and whether the servo turns the model&apos;s way (docs/kinematics.md)</source>
         <translation>Valeur lue sur le servo pour laquelle l&apos;angle de chaque articulation dans le modèle vaut zéro, et si le servo tourne dans le sens du modèle (docs/kinematics.md)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="389"/>
+        <location filename="../app/settinggroupbox.cpp" line="160"/>
         <source>Robot setting &quot;%1&quot;, %2 to %3</source>
         <translation>Réglage du robot « %1 », de %2 à %3</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="391"/>
+        <location filename="../app/settinggroupbox.cpp" line="165"/>
         <source>+1 (turns the model&apos;s way)</source>
         <translation>+1 (tourne dans le sens du modèle)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="392"/>
+        <location filename="../app/settinggroupbox.cpp" line="166"/>
         <source>-1 (mounted the other way round)</source>
         <translation>-1 (monté à l&apos;envers)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="303"/>
+        <location filename="../app/settinggroupbox.cpp" line="52"/>
         <source>Part of the way taken slowl&amp;y:</source>
         <translation>Part du tra&amp;jet faite lentement :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="350"/>
+        <location filename="../app/profilebox.cpp" line="92"/>
         <source>Pro&amp;file:</source>
         <translation>Pro&amp;fil :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="354"/>
+        <location filename="../app/profilebox.cpp" line="96"/>
         <source>P&amp;erson:</source>
         <translation>&amp;Personne :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="355"/>
+        <location filename="../app/profilebox.cpp" line="97"/>
         <source>Settin&amp;g:</source>
         <translation>L&amp;ieu :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="362"/>
+        <location filename="../app/profilebox.cpp" line="104"/>
         <source>New p&amp;rofile:</source>
         <translation>Nouveau p&amp;rofil :</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="365"/>
+        <location filename="../app/profilebox.cpp" line="107"/>
         <source>from</source>
         <translation>basé sur</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="399"/>
+        <location filename="../app/differencebanner.cpp" line="60"/>
         <source>Detai&amp;ls</source>
         <translation>Dé&amp;tails</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="400"/>
+        <location filename="../app/differencebanner.cpp" line="61"/>
         <source>Show the differences</source>
         <translation>Afficher les différences</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="401"/>
+        <location filename="../app/differencebanner.cpp" line="62"/>
         <source>Ta&amp;ke the robot&apos;s values</source>
         <translation>Récupérer &amp;les valeurs du robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="402"/>
+        <location filename="../app/differencebanner.cpp" line="63"/>
         <source>Take the robot&apos;s values into this profile</source>
         <translation>Copier les valeurs du robot dans ce profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="403"/>
+        <location filename="../app/differencebanner.cpp" line="64"/>
         <source>The robot is the source of truth: copy what it holds into this profile</source>
         <translation>Le robot fait foi : copier dans ce profil ce qu&apos;il contient</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="404"/>
+        <location filename="../app/differencebanner.cpp" line="65"/>
         <source>What</source>
         <translation>Élément</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="404"/>
+        <location filename="../app/differencebanner.cpp" line="65"/>
         <source>This profile</source>
         <translation>Ce profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="404"/>
+        <location filename="../app/differencebanner.cpp" line="66"/>
         <source>The robot</source>
         <translation>Le robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="405"/>
+        <location filename="../app/differencebanner.cpp" line="67"/>
         <source>Differences between this profile and the robot</source>
         <translation>Différences entre ce profil et le robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="406"/>
+        <location filename="../app/settingspanel.cpp" line="107"/>
         <source>&amp;Upload to robot</source>
         <translation>&amp;Envoyer au robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="407"/>
+        <location filename="../app/settingspanel.cpp" line="108"/>
         <source>Upload this profile to the robot and save it there</source>
         <translation>Envoyer ce profil au robot et l&apos;y enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="408"/>
+        <location filename="../app/settingspanel.cpp" line="109"/>
         <source>Sends every value and pose that differs, then saves them in the robot&apos;s memory</source>
         <translation>Envoie chaque valeur et pose qui diffère, puis les enregistre dans la mémoire du robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="439"/>
+        <location filename="../app/profilebox.cpp" line="144"/>
         <source>The profile folder cannot be read: %1</source>
         <translation>Impossible de lire le dossier des profils : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="441"/>
+        <location filename="../app/profilebox.cpp" line="146"/>
         <source>These files in %1 could not be read and are left as they are:
 %2</source>
         <translation>Ces fichiers de %1 n&apos;ont pas pu être lus et sont laissés tels quels :
 %2</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="507"/>
+        <location filename="../app/differencebanner.cpp" line="88"/>
         <source>1 difference with the robot</source>
         <translation>1 différence avec le robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="508"/>
+        <location filename="../app/differencebanner.cpp" line="89"/>
         <source>%1 differences with the robot</source>
         <translation>%1 différences avec le robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="523"/>
+        <location filename="../app/settinggroupbox.cpp" line="236"/>
         <source>The robot has %1</source>
         <translation>Sur le robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="536"/>
+        <location filename="../app/settingspanel.cpp" line="156"/>
         <source>No robot connected: this profile can be edited here and uploaded later.</source>
         <translation>Aucun robot connecté : ce profil peut être modifié ici et envoyé plus tard.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="540"/>
+        <location filename="../app/settingspanel.cpp" line="160"/>
         <source>Reading the robot&apos;s settings…</source>
         <translation>Lecture des réglages du robot…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="543"/>
+        <location filename="../app/settingspanel.cpp" line="163"/>
         <source>The robot&apos;s firmware does not speak this console&apos;s protocol.</source>
         <translation>Le micrologiciel du robot ne parle pas le protocole de cette console.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="547"/>
+        <location filename="../app/settingspanel.cpp" line="167"/>
         <source>The robot holds this profile.</source>
         <translation>Le robot a les valeurs de ce profil.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="549"/>
+        <location filename="../app/settingspanel.cpp" line="169"/>
         <source>The robot holds other values than this profile: upload the profile, or take the robot&apos;s values.</source>
         <translation>Le robot a d&apos;autres valeurs que ce profil : envoyez le profil ou récupérez les valeurs du robot.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="552"/>
+        <location filename="../app/settingspanel.cpp" line="172"/>
         <source>The robot has changes that are not yet in its memory (they are lost at power-off until an upload or &quot;Keep on the robot&quot;).</source>
         <translation>Le robot a des modifications qui ne sont pas encore dans sa mémoire (elles sont perdues à l&apos;extinction, sauf après un envoi ou « Conserver sur le robot »).</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="555"/>
+        <location filename="../app/settingspanel.cpp" line="175"/>
         <source>The robot&apos;s memory held no valid settings at start-up: it runs on factory defaults.</source>
         <translation>La mémoire du robot ne contenait aucun réglage valide au démarrage : il fonctionne avec les réglages d&apos;usine.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="575"/>
-        <location filename="../app/settingspanel.cpp" line="623"/>
+        <location filename="../app/profilebox.cpp" line="176"/>
+        <location filename="../app/settinggroupbox.cpp" line="246"/>
         <source>Not changed: %1</source>
         <translation>Non modifié : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="597"/>
-        <source>Bowl %1: %2.</source>
-        <translation>Bol %1 : %2.</translation>
-    </message>
-    <message>
-        <location filename="../app/settingspanel.cpp" line="613"/>
+        <location filename="../app/settinggroupbox.cpp" line="263"/>
         <source>Not changed yet: %1</source>
         <translation>Pas encore modifié : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="639"/>
+        <location filename="../app/profilebox.cpp" line="192"/>
         <source>Profile &quot;%1&quot; created and opened.</source>
         <translation>Profil « %1 » créé et ouvert.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="651"/>
+        <location filename="../app/profilebox.cpp" line="204"/>
         <source>Not opened: %1</source>
         <translation>Non ouvert : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="655"/>
+        <location filename="../app/profilebox.cpp" line="208"/>
         <source>Profile &quot;%1&quot; opened.</source>
         <translation>Profil « %1 » ouvert.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="662"/>
+        <location filename="../app/profilebox.cpp" line="215"/>
         <source>Import a profile</source>
         <translation>Importer un profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="664"/>
+        <location filename="../app/profilebox.cpp" line="217"/>
         <source>Spoonful profiles (*.json);;All files (*)</source>
         <translation>Profils Spoonful (*.json);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="681"/>
+        <location filename="../app/profilebox.cpp" line="234"/>
         <source>Export this profile</source>
         <translation>Exporter ce profil</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="684"/>
+        <location filename="../app/profilebox.cpp" line="237"/>
         <source>Spoonful profiles (*.json)</source>
         <translation>Profils Spoonful (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="701"/>
+        <location filename="../app/profilebox.cpp" line="254"/>
         <source>Not imported: %1</source>
         <translation>Non importé : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="704"/>
+        <location filename="../app/profilebox.cpp" line="257"/>
         <source>Imported as &quot;%1&quot; and opened.</source>
         <translation>Importé sous le nom « %1 » et ouvert.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="715"/>
+        <location filename="../app/profilebox.cpp" line="268"/>
         <source>Exported to %1.</source>
         <translation>Exporté vers %1.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="715"/>
+        <location filename="../app/profilebox.cpp" line="269"/>
         <source>Not exported: %1</source>
         <translation>Non exporté : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="723"/>
+        <location filename="../app/settingspanel.cpp" line="204"/>
         <source>Uploading…</source>
         <translation>Envoi en cours…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="728"/>
+        <location filename="../app/settingspanel.cpp" line="209"/>
         <source>Uploaded: %1.</source>
         <translation>Envoyé : %1.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="728"/>
+        <location filename="../app/settingspanel.cpp" line="209"/>
         <source>Not uploaded: %1</source>
         <translation>Non envoyé : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="738"/>
+        <location filename="../app/differencebanner.cpp" line="100"/>
         <source>This profile now holds the robot&apos;s values.</source>
         <translation>Ce profil contient maintenant les valeurs du robot.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="739"/>
+        <location filename="../app/differencebanner.cpp" line="101"/>
         <source>Not taken: %1</source>
         <translation>Non récupérées : %1</translation>
     </message>
@@ -2207,508 +3178,488 @@ Logiciel libre.</translation>
 <context>
     <name>spoonful::ui::TeachPanel</name>
     <message>
-        <location filename="../app/teachpanel.cpp" line="367"/>
+        <location filename="../app/jointjogbox.cpp" line="111"/>
         <source>Base</source>
         <translation>Base</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="367"/>
+        <location filename="../app/jointjogbox.cpp" line="111"/>
         <source>Shoulder</source>
         <translation>Épaule</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="367"/>
+        <location filename="../app/jointjogbox.cpp" line="112"/>
         <source>Elbow</source>
         <translation>Coude</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="368"/>
+        <location filename="../app/jointjogbox.cpp" line="112"/>
         <source>Wrist pitch</source>
         <translation>Inclinaison du poignet</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="368"/>
+        <location filename="../app/jointjogbox.cpp" line="113"/>
         <source>Wrist roll</source>
         <translation>Rotation du poignet</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="368"/>
+        <location filename="../app/jointjogbox.cpp" line="113"/>
         <source>Gripper</source>
         <translation>Pince</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="369"/>
+        <location filename="../app/jointjogbox.cpp" line="114"/>
         <source>Joints</source>
         <translation>Articulations</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="371"/>
+        <location filename="../app/jointjogbox.cpp" line="116"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="372"/>
+        <location filename="../app/jointjogbox.cpp" line="117"/>
         <source>−</source>
         <translation>−</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="373"/>
+        <location filename="../app/jointjogbox.cpp" line="118"/>
         <source>+</source>
         <translation>+</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="374"/>
+        <location filename="../app/jointjogbox.cpp" line="119"/>
         <source>Move %1 down</source>
         <translation>%1 : déplacer vers le bas</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="375"/>
+        <location filename="../app/jointjogbox.cpp" line="120"/>
         <source>Move %1 up</source>
         <translation>%1 : déplacer vers le haut</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="376"/>
+        <location filename="../app/jointjogbox.cpp" line="121"/>
         <source>Hold to keep moving %1; let go to stop</source>
         <translation>%1 : maintenez appuyé pour continuer le déplacement ; relâchez pour arrêter</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="378"/>
+        <location filename="../app/jointjogbox.cpp" line="123"/>
         <source>%1 angle</source>
         <translation>%1 : angle</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="379"/>
+        <location filename="../app/jointjogbox.cpp" line="124"/>
         <source>Drag to move %1; it stops when you let go</source>
         <translation>%1 : faites glisser pour déplacer ; le mouvement s&apos;arrête quand vous relâchez</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="380"/>
+        <location filename="../app/jointjogbox.cpp" line="125"/>
         <source>%1 angle now</source>
         <translation>%1 : angle actuel</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="382"/>
+        <location filename="../app/jointjogbox.cpp" line="127"/>
         <source>Step:</source>
         <translation>Pas :</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="383"/>
+        <location filename="../app/jointjogbox.cpp" line="128"/>
         <source>&amp;Fine (%1°)</source>
         <translation>&amp;Fin (%1°)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="384"/>
+        <location filename="../app/jointjogbox.cpp" line="129"/>
         <source>&amp;Coarse (%1°)</source>
         <translation>Gross&amp;ier (%1°)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="385"/>
+        <location filename="../app/jointjogbox.cpp" line="130"/>
         <source>Fine steps of %1 degree</source>
         <translation>Pas fins de %1 degré</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="386"/>
+        <location filename="../app/jointjogbox.cpp" line="131"/>
         <source>Coarse steps of %1 degrees</source>
         <translation>Pas grossiers de %1 degrés</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="387"/>
+        <location filename="../app/jointjogbox.cpp" line="132"/>
         <source>Keys: 1-6 choose a joint; Left/Right or -/+ move it (Shift with the arrows: coarse steps). Holding a button or key keeps the joint moving; letting go stops it.</source>
         <translation>Touches : 1-6 choisissent une articulation ; Gauche/Droite ou -/+ la déplacent (Maj avec les flèches : pas grossiers). Maintenir un bouton ou une touche enfoncé poursuit le déplacement ; le relâcher l&apos;arrête.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="391"/>
+        <location filename="../app/spoonjogbox.cpp" line="77"/>
         <source>Move the spoon (kept at its angle)</source>
         <translation>Déplacer la cuillère (en gardant son angle)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="392"/>
+        <location filename="../app/spoonjogbox.cpp" line="78"/>
         <source>S&amp;tep:</source>
         <translation>Pa&amp;s :</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="394"/>
+        <location filename="../app/spoonjogbox.cpp" line="80"/>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="395"/>
+        <location filename="../app/spoonjogbox.cpp" line="81"/>
         <source>Spoon step size</source>
         <translation>Taille du pas de la cuillère</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="396"/>
+        <location filename="../app/spoonjogbox.cpp" line="82"/>
         <source>&amp;Up</source>
         <translation>&amp;Haut</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="397"/>
+        <location filename="../app/spoonjogbox.cpp" line="83"/>
         <source>&amp;Down</source>
         <translation>&amp;Bas</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="398"/>
+        <location filename="../app/spoonjogbox.cpp" line="84"/>
         <source>Towards the &amp;mouth</source>
         <translation>Ve&amp;rs la bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="399"/>
+        <location filename="../app/spoonjogbox.cpp" line="85"/>
         <source>&amp;Away from the mouth</source>
         <translation>&amp;Loin de la bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="400"/>
+        <location filename="../app/spoonjogbox.cpp" line="86"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="401"/>
+        <location filename="../app/spoonjogbox.cpp" line="87"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="402"/>
+        <location filename="../app/spoonjogbox.cpp" line="88"/>
         <source>Le&amp;vel the spoon</source>
         <translation>Mettre la cuillère à ni&amp;veau</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="403"/>
+        <location filename="../app/spoonjogbox.cpp" line="89"/>
         <source>Spoon up</source>
         <translation>Cuillère vers le haut</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="404"/>
+        <location filename="../app/spoonjogbox.cpp" line="90"/>
         <source>Spoon down</source>
         <translation>Cuillère vers le bas</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="405"/>
+        <location filename="../app/spoonjogbox.cpp" line="91"/>
         <source>Spoon towards the mouth</source>
         <translation>Cuillère vers la bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="406"/>
+        <location filename="../app/spoonjogbox.cpp" line="92"/>
         <source>Spoon away from the mouth</source>
         <translation>Cuillère loin de la bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="407"/>
+        <location filename="../app/spoonjogbox.cpp" line="93"/>
         <source>Spoon to the robot&apos;s left</source>
         <translation>Cuillère vers la gauche du robot</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="408"/>
+        <location filename="../app/spoonjogbox.cpp" line="94"/>
         <source>Spoon to the robot&apos;s right</source>
         <translation>Cuillère vers la droite du robot</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="409"/>
+        <location filename="../app/spoonjogbox.cpp" line="95"/>
         <source>Level the spoon</source>
         <translation>Mettre la cuillère à niveau</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="410"/>
+        <location filename="../app/spoonjogbox.cpp" line="96"/>
         <source>To the robot&apos;s left, looking from the robot towards the mouth</source>
         <translation>Vers la gauche du robot, en regardant du robot vers la bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="411"/>
+        <location filename="../app/spoonjogbox.cpp" line="97"/>
         <source>To the robot&apos;s right, looking from the robot towards the mouth</source>
         <translation>Vers la droite du robot, en regardant du robot vers la bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="412"/>
+        <location filename="../app/spoonjogbox.cpp" line="98"/>
         <source>Turn the spoon level without moving its tip</source>
         <translation>Mettre la cuillère à l&apos;horizontale sans déplacer sa pointe</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="413"/>
+        <location filename="../app/spoonjogbox.cpp" line="99"/>
         <source>Spoon position</source>
         <translation>Position de la cuillère</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="415"/>
+        <location filename="../app/posesavebox.cpp" line="49"/>
         <source>Save the present pose</source>
         <translation>Mémoriser la pose actuelle</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="416"/>
+        <location filename="../app/posesavebox.cpp" line="50"/>
         <source>&amp;Pose:</source>
         <translation>&amp;Pose :</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="417"/>
+        <location filename="../app/posesavebox.cpp" line="51"/>
         <source>approach</source>
         <translation>approche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="417"/>
+        <location filename="../app/posesavebox.cpp" line="51"/>
         <source>dip</source>
         <translation>plongée</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="417"/>
+        <location filename="../app/posesavebox.cpp" line="52"/>
         <source>scoop</source>
         <translation>ramassage</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="417"/>
+        <location filename="../app/posesavebox.cpp" line="52"/>
         <source>lift</source>
         <translation>remontée</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="419"/>
+        <location filename="../app/posesavebox.cpp" line="54"/>
         <source>Rest</source>
         <translation>Repos</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="420"/>
+        <location filename="../app/posesavebox.cpp" line="55"/>
         <source>Mouth</source>
         <translation>Bouche</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="421"/>
-        <location filename="../app/teachpanel.cpp" line="573"/>
+        <location filename="../app/posesavebox.cpp" line="56"/>
+        <location filename="../app/trybox.cpp" line="107"/>
         <source>Bowl %1: %2</source>
         <translation>Bol %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="424"/>
+        <location filename="../app/posesavebox.cpp" line="61"/>
         <source>Pose to save or try</source>
         <translation>Pose à mémoriser ou à essayer</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="425"/>
+        <location filename="../app/posesavebox.cpp" line="62"/>
         <source>&amp;Save pose</source>
         <translation>&amp;Mémoriser la pose</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="426"/>
+        <location filename="../app/posesavebox.cpp" line="63"/>
         <source>Save the arm&apos;s present pose to the chosen pose</source>
         <translation>Mémoriser la pose actuelle du bras dans la pose choisie</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="427"/>
+        <location filename="../app/posesavebox.cpp" line="64"/>
         <source>The feeding cycles that use this pose are checked first: reachable, within the joint limits, above the table, spoon level while carrying food</source>
         <translation>Les cycles de repas qui utilisent cette pose sont vérifiés d&apos;abord : atteignable, dans les limites des articulations, au-dessus de la table, cuillère à plat pendant le transport de nourriture</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="429"/>
+        <location filename="../app/posesavebox.cpp" line="66"/>
         <source>A saved pose goes to the robot&apos;s working memory and to this console&apos;s profile. &quot;Keep on the robot&quot; stores everything in the robot&apos;s memory.</source>
         <translation>Une pose mémorisée va dans la mémoire de travail du robot et dans le profil de cette console. « Conserver sur le robot » enregistre tout dans la mémoire du robot.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="432"/>
+        <location filename="../app/foodnamesbox.cpp" line="39"/>
         <source>Food names</source>
         <translation>Noms des aliments</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="434"/>
-        <source>Bowl %1:</source>
-        <translation>Bol %1 :</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="435"/>
-        <source>Food in bowl %1</source>
-        <translation>Aliment du bol %1</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="804"/>
-        <source>Bowl %1: %2.</source>
-        <translation>Bol %1 : %2.</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="441"/>
+        <location filename="../app/foodnamesbox.cpp" line="40"/>
         <source>Send &amp;names</source>
         <translation>Envoyer les &amp;noms</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="442"/>
+        <location filename="../app/foodnamesbox.cpp" line="41"/>
         <source>Send the changed food names to the robot</source>
         <translation>Envoyer au robot les noms d&apos;aliments modifiés</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="444"/>
+        <location filename="../app/trybox.cpp" line="75"/>
         <source>Try it</source>
         <translation>Essayer</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="445"/>
+        <location filename="../app/trybox.cpp" line="76"/>
         <source>Tr&amp;y speed:</source>
         <translation>Vitesse d&apos;&amp;essai :</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="446"/>
+        <location filename="../app/trybox.cpp" line="77"/>
         <source> deg/s</source>
         <translation> °/s</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="447"/>
+        <location filename="../app/trybox.cpp" line="78"/>
         <source>Speed for trying</source>
         <translation>Vitesse pour les essais</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="448"/>
+        <location filename="../app/trybox.cpp" line="79"/>
         <source>&amp;Go to the chosen pose</source>
         <translation>&amp;Aller à la pose choisie</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="449"/>
+        <location filename="../app/trybox.cpp" line="80"/>
         <source>Go slowly to the chosen pose</source>
         <translation>Aller lentement à la pose choisie</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="450"/>
+        <location filename="../app/trybox.cpp" line="81"/>
         <source>&amp;Bowl:</source>
         <translation>B&amp;ol :</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="453"/>
+        <location filename="../app/trybox.cpp" line="84"/>
         <source>Try a &amp;whole cycle</source>
         <translation>Essayer un cycle &amp;complet</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="573"/>
+        <location filename="../app/trybox.cpp" line="106"/>
         <source>Bowl %1</source>
         <translation>Bol %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="452"/>
+        <location filename="../app/trybox.cpp" line="83"/>
         <source>Bowl to try</source>
         <translation>Bol à essayer</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="436"/>
-        <source>Up to %1 letters a-z, spaces and hyphens; not a command word such as &quot;stop&quot;, and not another bowl&apos;s name. Enter sends the changed names</source>
-        <translation>Jusqu’à %1 lettres a-z, espaces et traits d’union ; aucun ordre comme « stop », pas le nom d’un autre bol. Entrée envoie les noms modifiés</translation>
-    </message>
-    <message>
-        <location filename="../app/teachpanel.cpp" line="454"/>
+        <location filename="../app/trybox.cpp" line="85"/>
         <source>Try a whole feeding cycle slowly</source>
         <translation>Essayer lentement un cycle de repas complet</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="455"/>
+        <location filename="../app/trybox.cpp" line="86"/>
         <source>&amp;Keep on the robot</source>
         <translation>Conserver sur le robo&amp;t</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="456"/>
+        <location filename="../app/trybox.cpp" line="87"/>
         <source>Store everything the robot holds now in its memory</source>
         <translation>Enregistrer dans sa mémoire tout ce que le robot contient maintenant</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="457"/>
+        <location filename="../app/trybox.cpp" line="88"/>
         <source>A try lowers the robot&apos;s speed to the try speed, runs the pose or the cycle, and puts the speed back when it is over (the cycle is done, the move arrived, or the arm is idle again). Stop works as always.</source>
         <translation>Un essai abaisse la vitesse du robot à la vitesse d&apos;essai, exécute la pose ou le cycle, puis rétablit la vitesse une fois terminé (cycle achevé, mouvement arrivé ou bras de nouveau inactif). Arrêter fonctionne comme toujours.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="496"/>
+        <location filename="../app/teachpanel.cpp" line="172"/>
         <source>No robot connected: connect one to teach it.</source>
         <translation>Aucun robot connecté : connectez-en un pour lui apprendre des poses.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="500"/>
+        <location filename="../app/teachpanel.cpp" line="176"/>
         <source>Connecting to the robot…</source>
         <translation>Connexion au robot…</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="503"/>
+        <location filename="../app/teachpanel.cpp" line="179"/>
         <source>This robot&apos;s firmware does not speak this console&apos;s protocol: see the connection.</source>
         <translation>Le micrologiciel de ce robot ne parle pas le protocole de cette console : voir la connexion.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="507"/>
+        <location filename="../app/teachpanel.cpp" line="183"/>
         <source>Waiting for the robot&apos;s status…</source>
         <translation>En attente de l&apos;état du robot…</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="509"/>
+        <location filename="../app/teachpanel.cpp" line="185"/>
         <source>The robot is starting up (a slow move to rest); jogging works once it is done.</source>
         <translation>Le robot démarre (un déplacement lent vers le repos) ; le déplacement pas à pas fonctionnera une fois le démarrage terminé.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="511"/>
+        <location filename="../app/teachpanel.cpp" line="187"/>
         <source>Ready. Selected joint: %1.</source>
         <translation>Prêt. Articulation sélectionnée : %1.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="524"/>
+        <location filename="../app/jointjogbox.cpp" line="150"/>
         <source>%1°</source>
         <translation>%1°</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="535"/>
+        <location filename="../app/spoonjogbox.cpp" line="117"/>
         <source>Spoon tip: x %1, y %2, z %3 in; pitch %4° (0 is level)</source>
         <translation>Pointe de la cuillère : x %1, y %2, z %3 po ; inclinaison %4° (0 = à plat)</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="551"/>
+        <location filename="../app/teachpanel.cpp" line="217"/>
         <source>The robot stopped jogging: the jog lines stopped coming in time.</source>
         <translation>Le robot a arrêté le déplacement pas à pas : les lignes de déplacement ne sont pas arrivées à temps.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="587"/>
+        <location filename="../app/posesavebox.cpp" line="85"/>
         <source>The robot holds: %1</source>
         <translation>Le robot contient : %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="65"/>
+        <location filename="../app/teachpanel.cpp" line="42"/>
         <source>Joint %1 is at its limit.</source>
         <translation>L&apos;articulation %1 est en butée.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="66"/>
+        <location filename="../app/teachpanel.cpp" line="43"/>
         <source>The robot refused the jog: %1</source>
         <translation>Le robot a refusé le déplacement pas à pas : %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="63"/>
+        <location filename="../app/teachpanel.cpp" line="40"/>
         <source>The robot refused the move: %1</source>
         <translation>Le robot a refusé le mouvement : %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="751"/>
+        <location filename="../app/spoonjogbox.cpp" line="155"/>
         <source>Not moved: %1</source>
         <translation>Non déplacé : %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="776"/>
+        <location filename="../app/posesavebox.cpp" line="101"/>
         <source>Not saved: %1</source>
         <translation>Non mémorisée : %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="779"/>
+        <location filename="../app/posesavebox.cpp" line="104"/>
         <source>Saved the present pose as &quot;%1&quot; on the robot.</source>
         <translation>Pose actuelle mémorisée sous « %1 » sur le robot.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="816"/>
+        <location filename="../app/foodnamesbox.cpp" line="68"/>
         <source>The robot has these names already.</source>
         <translation>Le robot a déjà ces noms.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="824"/>
+        <location filename="../app/foodnamesbox.cpp" line="76"/>
         <source>Food names not sent: %1</source>
         <translation>Noms d’aliments non envoyés : %1</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="831"/>
+        <location filename="../app/foodnamesbox.cpp" line="83"/>
         <source>bowl %1 &quot;%2&quot;</source>
         <translation>bol %1 « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="832"/>
+        <location filename="../app/foodnamesbox.cpp" line="84"/>
         <source>The robot has the food names: %1.</source>
         <translation>Le robot a les noms d’aliments : %1.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="847"/>
+        <location filename="../app/trybox.cpp" line="141"/>
         <source>Stored: the robot keeps what it holds now after power-off.</source>
         <translation>Enregistré : le robot conserve ce qu&apos;il contient maintenant, même après extinction.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="848"/>
+        <location filename="../app/trybox.cpp" line="142"/>
         <source>Not stored: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
@@ -2716,22 +3667,22 @@ Logiciel libre.</translation>
 <context>
     <name>spoonful::ui::TracePlot</name>
     <message>
-        <location filename="../app/traceplot.cpp" line="287"/>
+        <location filename="../app/traceplot.cpp" line="266"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/traceplot.cpp" line="342"/>
+        <location filename="../app/traceplot.cpp" line="320"/>
         <source>now</source>
         <translation>maintenant</translation>
     </message>
     <message>
-        <location filename="../app/traceplot.cpp" line="342"/>
+        <location filename="../app/traceplot.cpp" line="320"/>
         <source>-%1 s</source>
         <translation>-%1 s</translation>
     </message>
     <message>
-        <location filename="../app/traceplot.cpp" line="361"/>
+        <location filename="../app/traceplot.cpp" line="339"/>
         <source>%1 %2</source>
         <translation>%1 %2</translation>
     </message>
