@@ -14,10 +14,10 @@ Parsed parse(const char *text, uint8_t length)
     Parsed r = {};
     uint8_t i = 1; // skip '$'
     r.name.p = text + i;
-    while (i < length && !isSpace(text[i]) && text[i] != '=')
+    while (i < length && !isSpace(text[i]) && text[i] != proto::kAssign)
         ++i;
     r.name.n = static_cast<uint8_t>(text + i - r.name.p);
-    if (i < length && text[i] == '=') {
+    if (i < length && text[i] == proto::kAssign) {
         r.assign = true;
         r.value.p = text + i + 1;
         r.value.n = static_cast<uint8_t>(length - i - 1);

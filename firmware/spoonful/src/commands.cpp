@@ -112,6 +112,11 @@ void CommandRun::command(const LineInput::Line &line)
         r_.report().error(e);
 }
 
+namespace {
+// The command letters are protocol.h's; the dispatch compares them folded to lower case.
+constexpr char cmd(char letter) { return static_cast<char>(letter | 0x20); }
+} // namespace
+
 Error CommandRun::run(const Parsed &p)
 {
     const Token &n = p.name;
@@ -120,11 +125,14 @@ Error CommandRun::run(const Parsed &p)
         return setting(p);
     const char c = n.n > 0 ? lower(n.p[0]) : 0;
     if (n.n == 2) // the only two-letter command
-        return c == 'j' && lower(n.p[1]) == 'p' ? jog(p) : Error::UnknownCommand;
+        return c == cmd(proto::kCmdJog) && lower(n.p[1]) == cmd(proto::kCmdJogPoseSecond) ? jog(p)
+                                                                                   : Error::UnknownCommand;
     // One switch on the letter, and one check for the commands that take no arguments: the
     // cheapest dispatch in the Uno's flash.
     switch (c) {
-    case 'v': case 's': case 'x': case 'r': case 'h': case 'w': case 'l': case 'd':
+    case cmd(proto::kCmdVersion): case cmd(proto::kCmdStatus): case cmd(proto::kCmdStop):
+    case cmd(proto::kCmdResume): case cmd(proto::kCmdHome): case cmd(proto::kCmdSave):
+    case cmd(proto::kCmdLoad): case cmd(proto::kCmdDefaults):
         if (p.count != 0)
             return Error::Malformed;
         break;
@@ -132,21 +140,21 @@ Error CommandRun::run(const Parsed &p)
         break;
     }
     switch (c) {
-    case 'v': return version();
-    case 's': return status();
-    case 'p': return pose(p);
-    case 'j': return jog(p);
-    case 'x':
+    case cmd(proto::kCmdVersion): return version();
+    case cmd(proto::kCmdStatus): return status();
+    case cmd(proto::kCmdPose): return pose(p);
+    case cmd(proto::kCmdJog): return jog(p);
+    case cmd(proto::kCmdStop):
         r_.stop(now_);
         return Error::None;
-    case 'r': {
+    case cmd(proto::kCmdResume): {
         Error e = f.resume(now_);
         if (e == Error::None)
             r_.report().event(Event::Resume);
         return e;
     }
-    case 'h': return f.home(now_);
-    case 't': {
+    case cmd(proto::kCmdHome): return f.home(now_);
+    case cmd(proto::kCmdTelemetry): {
         int32_t hz;
         if (p.count != 1 || !proto::parseInt(p.args[0].p, p.args[0].n, hz))
             return Error::Malformed;
@@ -155,7 +163,7 @@ Error CommandRun::run(const Parsed &p)
         r_.setTelemetryRate(static_cast<uint8_t>(hz));
         return Error::None;
     }
-    case 'f': {
+    case cmd(proto::kCmdFeed): {
         int32_t bowl;
         if (p.count != 1 || !proto::parseInt(p.args[0].p, p.args[0].n, bowl))
             return Error::Malformed;
@@ -163,18 +171,18 @@ Error CommandRun::run(const Parsed &p)
             return Error::OutOfRange;
         return f.feed(static_cast<uint8_t>(bowl - 1), now_);
     }
-    case 'g': {
+    case cmd(proto::kCmdGo): {
         if (p.count != 1)
             return Error::Malformed;
         int8_t slot = proto::parseSlot(p.args[0].p, p.args[0].n);
         return slot < 0 ? Error::OutOfRange : f.goTo(static_cast<uint8_t>(slot), now_);
     }
-    case 'w':
+    case cmd(proto::kCmdSave):
         // EEPROM writes take 3.4 ms a byte and block: only while the arm stands still.
         if (r_.motion().moving())
             return Error::Busy;
         return r_.store().save(r_.hal()) ? Error::None : Error::StoreFailed;
-    case 'l':
+    case cmd(proto::kCmdLoad):
         if (!editable() || r_.motion().moving())
             return Error::Busy;
         // Check before touching the settings in RAM: a bad store must not cost the edits.
@@ -183,7 +191,7 @@ Error CommandRun::run(const Parsed &p)
         if (!r_.store().keepsAbove(r_.hal(), true, r_.motion().output()))
             return Error::BelowTable;
         return r_.store().load(r_.hal()) == StoreStatus::Ok ? Error::None : Error::StoreFailed;
-    case 'd':
+    case cmd(proto::kCmdDefaults):
         if (!editable())
             return Error::Busy;
         if (!r_.store().keepsAbove(r_.hal(), false, r_.motion().output()))
@@ -195,17 +203,23 @@ Error CommandRun::run(const Parsed &p)
     }
 }
 
+// The data lines' words and field names are protocol.h's (kWordProduct, kVersionFields,
+// kStatusFields), so the console reads them from the same definition.
 Error CommandRun::version()
 {
+    using proto::VersionField;
     Report &out = r_.report();
-    out.start('$');
-    out.add(SF_STR("V spoonful proto="));
+    out.start(proto::kCommandStart);
+    out.addChar(proto::kCmdVersion);
+    out.addChar(' ');
+    out.add(proto::kWordProduct);
+    out.addField(proto::kVersionFields, uint8_t(VersionField::Proto));
     out.addInt(proto::kVersion);
-    out.add(SF_STR(" fw="));
+    out.addField(proto::kVersionFields, uint8_t(VersionField::Firmware));
     out.add(kFirmwareVersion);
-    out.add(SF_STR(" bowls="));
+    out.addField(proto::kVersionFields, uint8_t(VersionField::Bowls));
     out.addInt(proto::kMaxBowls);
-    out.add(SF_STR(" slots="));
+    out.addField(proto::kVersionFields, uint8_t(VersionField::Slots));
     out.addInt(proto::kSlots);
     out.send();
     return Error::None;
@@ -213,21 +227,23 @@ Error CommandRun::version()
 
 Error CommandRun::status()
 {
+    using proto::StatusField;
     proto::Telemetry t;
     r_.telemetry(t, now_);
     Report &out = r_.report();
-    out.start('$');
-    out.add(SF_STR("S state="));
+    out.start(proto::kCommandStart);
+    out.addChar(proto::kCmdStatus);
+    out.addField(proto::kStatusFields, uint8_t(StatusField::State));
     out.addChar(static_cast<char>(t.state));
-    out.add(SF_STR(" j="));
+    out.addField(proto::kStatusFields, uint8_t(StatusField::Joints));
     for (uint8_t j = 0; j < proto::kJoints; ++j) {
         if (j)
             out.addChar(',');
         out.addDeci(t.joints[j]);
     }
-    out.add(SF_STR(" z="));
+    out.addField(proto::kStatusFields, uint8_t(StatusField::Z));
     out.addInt(t.z);
-    out.add(SF_STR(" flags="));
+    out.addField(proto::kStatusFields, uint8_t(StatusField::Flags));
     out.addInt(t.flags);
     out.send();
     return Error::None;
@@ -257,10 +273,10 @@ Error CommandRun::setting(const Parsed &p)
     if (!p.assign) {
         if (p.count != 0)
             return Error::Malformed;
-        char name[10];
-        out.start('$');
+        char name[proto::kSettingNameSize + 1];
+        out.start(proto::kCommandStart);
         out.addRam(name, proto::settingName(which, name));
-        out.addChar('=');
+        out.addChar(proto::kAssign);
         if (food)
             out.addRam(s.foods[bowl], proto::kFoodNameMax);
         else
@@ -316,10 +332,11 @@ Error CommandRun::pose(const Parsed &p)
     SettingsStore &store = r_.store();
     Settings &s = store.edit();
     if (p.count == 1) {
-        char name[12];
+        char name[proto::kSlotNameSize];
         Report &out = r_.report();
-        out.start('$');
-        out.add(SF_STR("P "));
+        out.start(proto::kCommandStart);
+        out.addChar(proto::kCmdPose);
+        out.addChar(' ');
         out.addRam(name, proto::slotName(static_cast<uint8_t>(slot), name));
         for (uint8_t j = 0; j < proto::kJoints; ++j) {
             out.addChar(' ');
@@ -329,7 +346,7 @@ Error CommandRun::pose(const Parsed &p)
         return Error::None;
     }
     int16_t pose[proto::kJoints];
-    bool here = p.count == 2 && is(p.args[1], SF_STR("here"));
+    bool here = p.count == 2 && is(p.args[1], proto::kWordHere);
     if (here) {
         for (uint8_t j = 0; j < proto::kJoints; ++j)
             pose[j] = r_.motion().output()[j];

@@ -45,12 +45,12 @@ bool LineInput::push(int16_t in, uint32_t now)
         if (b == ' ' || b == '\t')
             return false;
         started_ = true;
-        line_.kind = b == '$' ? Kind::Command : Kind::Voice;
-        if (b == '*') {
+        line_.kind = b == proto::kCommandStart ? Kind::Command : Kind::Voice;
+        if (b == proto::kPhraseStart) {
             starred_ = true;
             return false; // the framing is not part of the phrase
         }
-    } else if (starred_ && (b == '#' || b == '.')) {
+    } else if (starred_ && (b == proto::kPhraseEnd || b == proto::kPhraseEndDot)) {
         return finish();
     }
     if (b == 0 || (b < 0x20 && b != '\t') || b == 0x7F || (b >= 0x80 && line_.kind == Kind::Command))
