@@ -97,14 +97,13 @@ MainWindow::MainWindow(QWidget *parent)
         const RobotEvent e = describeEvent(text);
         const bool tell = e.kind == RobotEvent::Kind::Close || e.kind == RobotEvent::Kind::Boot ||
                           e.kind == RobotEvent::Kind::Fault || e.kind == RobotEvent::Kind::Reset ||
-                          (e.kind == RobotEvent::Kind::Cycle && (e.what == QLatin1String("close") ||
-                                                                  e.what == QLatin1String("abort")));
+                          e.isCycle(proto::CycleEvent::Close) || e.isCycle(proto::CycleEvent::Abort);
         if (!tell || e.words.isEmpty())
             return;
         // A cycle cut short by a reset or a restart is told with its cause, whichever comes first.
         const QString shown = statusBar()->currentMessage();
         const bool cause = e.kind == RobotEvent::Kind::Boot || e.kind == RobotEvent::Kind::Reset;
-        const bool abort = e.kind == RobotEvent::Kind::Cycle && e.what == QLatin1String("abort");
+        const bool abort = e.isCycle(proto::CycleEvent::Abort);
         QString said = e.words + QLatin1Char('.');
         if ((abort && lastEventWasCause_) || (cause && lastEventWasAbort_))
             said = shown + QLatin1Char(' ') + said;

@@ -80,7 +80,7 @@ void SlowTry::onTelemetry(const proto::Telemetry &t)
 void SlowTry::onEvent(const QString &text)
 {
     const RobotEvent e = describeEvent(text);
-    if (running_ && (endsCycle(e) || (e.kind == RobotEvent::Kind::Move && e.what == QLatin1String("done")) ||
+    if (running_ && (endsCycle(e) || e.is(proto::Event::MoveDone) ||
                      e.kind == RobotEvent::Kind::Reset || e.kind == RobotEvent::Kind::Close))
         finish();
 }
