@@ -28,7 +28,8 @@ QString joinedAllowed(Setting s)
             if (validValue(s, v))
                 allowed << QString::number(v);
     if (!allowed.isEmpty() && allowed.size() < r.max - r.min + 1)
-        return allowed.join(QLatin1String(" or "));
+        return allowed.join(QCoreApplication::translate("spoonful::Profile", " or ",
+                                                        "between the values a setting allows: 1 or -1"));
     return {};
 }
 
@@ -93,10 +94,8 @@ QString formatTenths(int tenths)
 {
     const qint64 t = tenths;
     const qint64 a = t < 0 ? -t : t;
-    return QCoreApplication::translate("spoonful::Profile", "%1%2.%3")
-        .arg(t < 0 ? QCoreApplication::translate("spoonful::Profile", "-") : QString())
-        .arg(a / 10)
-        .arg(a % 10);
+    // Not translated: profiles' JSON is written with it, and a file must read the same anywhere.
+    return QStringLiteral("%1%2.%3").arg(t < 0 ? QStringLiteral("-") : QString()).arg(a / 10).arg(a % 10);
 }
 
 QString formatPose(const Profile::Pose &p)
