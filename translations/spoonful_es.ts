@@ -585,66 +585,62 @@
 <context>
     <name>spoonful::Profile</name>
     <message>
-        <location filename="../core/profile.cpp" line="38"/>
-        <location filename="../core/profile.cpp" line="220"/>
+        <location filename="../core/profile.cpp" line="39"/>
+        <location filename="../core/profile.cpp" line="219"/>
         <location filename="../core/profilereader.cpp" line="216"/>
         <source>setting %1</source>
         <translation>ajuste %1</translation>
     </message>
     <message>
-        <location filename="../core/profile.cpp" line="42"/>
+        <location filename="../core/profile.cpp" line="43"/>
         <source>%1: %2 is not %3</source>
         <translation>%1: %2 no es %3</translation>
     </message>
     <message>
-        <location filename="../core/profile.cpp" line="46"/>
+        <location filename="../core/profile.cpp" line="47"/>
         <source>%1: %2 is outside %3 to %4</source>
         <translation>%1: %2 está fuera del intervalo de %3 a %4</translation>
     </message>
     <message>
-        <location filename="../core/profile.cpp" line="96"/>
-        <source>%1%2.%3</source>
-        <translation>%1%2.%3</translation>
+        <location filename="../core/profile.cpp" line="31"/>
+        <source> or </source>
+        <comment>between the values a setting allows: 1 or -1</comment>
+        <translation> o </translation>
     </message>
     <message>
-        <location filename="../core/profile.cpp" line="97"/>
-        <source>-</source>
-        <translation>-</translation>
-    </message>
-    <message>
-        <location filename="../core/profile.cpp" line="159"/>
-        <location filename="../core/profile.cpp" line="216"/>
+        <location filename="../core/profile.cpp" line="158"/>
+        <location filename="../core/profile.cpp" line="215"/>
         <location filename="../core/profilereader.cpp" line="138"/>
         <source>pose %1</source>
         <translation>pose %1</translation>
     </message>
     <message>
-        <location filename="../core/profile.cpp" line="163"/>
+        <location filename="../core/profile.cpp" line="162"/>
         <source>%1: joint %2 is %3, beyond %4</source>
         <translation>%1: la articulación %2 está en %3, por encima de %4</translation>
     </message>
     <message>
-        <location filename="../core/profile.cpp" line="169"/>
+        <location filename="../core/profile.cpp" line="168"/>
         <source>%1: joint %2 is %3, below %4</source>
         <translation>%1: la articulación %2 está en %3, por debajo de %4</translation>
     </message>
     <message>
-        <location filename="../core/profile.cpp" line="176"/>
+        <location filename="../core/profile.cpp" line="175"/>
         <source>%1: refused by the firmware&apos;s pose check</source>
         <translation>%1: rechazada por la comprobación de poses del firmware</translation>
     </message>
     <message>
-        <location filename="../core/profile.cpp" line="185"/>
+        <location filename="../core/profile.cpp" line="184"/>
         <source>food %1: &quot;%2&quot; is not a food name (up to %3 of a-z, space and -, no space at either end)</source>
         <translation>comida %1: «%2» no es un nombre de comida (hasta %3 caracteres entre a-z, espacio y -, sin espacio al principio ni al final)</translation>
     </message>
     <message>
-        <location filename="../core/profile.cpp" line="197"/>
+        <location filename="../core/profile.cpp" line="196"/>
         <source>food %1: &quot;%2&quot;: %3</source>
         <translation>comida %1: «%2»: %3</translation>
     </message>
     <message>
-        <location filename="../core/profile.cpp" line="226"/>
+        <location filename="../core/profile.cpp" line="225"/>
         <source>food %1</source>
         <translation>comida %1</translation>
     </message>
@@ -1732,52 +1728,52 @@
         <translation>Empareje el módulo del robot una vez (PIN 1234) y después conéctese.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="131"/>
+        <location filename="../app/connectpanel.cpp" line="115"/>
         <source>Type the serial port&apos;s name first, e.g. /dev/ttyACM0, /dev/ttyUSB0 or /dev/rfcomm0.</source>
         <translation>Escriba primero el nombre del puerto serie, p. ej. /dev/ttyACM0, /dev/ttyUSB0 o /dev/rfcomm0.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="150"/>
+        <location filename="../app/connectpanel.cpp" line="128"/>
         <source>That is not a Bluetooth address: it has six pairs of hex digits, e.g. 98:D3:31:FB:2C:11.</source>
         <translation>Eso no es una dirección Bluetooth: tiene seis pares de dígitos hexadecimales, p. ej. 98:D3:31:FB:2C:11.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="262"/>
+        <location filename="../app/connectpanel.cpp" line="224"/>
         <source>Disconnected</source>
         <translation>Desconectado</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="264"/>
+        <location filename="../app/connectpanel.cpp" line="226"/>
         <source>Connecting</source>
         <translation>Conectando</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="266"/>
+        <location filename="../app/connectpanel.cpp" line="228"/>
         <source>Handshaking</source>
         <translation>Negociando</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="268"/>
+        <location filename="../app/connectpanel.cpp" line="230"/>
         <source>Syncing</source>
         <translation>Sincronizando</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="270"/>
+        <location filename="../app/connectpanel.cpp" line="232"/>
         <source>Ready</source>
         <translation>Listo</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="272"/>
+        <location filename="../app/connectpanel.cpp" line="234"/>
         <source>Incompatible</source>
         <translation>Incompatible</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="284"/>
+        <location filename="../app/connectpanel.cpp" line="246"/>
         <source>Not connected. Choose a robot below.</source>
         <translation>Sin conexión. Elija un robot abajo.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/connectpanel.cpp" line="288"/>
+        <location filename="../app/connectpanel.cpp" line="250"/>
         <source>Trying %1 again in %n s (attempt %2).</source>
         <translation>
             <numerusform>Nuevo intento con %1 dentro de %n s (intento %2).</numerusform>
@@ -1785,53 +1781,53 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="291"/>
+        <location filename="../app/connectpanel.cpp" line="253"/>
         <source>%1 is closed.</source>
         <translation>%1 está cerrado.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="294"/>
+        <location filename="../app/connectpanel.cpp" line="256"/>
         <source>Opening %1 ...</source>
         <translation>Abriendo %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="296"/>
+        <location filename="../app/connectpanel.cpp" line="258"/>
         <source>Checking which firmware %1 runs ...</source>
         <translation>Comprobando qué firmware ejecuta %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="298"/>
+        <location filename="../app/connectpanel.cpp" line="260"/>
         <source>Reading the settings and poses of %1 ...</source>
         <translation>Leyendo los ajustes y las posturas de %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="300"/>
+        <location filename="../app/connectpanel.cpp" line="262"/>
         <source>Connected to %1, firmware %2.</source>
         <translation>Conectado a %1, firmware %2.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="302"/>
+        <location filename="../app/connectpanel.cpp" line="264"/>
         <source>The console sends nothing to %1: its firmware speaks another protocol.</source>
         <translation>La consola no envía nada a %1: su firmware habla otro protocolo.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="311"/>
-        <location filename="../app/connectpanel.cpp" line="312"/>
+        <location filename="../app/connectpanel.cpp" line="273"/>
+        <location filename="../app/connectpanel.cpp" line="274"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="327"/>
+        <location filename="../app/connectpanel.cpp" line="289"/>
         <source>Nothing will be sent to this robot until its firmware matches.</source>
         <translation>No se enviará nada a este robot hasta que su firmware coincida.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="329"/>
+        <location filename="../app/connectpanel.cpp" line="291"/>
         <source>The console keeps trying by itself. To use another robot, choose it below.</source>
         <translation>La consola sigue intentándolo por sí sola. Para usar otro robot, elíjalo abajo.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="332"/>
+        <location filename="../app/connectpanel.cpp" line="294"/>
         <source>Choose a robot below to try again.</source>
         <translation>Elija un robot abajo para volver a intentarlo.</translation>
     </message>
@@ -2332,22 +2328,22 @@
         <translation>Parada enviada.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="116"/>
+        <location filename="../app/mainwindow.cpp" line="115"/>
         <source>Resumed.</source>
         <translation>Reanudado.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="116"/>
+        <location filename="../app/mainwindow.cpp" line="115"/>
         <source>Not resumed: %1.</source>
         <translation>No reanudado: %1.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="197"/>
+        <location filename="../app/mainwindow.cpp" line="196"/>
         <source>Keyboard</source>
         <translation>Teclado</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="198"/>
+        <location filename="../app/mainwindow.cpp" line="197"/>
         <source>Esc: Stop, from anywhere, even while typing.
 Space: Stop, except in a text field, where it types a space.
 Enter: press the focused button (Space is Stop).
@@ -2362,12 +2358,12 @@ Ctrl+1 ... Ctrl+6: Conectar, En directo, Enseñar, Ajustes, Voz, Tráfico.
 Tab, Mayús+Tab: pasar de un control a otro; Alt + letra subrayada: ese control.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="206"/>
+        <location filename="../app/mainwindow.cpp" line="205"/>
         <source>About Spoonful Console</source>
         <translation>Acerca de Spoonful Console</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="207"/>
+        <location filename="../app/mainwindow.cpp" line="206"/>
         <source>Spoonful Console
 
 Teach, watch and relay voice to a Spoonful feeding robot, or to the simulated one.
@@ -2378,117 +2374,117 @@ Enseñe, vigile y transmita la voz a un robot de alimentación Spoonful, o al si
 Software libre.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="215"/>
+        <location filename="../app/mainwindow.cpp" line="214"/>
         <source>Spoonful Console</source>
         <translation>Spoonful Console</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="216"/>
+        <location filename="../app/mainwindow.cpp" line="215"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="216"/>
+        <location filename="../app/mainwindow.cpp" line="215"/>
         <source>Live</source>
         <translation>En directo</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="216"/>
+        <location filename="../app/mainwindow.cpp" line="215"/>
         <source>Teach</source>
         <translation>Enseñar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="216"/>
+        <location filename="../app/mainwindow.cpp" line="215"/>
         <source>Settings</source>
         <translation>Ajustes</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="217"/>
+        <location filename="../app/mainwindow.cpp" line="216"/>
         <source>Voice</source>
         <translation>Voz</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="217"/>
+        <location filename="../app/mainwindow.cpp" line="216"/>
         <source>Traffic</source>
         <translation>Tráfico</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="220"/>
+        <location filename="../app/mainwindow.cpp" line="219"/>
         <source>%1 (Ctrl+%2)</source>
         <translation>%1 (Ctrl+%2)</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="223"/>
+        <location filename="../app/mainwindow.cpp" line="222"/>
         <source>Views</source>
         <translation>Vistas</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="224"/>
+        <location filename="../app/mainwindow.cpp" line="223"/>
         <source>Connection status</source>
         <translation>Estado de la conexión</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="226"/>
+        <location filename="../app/mainwindow.cpp" line="225"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="227"/>
+        <location filename="../app/mainwindow.cpp" line="226"/>
         <source>&amp;Stop</source>
         <translation>&amp;Parar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="227"/>
+        <location filename="../app/mainwindow.cpp" line="226"/>
         <source>Esc, Space</source>
         <translation>Esc, Espacio</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="228"/>
+        <location filename="../app/mainwindow.cpp" line="227"/>
         <source>R&amp;esume</source>
         <translation>R&amp;eanudar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="229"/>
+        <location filename="../app/mainwindow.cpp" line="228"/>
         <source>Connect to the s&amp;imulated robot</source>
         <translation>Conectar al robot s&amp;imulado</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="230"/>
+        <location filename="../app/mainwindow.cpp" line="229"/>
         <source>&amp;Disconnect</source>
         <translation>&amp;Desconectar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="231"/>
+        <location filename="../app/mainwindow.cpp" line="230"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="232"/>
+        <location filename="../app/mainwindow.cpp" line="231"/>
         <source>&amp;View</source>
         <translation>&amp;Vista</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="233"/>
+        <location filename="../app/mainwindow.cpp" line="232"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="234"/>
+        <location filename="../app/mainwindow.cpp" line="233"/>
         <source>&amp;System language</source>
         <translation>Idioma del &amp;sistema</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="235"/>
+        <location filename="../app/mainwindow.cpp" line="234"/>
         <source>&amp;Help</source>
         <translation>Ay&amp;uda</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="236"/>
+        <location filename="../app/mainwindow.cpp" line="235"/>
         <source>&amp;Keyboard</source>
         <translation>&amp;Teclado</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="237"/>
+        <location filename="../app/mainwindow.cpp" line="236"/>
         <source>&amp;About</source>
         <translation>&amp;Acerca de</translation>
     </message>

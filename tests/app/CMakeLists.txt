@@ -12,6 +12,10 @@ spoonful_add_test(NAME tst_livepanel SOURCES tst_livepanel.cpp LIBS spoonful_app
 spoonful_add_test(NAME tst_teachpanel SOURCES tst_teachpanel.cpp LIBS spoonful_app Qt6::Widgets)
 spoonful_add_test(NAME tst_settingspanel SOURCES tst_settingspanel.cpp LIBS spoonful_app Qt6::Widgets)
 spoonful_add_test(NAME tst_voicepanel SOURCES tst_voicepanel.cpp LIBS spoonful_app Qt6::Widgets)
+# The whole console in Spanish: no English sentence from core on screen.
+spoonful_add_test(NAME tst_spanish SOURCES tst_spanish.cpp LIBS spoonful_app Qt6::Widgets TIMEOUT 120)
+target_compile_definitions(tst_spanish PRIVATE
+  SPOONFUL_TS_ES="${CMAKE_SOURCE_DIR}/translations/spoonful_es.ts")
 spoonful_add_test(NAME tst_panelparts SOURCES tst_panelparts.cpp LIBS spoonful_app Qt6::Widgets)
 # Pairing from the Bluetooth box through the console's agent, against a mock BlueZ.
 spoonful_add_test(NAME tst_pairing SOURCES tst_pairing.cpp LIBS spoonful_app Qt6::Widgets TIMEOUT 120)
