@@ -2,7 +2,7 @@
 //
 // fk takes the paper's DH joint angles (or servo degrees with --servo) and prints where the
 // spoon tip is; ik goes the other way and prints every solution core's inverse kinematics
-// finds. Both use core/kinematics.h, the model the console checks taught poses with.
+// finds. Both use core/armgeometry.h, the model the console checks taught poses with.
 #include <QJsonArray>
 
 #include <cmath>

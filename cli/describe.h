@@ -1,6 +1,6 @@
 // describe.h - the robot's state in words and JSON for spoonful-cli, and the cycle check it runs.
 // The rules themselves (the taught cycle, the bowls using a slot, the calibration held in the
-// settings) are core's (consolemodel.h, kinematics.h): the console and the CLI check the same.
+// settings) are core's (consolemodel.h, armgeometry.h): the console and the CLI check the same.
 #ifndef SPOONFUL_CLI_DESCRIBE_H
 #define SPOONFUL_CLI_DESCRIBE_H
 
