@@ -3,6 +3,8 @@
 
 #include <QMetaObject>
 
+#include <utility>
+
 namespace spoonful {
 
 const QBluetoothUuid BluetoothLink::kSerialPortUuid(
@@ -80,6 +82,7 @@ void BluetoothLink::open()
         return;
     state_ = State::Opening;
     triedDiscovery_ = false;
+    channelOneWhy_.clear();
     const quint64 generation = ++generation_;
     QMetaObject::invokeMethod(this, [this, generation] { start(generation); },
                               Qt::QueuedConnection);
@@ -150,6 +153,7 @@ void BluetoothLink::onConnected()
         return;
     openTimer_.stop();
     state_ = State::Open;
+    channelOneWhy_.clear();
     emit opened();
 }
 
@@ -189,6 +193,12 @@ void BluetoothLink::onSocketError(QBluetoothSocket::SocketError error, const QSt
         return fail(Failure::Lost, tr("The Bluetooth link to %1 was lost (%2): out of range, "
                                       "switched off, or the robot was reset.").arg(who(), text));
 
+    if (!channelOneWhy_.isEmpty()) {
+        const QString why = std::exchange(channelOneWhy_, QString());
+        return fail(Failure::ServiceNotFound,
+                    tr("%1 Channel %2, where the HC-06 serves, did not answer either (%3).")
+                        .arg(why).arg(kHc06Channel).arg(text));
+    }
     if (error == QBluetoothSocket::SocketError::ServiceNotFoundError && !triedDiscovery_) {
         // The stack could not resolve the SPP UUID by itself (some stacks and some clones):
         // ask the device for its service records and use the channel found there.
@@ -252,10 +262,9 @@ void BluetoothLink::onServicesDiscovered(const QList<RfcommService> &services)
         }
     }
     if (channel < 0 || channel > 30) // RFCOMM channels are 1-30
-        return fail(Failure::ServiceNotFound,
-                    tr("%1 offers no serial port service (service discovery found %n "
-                       "service(s), none a serial port): is it the robot's Bluetooth module (an "
-                       "HC-06)?", nullptr, int(services.size())).arg(who()));
+        return tryChannelOne(tr("%1 offers no serial port service (service discovery found %n "
+                                "service(s), none a serial port): is it the robot's Bluetooth "
+                                "module (an HC-06)?", nullptr, int(services.size())).arg(who()));
     discoveredChannel_ = channel;
     connectSocket(true, quint16(channel));
 }
@@ -265,9 +274,18 @@ void BluetoothLink::onDiscoveryFailed(const QString &text)
     if (!discovering_ || state_ != State::Opening)
         return;
     discovering_ = false;
-    fail(Failure::ServiceNotFound,
-         tr("Could not find the serial port service of %1 (%2): is the robot switched on and "
-            "within range?").arg(who(), text));
+    tryChannelOne(tr("Could not find the serial port service of %1 (%2): is the robot switched on "
+                     "and within range?").arg(who(), text));
+}
+
+// Service discovery failed or found nothing (Qt's BlueZ backend needs its sdpscanner helper for
+// it, and some clones answer with no records): the HC-06 serves on RFCOMM channel 1, so that is
+// tried once before the open fails with why.
+void BluetoothLink::tryChannelOne(const QString &why)
+{
+    channelOneWhy_ = why;
+    discoveredChannel_ = kHc06Channel;
+    connectSocket(true, kHc06Channel);
 }
 
 void BluetoothLink::onTimeout()

@@ -45,6 +45,7 @@ public:
     void setOpenTimeout(int ms);
     // The RFCOMM channel found by the last service discovery, -1 if none ran.
     int discoveredChannel() const { return discoveredChannel_; }
+    static constexpr quint16 kHc06Channel = 1; // where the HC-06 serves its serial port
 
 private:
     void start(quint64 generation);
@@ -55,6 +56,7 @@ private:
     void onSocketError(QBluetoothSocket::SocketError error, const QString &text);
     void onServicesDiscovered(const QList<RfcommService> &services);
     void onDiscoveryFailed(const QString &text);
+    void tryChannelOne(const QString &why);
     void onTimeout();
     void dropSocket();
     void fail(Failure why, const QString &message);
@@ -69,6 +71,7 @@ private:
     quint64 generation_ = 0;         // bumped by open() and close(): stale work is dropped
     bool discovering_ = false;
     bool triedDiscovery_ = false;    // one fallback per open()
+    QString channelOneWhy_;          // set while the last resort, channel 1, is being tried
     int discoveredChannel_ = -1;
 };
 

@@ -42,72 +42,77 @@
 <context>
     <name>spoonful::BluetoothLink</name>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="93"/>
+        <location filename="../core/bluetoothlink.cpp" line="96"/>
         <source>No Bluetooth address given: choose the robot&apos;s module (an HC-06) from the paired devices.</source>
         <translation>No se ha indicado ninguna dirección Bluetooth: elija el módulo del robot (un HC-06) entre los dispositivos emparejados.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="98"/>
+        <location filename="../core/bluetoothlink.cpp" line="101"/>
         <source>This computer has no Bluetooth adapter (or it is switched off). Plug in a Bluetooth adapter or switch Bluetooth on, then try again; a USB cable to the robot works too.</source>
         <translation>Este ordenador no tiene adaptador Bluetooth (o está apagado). Conecte un adaptador Bluetooth o active el Bluetooth y vuelva a intentarlo; un cable USB al robot también sirve.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="103"/>
+        <location filename="../core/bluetoothlink.cpp" line="106"/>
         <source>Bluetooth is switched off on this computer. Switch it on (in the system settings, or: bluetoothctl power on), then try again.</source>
         <translation>El Bluetooth está desactivado en este ordenador. Actívelo (en los ajustes del sistema, o con: bluetoothctl power on) y vuelva a intentarlo.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="110"/>
+        <location filename="../core/bluetoothlink.cpp" line="113"/>
         <source>Pair the HC-06 first (PIN 1234 by default): in the system&apos;s Bluetooth settings, or with bluetoothctl: scan on, pair %1, trust %1. Then try again.</source>
         <translation>Empareje primero el HC-06 (PIN 1234 de fábrica): en los ajustes Bluetooth del sistema, o con bluetoothctl: scan on, pair %1, trust %1. Después vuelva a intentarlo.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="164"/>
+        <location filename="../core/bluetoothlink.cpp" line="168"/>
         <source>The Bluetooth link to %1 was lost: out of range, switched off, or the robot was reset.</source>
         <translation>Se perdió el enlace Bluetooth con %1: fuera de alcance, apagado, o el robot se reinició.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="167"/>
+        <location filename="../core/bluetoothlink.cpp" line="171"/>
         <source>%1 closed the connection at once: is a phone connected to it? (The HC-06 takes one connection at a time.)</source>
         <translation>%1 cerró la conexión enseguida: ¿hay un teléfono conectado a él? (El HC-06 solo admite una conexión a la vez.)</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="189"/>
+        <location filename="../core/bluetoothlink.cpp" line="193"/>
         <source>The Bluetooth link to %1 was lost (%2): out of range, switched off, or the robot was reset.</source>
         <translation>Se perdió el enlace Bluetooth con %1 (%2): fuera de alcance, apagado, o el robot se reinició.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="203"/>
+        <location filename="../core/bluetoothlink.cpp" line="199"/>
+        <source>%1 Channel %2, where the HC-06 serves, did not answer either (%3).</source>
+        <translation>%1 El canal %2, en el que responde el HC-06, tampoco contestó (%3).</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="213"/>
         <source>Bluetooth refused the connection to %1 (%2). If your user may not use Bluetooth, add yourself to the bluetooth group: sudo usermod -aG bluetooth $USER, then log in again. If the HC-06 refused the PIN, remove it from the paired devices and pair again (PIN 1234 by default).</source>
         <translation>El Bluetooth rechazó la conexión con %1 (%2). Si su usuario no puede usar el Bluetooth, añádase al grupo bluetooth: sudo usermod -aG bluetooth $USER, y vuelva a iniciar sesión. Si el HC-06 rechazó el PIN, quítelo de los dispositivos emparejados y empareje de nuevo (PIN 1234 de fábrica).</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="210"/>
+        <location filename="../core/bluetoothlink.cpp" line="220"/>
         <source>%1 refused the pairing (%2): remove it from the paired devices and pair again with its PIN (1234 by default).</source>
         <translation>%1 rechazó el emparejamiento (%2): quítelo de los dispositivos emparejados y empareje de nuevo con su PIN (1234 de fábrica).</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="215"/>
+        <location filename="../core/bluetoothlink.cpp" line="225"/>
         <source>No answer from %1: is the robot switched on, within about 10 m, and not connected to a phone? (The HC-06 takes one connection at a time.)</source>
         <translation>%1 no responde: ¿está el robot encendido, a menos de unos 10 m y sin ningún teléfono conectado? (El HC-06 solo admite una conexión a la vez.)</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="220"/>
+        <location filename="../core/bluetoothlink.cpp" line="230"/>
         <source>%1 offers no serial port service: is it the robot&apos;s Bluetooth module (an HC-06)? Switch the robot off and on and try again.</source>
         <translation>%1 no ofrece ningún servicio de puerto serie: ¿es el módulo Bluetooth del robot (un HC-06)? Apague y encienda el robot y vuelva a intentarlo.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="225"/>
+        <location filename="../core/bluetoothlink.cpp" line="235"/>
         <source>BlueZ says %1 is not available (%2): switch the robot off and on, make sure no phone is connected to it, and try again.</source>
         <translation>BlueZ indica que %1 no está disponible (%2): apague y encienda el robot, compruebe que no hay ningún teléfono conectado a él y vuelva a intentarlo.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="228"/>
+        <location filename="../core/bluetoothlink.cpp" line="238"/>
         <source>Could not connect to %1: %2.</source>
         <translation>No se pudo conectar con %1: %2.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/bluetoothlink.cpp" line="256"/>
+        <location filename="../core/bluetoothlink.cpp" line="265"/>
         <source>%1 offers no serial port service (service discovery found %n service(s), none a serial port): is it the robot&apos;s Bluetooth module (an HC-06)?</source>
         <translation>
             <numerusform>%1 no ofrece ningún servicio de puerto serie (la búsqueda de servicios encontró %n servicio, que no es un puerto serie): ¿es el módulo Bluetooth del robot (un HC-06)?</numerusform>
@@ -115,12 +120,12 @@
         </translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="269"/>
+        <location filename="../core/bluetoothlink.cpp" line="277"/>
         <source>Could not find the serial port service of %1 (%2): is the robot switched on and within range?</source>
         <translation>No se encontró el servicio de puerto serie de %1 (%2): ¿está el robot encendido y al alcance?</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="279"/>
+        <location filename="../core/bluetoothlink.cpp" line="297"/>
         <source>No answer from %1 within %2 s: is the robot switched on, within about 10 m, and not connected to a phone?</source>
         <translation>%1 no responde en %2 s: ¿está el robot encendido, a menos de unos 10 m y sin ningún teléfono conectado?</translation>
     </message>

@@ -42,72 +42,77 @@
 <context>
     <name>spoonful::BluetoothLink</name>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="93"/>
+        <location filename="../core/bluetoothlink.cpp" line="96"/>
         <source>No Bluetooth address given: choose the robot&apos;s module (an HC-06) from the paired devices.</source>
         <translation>Aucune adresse Bluetooth indiquée : choisissez le module du robot (un HC-06) parmi les appareils appairés.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="98"/>
+        <location filename="../core/bluetoothlink.cpp" line="101"/>
         <source>This computer has no Bluetooth adapter (or it is switched off). Plug in a Bluetooth adapter or switch Bluetooth on, then try again; a USB cable to the robot works too.</source>
         <translation>Cet ordinateur n&apos;a pas d&apos;adaptateur Bluetooth (ou il est éteint). Branchez un adaptateur Bluetooth ou activez le Bluetooth, puis réessayez ; un câble USB vers le robot convient aussi.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="103"/>
+        <location filename="../core/bluetoothlink.cpp" line="106"/>
         <source>Bluetooth is switched off on this computer. Switch it on (in the system settings, or: bluetoothctl power on), then try again.</source>
         <translation>Le Bluetooth est désactivé sur cet ordinateur. Activez-le (dans les réglages du système, ou : bluetoothctl power on), puis réessayez.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="110"/>
+        <location filename="../core/bluetoothlink.cpp" line="113"/>
         <source>Pair the HC-06 first (PIN 1234 by default): in the system&apos;s Bluetooth settings, or with bluetoothctl: scan on, pair %1, trust %1. Then try again.</source>
         <translation>Appairez d&apos;abord le HC-06 (code PIN 1234 par défaut) : dans les réglages Bluetooth du système, ou avec bluetoothctl : scan on, pair %1, trust %1. Puis réessayez.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="164"/>
+        <location filename="../core/bluetoothlink.cpp" line="168"/>
         <source>The Bluetooth link to %1 was lost: out of range, switched off, or the robot was reset.</source>
         <translation>La liaison Bluetooth avec %1 a été perdue : hors de portée, éteint, ou le robot a redémarré.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="167"/>
+        <location filename="../core/bluetoothlink.cpp" line="171"/>
         <source>%1 closed the connection at once: is a phone connected to it? (The HC-06 takes one connection at a time.)</source>
         <translation>%1 a fermé la connexion aussitôt : un téléphone y est-il connecté ? (Le HC-06 n&apos;accepte qu&apos;une connexion à la fois.)</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="189"/>
+        <location filename="../core/bluetoothlink.cpp" line="193"/>
         <source>The Bluetooth link to %1 was lost (%2): out of range, switched off, or the robot was reset.</source>
         <translation>La liaison Bluetooth avec %1 a été perdue (%2) : hors de portée, éteint, ou le robot a redémarré.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="203"/>
+        <location filename="../core/bluetoothlink.cpp" line="199"/>
+        <source>%1 Channel %2, where the HC-06 serves, did not answer either (%3).</source>
+        <translation>%1 Le canal %2, celui du HC-06, n’a pas répondu non plus (%3).</translation>
+    </message>
+    <message>
+        <location filename="../core/bluetoothlink.cpp" line="213"/>
         <source>Bluetooth refused the connection to %1 (%2). If your user may not use Bluetooth, add yourself to the bluetooth group: sudo usermod -aG bluetooth $USER, then log in again. If the HC-06 refused the PIN, remove it from the paired devices and pair again (PIN 1234 by default).</source>
         <translation>Le Bluetooth a refusé la connexion à %1 (%2). Si votre utilisateur n&apos;a pas le droit d&apos;utiliser le Bluetooth, ajoutez-vous au groupe bluetooth : sudo usermod -aG bluetooth $USER, puis reconnectez-vous. Si le HC-06 a refusé le code PIN, retirez-le des appareils appairés et appairez-le de nouveau (code PIN 1234 par défaut).</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="210"/>
+        <location filename="../core/bluetoothlink.cpp" line="220"/>
         <source>%1 refused the pairing (%2): remove it from the paired devices and pair again with its PIN (1234 by default).</source>
         <translation>%1 a refusé l&apos;appairage (%2) : retirez-le des appareils appairés et appairez-le de nouveau avec son code PIN (1234 par défaut).</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="215"/>
+        <location filename="../core/bluetoothlink.cpp" line="225"/>
         <source>No answer from %1: is the robot switched on, within about 10 m, and not connected to a phone? (The HC-06 takes one connection at a time.)</source>
         <translation>Pas de réponse de %1 : le robot est-il allumé, à moins de 10 m environ, et sans téléphone connecté ? (Le HC-06 n&apos;accepte qu&apos;une connexion à la fois.)</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="220"/>
+        <location filename="../core/bluetoothlink.cpp" line="230"/>
         <source>%1 offers no serial port service: is it the robot&apos;s Bluetooth module (an HC-06)? Switch the robot off and on and try again.</source>
         <translation>%1 ne propose aucun service de port série : est-ce bien le module Bluetooth du robot (un HC-06) ? Éteignez et rallumez le robot, puis réessayez.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="225"/>
+        <location filename="../core/bluetoothlink.cpp" line="235"/>
         <source>BlueZ says %1 is not available (%2): switch the robot off and on, make sure no phone is connected to it, and try again.</source>
         <translation>BlueZ indique que %1 n&apos;est pas disponible (%2) : éteignez et rallumez le robot, vérifiez qu&apos;aucun téléphone n&apos;y est connecté, puis réessayez.</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="228"/>
+        <location filename="../core/bluetoothlink.cpp" line="238"/>
         <source>Could not connect to %1: %2.</source>
         <translation>Impossible de se connecter à %1 : %2.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/bluetoothlink.cpp" line="256"/>
+        <location filename="../core/bluetoothlink.cpp" line="265"/>
         <source>%1 offers no serial port service (service discovery found %n service(s), none a serial port): is it the robot&apos;s Bluetooth module (an HC-06)?</source>
         <translation>
             <numerusform>%1 ne propose aucun service de port série (la recherche de services a trouvé %n service, qui n&apos;est pas un port série) : est-ce bien le module Bluetooth du robot (un HC-06) ?</numerusform>
@@ -115,12 +120,12 @@
         </translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="269"/>
+        <location filename="../core/bluetoothlink.cpp" line="277"/>
         <source>Could not find the serial port service of %1 (%2): is the robot switched on and within range?</source>
         <translation>Service de port série de %1 introuvable (%2) : le robot est-il allumé et à portée ?</translation>
     </message>
     <message>
-        <location filename="../core/bluetoothlink.cpp" line="279"/>
+        <location filename="../core/bluetoothlink.cpp" line="297"/>
         <source>No answer from %1 within %2 s: is the robot switched on, within about 10 m, and not connected to a phone?</source>
         <translation>Pas de réponse de %1 en %2 s : le robot est-il allumé, à moins de 10 m environ, et sans téléphone connecté ?</translation>
     </message>

@@ -161,7 +161,26 @@ private slots:
         QCOMPARE(r.backend->lastSocket()->connects.at(0).channel, 3);
     }
 
-    void discoveryFindsNothing()
+    void discoveryFindsNothingThenChannelOne()
+    {
+        // No serial record: the HC-06's own channel 1 is the last resort, and it answers.
+        Rig r;
+        r.link.open();
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 1, 5000);
+        r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::ServiceNotFoundError,
+                                        QStringLiteral("Service cannot be found"));
+        r.backend->answerDiscovery({{QStringLiteral("Headset"), 2, false}});
+        QCOMPARE(r.failed.count(), 0);
+        QCOMPARE(r.backend->socketsCreated(), 2);
+        FakeRfcommSocket *s = r.backend->lastSocket();
+        QCOMPARE(s->connects.size(), 1);
+        QCOMPARE(s->connects.at(0).channel, int(BluetoothLink::kHc06Channel));
+        s->accept();
+        QCOMPARE(r.opened.count(), 1);
+        QCOMPARE(r.failed.count(), 0);
+    }
+
+    void discoveryFindsNothingAndChannelOneIsSilent()
     {
         Rig r;
         r.link.open();
@@ -169,23 +188,30 @@ private slots:
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::ServiceNotFoundError,
                                         QStringLiteral("Service cannot be found"));
         r.backend->answerDiscovery({{QStringLiteral("Headset"), 2, false}});
+        r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::HostNotFoundError,
+                                        QStringLiteral("Host is down"));
         QCOMPARE(r.failed.count(), 1);
         QCOMPARE(r.why(), Link::Failure::ServiceNotFound);
         QVERIFY(r.message().contains(QLatin1String("no serial port service")));
+        QVERIFY(r.message().contains(QLatin1String("Channel 1")));
         QVERIFY(r.message().contains(kHc06.toString()));
         QCOMPARE(r.link.state(), Link::State::Closed);
-        QCOMPARE(r.backend->socketsCreated(), 1); // nothing to connect to
 
-        // The next open tries the UUID again (with a new socket), and may fall back again.
+        // The next open tries the UUID again (with a new socket), and may fall back again: a
+        // failed discovery (no sdpscanner helper, say) goes to channel 1 as well.
         r.link.open();
-        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 2, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(r.backend->socketsCreated(), 3, 5000);
         r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::ServiceNotFoundError,
                                         QStringLiteral("Service cannot be found"));
         QCOMPARE(r.backend->discoveries.size(), 2);
-        r.backend->failDiscovery(QStringLiteral("Host is down"));
+        r.backend->failDiscovery(QStringLiteral("sdpscanner not found"));
+        QCOMPARE(r.backend->socketsCreated(), 4);
+        QCOMPARE(r.backend->lastSocket()->connects.at(0).channel, 1);
+        r.backend->lastSocket()->refuse(QBluetoothSocket::SocketError::ServiceNotFoundError,
+                                        QStringLiteral("Service cannot be found"));
         QCOMPARE(r.failed.count(), 2);
         QCOMPARE(r.why(1), Link::Failure::ServiceNotFound);
-        QVERIFY(r.message(1).contains(QLatin1String("Host is down")));
+        QVERIFY(r.message(1).contains(QLatin1String("sdpscanner not found")));
     }
 
     void discoveredChannelRefusedToo()
