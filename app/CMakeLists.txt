@@ -10,6 +10,7 @@ set(APP_SOURCES
   simulatedrobotbox.h simulatedrobotbox.cpp
   serialportbox.h serialportbox.cpp
   bluetoothbox.h bluetoothbox.cpp
+  modulesetupbox.h modulesetupbox.cpp
   stopbar.h stopbar.cpp
   trafficview.h trafficview.cpp
   stopkeys.h stopkeys.cpp

@@ -8,6 +8,7 @@
 #include "bluetoothbox.h"
 #include "connection.h"
 #include "connectionstatusbox.h"
+#include "modulesetupbox.h"
 #include "serialportbox.h"
 #include "simulatedrobotbox.h"
 
@@ -20,11 +21,13 @@ ConnectPanel::ConnectPanel(Connection *connection, QWidget *parent) : QWidget(pa
     simulated_ = new SimulatedRobotBox(this);
     serial_ = new SerialPortBox(this);
     bluetooth_ = new BluetoothBox(this);
+    moduleSetup_ = new ModuleSetupBox(this);
     auto *grid = new QGridLayout(this);
     grid->addWidget(status_, 0, 0, 1, 3);
     grid->addWidget(simulated_, 1, 0);
     grid->addWidget(serial_, 1, 1);
     grid->addWidget(bluetooth_, 1, 2);
+    grid->addWidget(moduleSetup_, 2, 0, 1, 3);
     grid->setRowStretch(1, 1);
     grid->setColumnStretch(1, 1);
     grid->setColumnStretch(2, 1);

@@ -36,6 +36,7 @@ class Reconnector;
 namespace spoonful::ui {
 
 class BluetoothBox;
+class ModuleSetupBox;
 class ConnectionStatusBox;
 class SerialPortBox;
 class SimulatedRobotBox;
@@ -104,6 +105,7 @@ private:
     SimulatedRobotBox *simulated_ = nullptr;
     SerialPortBox *serial_ = nullptr;
     BluetoothBox *bluetooth_ = nullptr;
+    ModuleSetupBox *moduleSetup_ = nullptr;
 };
 
 } // namespace spoonful::ui

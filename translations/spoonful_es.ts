@@ -1733,52 +1733,52 @@
         <translation>Empareje el módulo del robot una vez (PIN 1234) y después conéctese.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="115"/>
+        <location filename="../app/connectpanel.cpp" line="118"/>
         <source>Type the serial port&apos;s name first, e.g. /dev/ttyACM0, /dev/ttyUSB0 or /dev/rfcomm0.</source>
         <translation>Escriba primero el nombre del puerto serie, p. ej. /dev/ttyACM0, /dev/ttyUSB0 o /dev/rfcomm0.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="128"/>
+        <location filename="../app/connectpanel.cpp" line="131"/>
         <source>That is not a Bluetooth address: it has six pairs of hex digits, e.g. 98:D3:31:FB:2C:11.</source>
         <translation>Eso no es una dirección Bluetooth: tiene seis pares de dígitos hexadecimales, p. ej. 98:D3:31:FB:2C:11.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="224"/>
+        <location filename="../app/connectpanel.cpp" line="227"/>
         <source>Disconnected</source>
         <translation>Desconectado</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="226"/>
+        <location filename="../app/connectpanel.cpp" line="229"/>
         <source>Connecting</source>
         <translation>Conectando</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="228"/>
+        <location filename="../app/connectpanel.cpp" line="231"/>
         <source>Handshaking</source>
         <translation>Negociando</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="230"/>
+        <location filename="../app/connectpanel.cpp" line="233"/>
         <source>Syncing</source>
         <translation>Sincronizando</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="232"/>
+        <location filename="../app/connectpanel.cpp" line="235"/>
         <source>Ready</source>
         <translation>Listo</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="234"/>
+        <location filename="../app/connectpanel.cpp" line="237"/>
         <source>Incompatible</source>
         <translation>Incompatible</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="246"/>
+        <location filename="../app/connectpanel.cpp" line="249"/>
         <source>Not connected. Choose a robot below.</source>
         <translation>Sin conexión. Elija un robot abajo.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/connectpanel.cpp" line="250"/>
+        <location filename="../app/connectpanel.cpp" line="253"/>
         <source>Trying %1 again in %n s (attempt %2).</source>
         <translation>
             <numerusform>Nuevo intento con %1 dentro de %n s (intento %2).</numerusform>
@@ -1786,53 +1786,53 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="253"/>
+        <location filename="../app/connectpanel.cpp" line="256"/>
         <source>%1 is closed.</source>
         <translation>%1 está cerrado.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="256"/>
+        <location filename="../app/connectpanel.cpp" line="259"/>
         <source>Opening %1 ...</source>
         <translation>Abriendo %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="258"/>
+        <location filename="../app/connectpanel.cpp" line="261"/>
         <source>Checking which firmware %1 runs ...</source>
         <translation>Comprobando qué firmware ejecuta %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="260"/>
+        <location filename="../app/connectpanel.cpp" line="263"/>
         <source>Reading the settings and poses of %1 ...</source>
         <translation>Leyendo los ajustes y las posturas de %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="262"/>
+        <location filename="../app/connectpanel.cpp" line="265"/>
         <source>Connected to %1, firmware %2.</source>
         <translation>Conectado a %1, firmware %2.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="264"/>
+        <location filename="../app/connectpanel.cpp" line="267"/>
         <source>The console sends nothing to %1: its firmware speaks another protocol.</source>
         <translation>La consola no envía nada a %1: su firmware habla otro protocolo.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="273"/>
-        <location filename="../app/connectpanel.cpp" line="274"/>
+        <location filename="../app/connectpanel.cpp" line="276"/>
+        <location filename="../app/connectpanel.cpp" line="277"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="289"/>
+        <location filename="../app/connectpanel.cpp" line="292"/>
         <source>Nothing will be sent to this robot until its firmware matches.</source>
         <translation>No se enviará nada a este robot hasta que su firmware coincida.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="291"/>
+        <location filename="../app/connectpanel.cpp" line="294"/>
         <source>The console keeps trying by itself. To use another robot, choose it below.</source>
         <translation>La consola sigue intentándolo por sí sola. Para usar otro robot, elíjalo abajo.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="294"/>
+        <location filename="../app/connectpanel.cpp" line="297"/>
         <source>Choose a robot below to try again.</source>
         <translation>Elija un robot abajo para volver a intentarlo.</translation>
     </message>
@@ -1860,6 +1860,126 @@
         <location filename="../app/bluetoothbox.cpp" line="168"/>
         <source>- probably the robot</source>
         <translation>- probablemente el robot</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="85"/>
+        <source>A module name is 1 to 20 letters, digits or signs, without spaces or accents.</source>
+        <translation>El nombre del módulo tiene de 1 a 20 letras, cifras o signos, sin espacios ni acentos.</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="94"/>
+        <source>A PIN is 4 digits.</source>
+        <translation>El PIN tiene 4 cifras.</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="124"/>
+        <source>Type the USB-serial adapter&apos;s port first, e.g. /dev/ttyUSB0.</source>
+        <translation>Escriba primero el puerto del adaptador USB-serie, p. ej. /dev/ttyUSB0.</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="151"/>
+        <source>Talking to the module (it answers after a pause of about a second per command)...</source>
+        <translation>Hablando con el módulo (responde tras una pausa de un segundo por orden)...</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="179"/>
+        <source>Set up the Bluetooth module (HC-06, over a USB-serial adapter)</source>
+        <translation>Configurar el módulo Bluetooth (HC-06, con un adaptador USB-serie)</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="180"/>
+        <source>The module still has its factory PIN 1234: any phone nearby can pair with the robot and command the arm. Give it a PIN of its own here (docs/hc06.md has the wiring).</source>
+        <translation>El módulo aún tiene su PIN de fábrica 1234: cualquier teléfono cercano puede emparejarse con el robot y mandar el brazo. Dele aquí un PIN propio (docs/hc06.md explica el cableado).</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="183"/>
+        <source>Adap&amp;ter:</source>
+        <translation>Adap&amp;tador:</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="184"/>
+        <source>The USB-serial adapter&apos;s port</source>
+        <translation>El puerto del adaptador USB-serie</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="185"/>
+        <source>Find modu&amp;le</source>
+        <translation>Buscar mó&amp;dulo</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="186"/>
+        <source>Find the module&apos;s baud rate and commands</source>
+        <translation>Averiguar la velocidad y las órdenes del módulo</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="187"/>
+        <source>Na&amp;me:</source>
+        <translation>No&amp;mbre:</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="188"/>
+        <source>New module name</source>
+        <translation>Nuevo nombre del módulo</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="189"/>
+        <source>Rename</source>
+        <translation>Renombrar</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="190"/>
+        <source>Rename the module</source>
+        <translation>Renombrar el módulo</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="191"/>
+        <source>Ne&amp;w PIN:</source>
+        <translation>&amp;Nuevo PIN:</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="192"/>
+        <source>New module PIN</source>
+        <translation>Nuevo PIN del módulo</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="193"/>
+        <source>Set PIN</source>
+        <translation>Cambiar PIN</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="194"/>
+        <source>Set the module&apos;s PIN</source>
+        <translation>Cambiar el PIN del módulo</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="195"/>
+        <source>Ba&amp;ud:</source>
+        <translation>Ba&amp;udios:</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="196"/>
+        <source>The module&apos;s new baud rate</source>
+        <translation>La nueva velocidad del módulo en baudios</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="197"/>
+        <source>Set baud</source>
+        <translation>Cambiar velocidad</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="198"/>
+        <source>Set the module&apos;s baud rate</source>
+        <translation>Cambiar la velocidad del módulo</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="199"/>
+        <source>Module set-up status</source>
+        <translation>Estado de la configuración del módulo</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="201"/>
+        <source>Take the module off the robot&apos;s D0/D1 and wire it to a USB-serial adapter; nothing may be connected to it over Bluetooth (its light blinks).</source>
+        <translation>Desconecte el módulo de D0/D1 del robot y conéctelo a un adaptador USB-serie; no debe haber nada conectado a él por Bluetooth (su luz parpadea).</translation>
     </message>
 </context>
 <context>

@@ -1733,52 +1733,52 @@
         <translation>Appairez le module du robot une fois (code PIN 1234), puis connectez-vous.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="115"/>
+        <location filename="../app/connectpanel.cpp" line="118"/>
         <source>Type the serial port&apos;s name first, e.g. /dev/ttyACM0, /dev/ttyUSB0 or /dev/rfcomm0.</source>
         <translation>Saisissez d&apos;abord le nom du port série, par ex. /dev/ttyACM0, /dev/ttyUSB0 ou /dev/rfcomm0.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="128"/>
+        <location filename="../app/connectpanel.cpp" line="131"/>
         <source>That is not a Bluetooth address: it has six pairs of hex digits, e.g. 98:D3:31:FB:2C:11.</source>
         <translation>Ce n&apos;est pas une adresse Bluetooth : elle compte six paires de chiffres hexadécimaux, par ex. 98:D3:31:FB:2C:11.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="224"/>
+        <location filename="../app/connectpanel.cpp" line="227"/>
         <source>Disconnected</source>
         <translation>Déconnecté</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="226"/>
+        <location filename="../app/connectpanel.cpp" line="229"/>
         <source>Connecting</source>
         <translation>Connexion en cours</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="228"/>
+        <location filename="../app/connectpanel.cpp" line="231"/>
         <source>Handshaking</source>
         <translation>Négociation</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="230"/>
+        <location filename="../app/connectpanel.cpp" line="233"/>
         <source>Syncing</source>
         <translation>Synchronisation</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="232"/>
+        <location filename="../app/connectpanel.cpp" line="235"/>
         <source>Ready</source>
         <translation>Prêt</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="234"/>
+        <location filename="../app/connectpanel.cpp" line="237"/>
         <source>Incompatible</source>
         <translation>Incompatible</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="246"/>
+        <location filename="../app/connectpanel.cpp" line="249"/>
         <source>Not connected. Choose a robot below.</source>
         <translation>Non connecté. Choisissez un robot ci-dessous.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/connectpanel.cpp" line="250"/>
+        <location filename="../app/connectpanel.cpp" line="253"/>
         <source>Trying %1 again in %n s (attempt %2).</source>
         <translation>
             <numerusform>Nouvel essai de %1 dans %n s (tentative %2).</numerusform>
@@ -1786,53 +1786,53 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="253"/>
+        <location filename="../app/connectpanel.cpp" line="256"/>
         <source>%1 is closed.</source>
         <translation>%1 est fermé.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="256"/>
+        <location filename="../app/connectpanel.cpp" line="259"/>
         <source>Opening %1 ...</source>
         <translation>Ouverture de %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="258"/>
+        <location filename="../app/connectpanel.cpp" line="261"/>
         <source>Checking which firmware %1 runs ...</source>
         <translation>Vérification du firmware de %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="260"/>
+        <location filename="../app/connectpanel.cpp" line="263"/>
         <source>Reading the settings and poses of %1 ...</source>
         <translation>Lecture des réglages et des poses de %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="262"/>
+        <location filename="../app/connectpanel.cpp" line="265"/>
         <source>Connected to %1, firmware %2.</source>
         <translation>Connecté à %1, firmware %2.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="264"/>
+        <location filename="../app/connectpanel.cpp" line="267"/>
         <source>The console sends nothing to %1: its firmware speaks another protocol.</source>
         <translation>La console n&apos;envoie rien à %1 : son firmware parle un autre protocole.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="273"/>
-        <location filename="../app/connectpanel.cpp" line="274"/>
+        <location filename="../app/connectpanel.cpp" line="276"/>
+        <location filename="../app/connectpanel.cpp" line="277"/>
         <source>%1: %2</source>
         <translation>%1&#xa0;: %2</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="289"/>
+        <location filename="../app/connectpanel.cpp" line="292"/>
         <source>Nothing will be sent to this robot until its firmware matches.</source>
         <translation>Rien ne sera envoyé à ce robot tant que son firmware ne correspond pas.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="291"/>
+        <location filename="../app/connectpanel.cpp" line="294"/>
         <source>The console keeps trying by itself. To use another robot, choose it below.</source>
         <translation>La console continue d&apos;essayer d&apos;elle-même. Pour utiliser un autre robot, choisissez-le ci-dessous.</translation>
     </message>
     <message>
-        <location filename="../app/connectpanel.cpp" line="294"/>
+        <location filename="../app/connectpanel.cpp" line="297"/>
         <source>Choose a robot below to try again.</source>
         <translation>Choisissez un robot ci-dessous pour réessayer.</translation>
     </message>
@@ -1860,6 +1860,126 @@
         <location filename="../app/bluetoothbox.cpp" line="168"/>
         <source>- probably the robot</source>
         <translation>- sans doute le robot</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="85"/>
+        <source>A module name is 1 to 20 letters, digits or signs, without spaces or accents.</source>
+        <translation>Le nom du module compte de 1 à 20 lettres, chiffres ou signes, sans espaces ni accents.</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="94"/>
+        <source>A PIN is 4 digits.</source>
+        <translation>Le code PIN compte 4 chiffres.</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="124"/>
+        <source>Type the USB-serial adapter&apos;s port first, e.g. /dev/ttyUSB0.</source>
+        <translation>Saisissez d&apos;abord le port de l&apos;adaptateur USB-série, par ex. /dev/ttyUSB0.</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="151"/>
+        <source>Talking to the module (it answers after a pause of about a second per command)...</source>
+        <translation>Dialogue avec le module (il répond après une pause d&apos;environ une seconde par commande)...</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="179"/>
+        <source>Set up the Bluetooth module (HC-06, over a USB-serial adapter)</source>
+        <translation>Configurer le module Bluetooth (HC-06, par un adaptateur USB-série)</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="180"/>
+        <source>The module still has its factory PIN 1234: any phone nearby can pair with the robot and command the arm. Give it a PIN of its own here (docs/hc06.md has the wiring).</source>
+        <translation>Le module a encore son code PIN d&apos;usine 1234 : n&apos;importe quel téléphone à proximité peut s&apos;appairer au robot et commander le bras. Donnez-lui ici son propre code PIN (docs/hc06.md décrit le câblage).</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="183"/>
+        <source>Adap&amp;ter:</source>
+        <translation>Adap&amp;tateur :</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="184"/>
+        <source>The USB-serial adapter&apos;s port</source>
+        <translation>Le port de l&apos;adaptateur USB-série</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="185"/>
+        <source>Find modu&amp;le</source>
+        <translation>Trouver &amp;le module</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="186"/>
+        <source>Find the module&apos;s baud rate and commands</source>
+        <translation>Trouver la vitesse et les commandes du module</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="187"/>
+        <source>Na&amp;me:</source>
+        <translation>No&amp;m :</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="188"/>
+        <source>New module name</source>
+        <translation>Nouveau nom du module</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="189"/>
+        <source>Rename</source>
+        <translation>Renommer</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="190"/>
+        <source>Rename the module</source>
+        <translation>Renommer le module</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="191"/>
+        <source>Ne&amp;w PIN:</source>
+        <translation>Nou&amp;veau code PIN :</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="192"/>
+        <source>New module PIN</source>
+        <translation>Nouveau code PIN du module</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="193"/>
+        <source>Set PIN</source>
+        <translation>Changer le code PIN</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="194"/>
+        <source>Set the module&apos;s PIN</source>
+        <translation>Changer le code PIN du module</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="195"/>
+        <source>Ba&amp;ud:</source>
+        <translation>Ba&amp;uds :</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="196"/>
+        <source>The module&apos;s new baud rate</source>
+        <translation>La nouvelle vitesse du module en bauds</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="197"/>
+        <source>Set baud</source>
+        <translation>Changer la vitesse</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="198"/>
+        <source>Set the module&apos;s baud rate</source>
+        <translation>Changer la vitesse du module</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="199"/>
+        <source>Module set-up status</source>
+        <translation>État de la configuration du module</translation>
+    </message>
+    <message>
+        <location filename="../app/modulesetupbox.cpp" line="201"/>
+        <source>Take the module off the robot&apos;s D0/D1 and wire it to a USB-serial adapter; nothing may be connected to it over Bluetooth (its light blinks).</source>
+        <translation>Débranchez le module des broches D0/D1 du robot et reliez-le à un adaptateur USB-série ; rien ne doit y être connecté en Bluetooth (son voyant clignote).</translation>
     </message>
 </context>
 <context>

@@ -19,3 +19,8 @@ target_compile_definitions(tst_spanish PRIVATE
 spoonful_add_test(NAME tst_panelparts SOURCES tst_panelparts.cpp LIBS spoonful_app Qt6::Widgets)
 # Pairing from the Bluetooth box through the console's agent, against a mock BlueZ.
 spoonful_add_test(NAME tst_pairing SOURCES tst_pairing.cpp LIBS spoonful_app Qt6::Widgets TIMEOUT 120)
+# The HC-06 set-up box through a pty against the model of the module.
+spoonful_add_test(NAME tst_modulesetup SOURCES tst_modulesetup.cpp
+  ${CMAKE_SOURCE_DIR}/tests/links/ptypair.cpp ${CMAKE_SOURCE_DIR}/tests/support/hc06model.h
+  LIBS spoonful_app Qt6::Widgets TIMEOUT 120)
+target_include_directories(tst_modulesetup PRIVATE ${CMAKE_SOURCE_DIR}/tests/links)
