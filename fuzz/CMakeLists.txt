@@ -85,7 +85,7 @@ add_library(core STATIC
   ${CORE_SRC}/robotwords.cpp ${CORE_SRC}/robotevent.cpp
   ${CORE_SRC}/foodnames.cpp
   ${CORE_SRC}/armgeometry.cpp ${CORE_SRC}/armjog.cpp ${CORE_SRC}/pathcheck.cpp
-  ${CORE_SRC}/profile.cpp ${CORE_SRC}/profilejson.cpp
+  ${CORE_SRC}/profile.cpp ${CORE_SRC}/profilejson.cpp ${CORE_SRC}/profilereader.cpp
   ${CORE_SRC}/profilestore.h ${CORE_SRC}/profilestore.cpp ${CORE_SRC}/safefile.cpp
 )
 set_target_properties(core PROPERTIES AUTOMOC ON)
