@@ -18,16 +18,7 @@ QString slotText(int slot) { return QString::fromLatin1(wire::slotName(uint8_t(s
 // slot, with the pose in it), at the carrying tolerance given; the reason names the bowl.
 PathCheck checkTeach(const Settings &s, int slot, const ServoPose &pose, double tolerance)
 {
-    if (tolerance == PathRules().pitchTolerance)
-        return checkTaughtPose(s, uint8_t(slot), pose);
-    for (uint8_t bowl0 : bowlsUsing(s, uint8_t(slot))) {
-        PathCheck pc = checkCycle(s, bowl0, tolerance, slot, pose);
-        if (!pc.ok) {
-            pc.reason = QStringLiteral("bowl %1: %2").arg(bowl0 + 1).arg(pc.reason);
-            return pc;
-        }
-    }
-    return PathCheck();
+    return checkTaughtPose(s, uint8_t(slot), pose, tolerance);
 }
 } // namespace
 

@@ -76,8 +76,10 @@ QVector<uint8_t> bowlsUsing(const Settings &s, uint8_t slot)
     return bowls;
 }
 
-PathCheck checkTaughtPose(const Settings &s, uint8_t slot, const ServoPose &pose)
+PathCheck checkTaughtPose(const Settings &s, uint8_t slot, const ServoPose &pose, double pitchTolerance)
 {
+    PathRules rules = pathRulesOf(s);
+    rules.pitchTolerance = pitchTolerance;
     PathCheck none;
     if (slot >= proto::kSlots) {
         none.ok = false;
@@ -85,7 +87,7 @@ PathCheck checkTaughtPose(const Settings &s, uint8_t slot, const ServoPose &pose
         return none;
     }
     for (uint8_t bowl0 : bowlsUsing(s, slot)) {
-        PathCheck c = checkPath(taughtCycle(s, bowl0, slot, pose), pathRulesOf(s), calibrationOf(s));
+        PathCheck c = checkPath(taughtCycle(s, bowl0, slot, pose), rules, calibrationOf(s));
         if (!c.ok) {
             c.reason = QCoreApplication::translate("spoonful::TaughtCycle", "bowl %1: %2").arg(bowl0 + 1).arg(c.reason);
             return c;

@@ -28,9 +28,11 @@ QVector<PathPoint> taughtCycle(const Settings &s, uint8_t bowl0, int replaceSlot
                                const ServoPose &replacement = {});
 // The bowls whose cycle uses the slot: rest and mouth every bowl in use, a bowl slot its bowl.
 QVector<uint8_t> bowlsUsing(const Settings &s, uint8_t slot);
-// checkPath on every cycle that uses slot, with pose in it. The reason names the bowl first:
+// checkPath on every cycle that uses slot, with pose in it, the spoon allowed pitchTolerance
+// degrees either side of level while it carries food. The reason names the bowl first:
 // "bowl 1: segment 2 (b1.approach (new) -> b1.dip) at 10%: the spoon tip is 0.02 in below the table".
-PathCheck checkTaughtPose(const Settings &s, uint8_t slot, const ServoPose &pose);
+PathCheck checkTaughtPose(const Settings &s, uint8_t slot, const ServoPose &pose,
+                          double pitchTolerance = PathRules().pitchTolerance);
 
 } // namespace spoonful
 
