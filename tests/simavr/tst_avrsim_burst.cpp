@@ -101,7 +101,11 @@ void burst(qint32 baud, const QStringList &args)
     Counts save = sendNoise(f_, kSaveBytes, 7u + quint32(baud), "$W");
     QVERIFY2(save.firmware >= 0, "the save failed");
     f_.connection()->link()->write(QByteArray(1, char(spoonful::proto::kRtReset)));
-    r = f_.send("$V");
+    // The chip works through the whole burst and the save first (about 2.4 simulated s at
+    // 115200), which a sanitized build on a loaded machine may take well over kReplyMs to run.
+    f_.client()->setRequestTimeout(kCycleMs);
+    r = f_.request([&](auto cb) { f_.client()->send("$V", cb); }, kCycleMs);
+    f_.client()->setRequestTimeout(kReplyMs);
     QVERIFY2(r.ok, qPrintable("after the save burst: " + r.message()));
     qInfo("%d bytes of noise behind $W at %d baud: %d lost in the receive FIFO (DOR), firmware counted %d "
           "overruns, %d lines answered error:14",
