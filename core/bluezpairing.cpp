@@ -241,14 +241,7 @@ void BluezPairing::registerAgent()
     auto msg = QDBusMessage::createMethodCall(kBluez, QStringLiteral("/org/bluez"), kAgentManager,
                                               QStringLiteral("RegisterAgent"));
     msg << QVariant::fromValue(QDBusObjectPath(path)) << QStringLiteral("KeyboardDisplay");
-    auto *w = new QDBusPendingCallWatcher(bus_.asyncCall(msg, 5000), this);
-    connect(w, &QDBusPendingCallWatcher::finished, this, [this](QDBusPendingCallWatcher *w) {
-        w->deleteLater();
-        QDBusPendingReply<> reply = *w;
-        if (reply.isError() && reply.error().name() != QLatin1String("org.bluez.Error.AlreadyExists")) {
-            finish(false, describeError(reply.error().name(), reply.error().message()));
-            return;
-        }
+    call(msg, 5000, true, [this] {
         agentRegistered_ = true;
         requestPair();
     });
@@ -257,16 +250,7 @@ void BluezPairing::registerAgent()
 void BluezPairing::requestPair()
 {
     auto msg = QDBusMessage::createMethodCall(kBluez, device_.path(), kDevice, QStringLiteral("Pair"));
-    auto *w = new QDBusPendingCallWatcher(bus_.asyncCall(msg, kPairTimeoutMs), this);
-    connect(w, &QDBusPendingCallWatcher::finished, this, [this](QDBusPendingCallWatcher *w) {
-        w->deleteLater();
-        QDBusPendingReply<> reply = *w;
-        if (reply.isError() && reply.error().name() != QLatin1String("org.bluez.Error.AlreadyExists")) {
-            finish(false, describeError(reply.error().name(), reply.error().message()));
-            return;
-        }
-        trust();
-    });
+    call(msg, kPairTimeoutMs, true, [this] { trust(); });
 }
 
 // Trusted: BlueZ lets the robot reconnect later without asking anyone.
@@ -274,16 +258,26 @@ void BluezPairing::trust()
 {
     auto msg = QDBusMessage::createMethodCall(kBluez, device_.path(), kProperties, QStringLiteral("Set"));
     msg << kDevice << QStringLiteral("Trusted") << QVariant::fromValue(QDBusVariant(true));
-    auto *w = new QDBusPendingCallWatcher(bus_.asyncCall(msg, 5000), this);
-    connect(w, &QDBusPendingCallWatcher::finished, this, [this](QDBusPendingCallWatcher *w) {
-        w->deleteLater();
-        QDBusPendingReply<> reply = *w;
-        if (reply.isError()) {
-            finish(false, describeError(reply.error().name(), reply.error().message()));
-            return;
-        }
-        finish(true, tr("Paired with the robot %1.").arg(address_));
-    });
+    call(msg, 5000, false, [this] { finish(true, tr("Paired with the robot %1.").arg(address_)); });
+}
+
+// Sends msg to BlueZ; an error reply ends the pairing in words (AlreadyExists counts as done
+// where alreadyIsFine: a device paired, or our agent registered, before), else then() goes on.
+void BluezPairing::call(const QDBusMessage &msg, int timeoutMs, bool alreadyIsFine, std::function<void()> then)
+{
+    auto *w = new QDBusPendingCallWatcher(bus_.asyncCall(msg, timeoutMs), this);
+    connect(w, &QDBusPendingCallWatcher::finished, this,
+            [this, alreadyIsFine, then = std::move(then)](QDBusPendingCallWatcher *w) {
+                w->deleteLater();
+                QDBusPendingReply<> reply = *w;
+                const bool already = reply.isError() &&
+                                     reply.error().name() == QLatin1String("org.bluez.Error.AlreadyExists");
+                if (reply.isError() && !(alreadyIsFine && already)) {
+                    finish(false, describeError(reply.error().name(), reply.error().message()));
+                    return;
+                }
+                then();
+            });
 }
 
 void BluezPairing::finish(bool ok, const QString &message)

@@ -14,10 +14,13 @@
 #define SPOONFUL_CORE_BLUEZPAIRING_H
 
 #include <QDBusConnection>
+#include <QDBusMessage>
 #include <QDBusObjectPath>
 #include <QObject>
 #include <QString>
 #include <QStringList>
+
+#include <functional>
 
 namespace spoonful {
 
@@ -59,6 +62,7 @@ private:
     void registerAgent();
     void requestPair();
     void trust();
+    void call(const QDBusMessage &msg, int timeoutMs, bool alreadyIsFine, std::function<void()> then);
     void finish(bool ok, const QString &message);
     QString describeError(const QString &name, const QString &text) const;
 
