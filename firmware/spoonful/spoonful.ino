@@ -15,6 +15,7 @@
 //
 // The feeding logic lives in src/ (portable C++, shared with the host simulator and tests);
 // the Uno hardware layer is the uno_*.h / uno_*.cpp files beside this one.
+#include "src/codegen.h" // first: see src/codegen.h
 #include "uno_hal.h"
 #include "src/robot.h"
 

@@ -1,4 +1,5 @@
 // uno_hal.cpp - UnoHal: the seam's methods mapped onto the Uno drivers.
+#include "src/codegen.h" // first: see src/codegen.h
 #include "uno_hal.h"
 
 #include <avr/eeprom.h>

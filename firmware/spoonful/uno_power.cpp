@@ -9,6 +9,7 @@
 // compare B lowers D12 only while TCNT2 is still past its match (else the counter has wrapped
 // and compare A has begun the next high phase), and compare A lowers it at once if its match
 // is already past. The high time also stays 4-5 ticks away from both ends of the period.
+#include "src/codegen.h" // first: see src/codegen.h
 #include "uno_power.h"
 
 #include <avr/interrupt.h>

@@ -7,6 +7,7 @@
 // Every compare-B interrupt writes the ports first, from masks prepared by the previous one,
 // so each edge lies a constant number of cycles after its compare match and a pulse is exactly
 // the difference of two compare values (plus the jitter of whatever interrupt was running).
+#include "src/codegen.h" // first: see src/codegen.h
 #include "uno_servos.h"
 
 #include <avr/interrupt.h>

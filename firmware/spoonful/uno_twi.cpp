@@ -6,6 +6,7 @@
 // came in the middle of its reply) nine clock pulses let it finish its byte.
 // Written from the datasheet's TWI chapter alone; the emulator's departures from it are mended
 // in the emulator (firmware/simavr/twi_mend.h).
+#include "src/codegen.h" // first: see src/codegen.h
 #include "uno_twi.h"
 
 #include <avr/io.h>

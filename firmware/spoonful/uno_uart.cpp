@@ -4,6 +4,7 @@
 // size (a power of two dividing 256), so head - tail is the fill level and a ring holds its
 // full size. Each index has one writer (the interrupt or the main loop) and is a single byte,
 // so reads are atomic without turning interrupts off.
+#include "src/codegen.h" // first: see src/codegen.h
 #include "uno_uart.h"
 
 #include <avr/interrupt.h>

@@ -1,4 +1,5 @@
 // uno_watchdog.cpp - reset cause capture and the 1 s watchdog (see uno_watchdog.h).
+#include "src/codegen.h" // first: see src/codegen.h
 #include "uno_watchdog.h"
 
 #include <avr/interrupt.h>

@@ -1,4 +1,5 @@
 // command_line.cpp - see command_line.h.
+#include "codegen.h" // first: see codegen.h
 #include "command_line.h"
 
 #include "platform.h"

@@ -1,6 +1,7 @@
 // commands.cpp - a line's dispatch, its voice and motion commands and the data lines of $V and
 // $S: see commands.h and docs/protocol.md. What the robot keeps is read and written in
 // commands_settings.cpp.
+#include "codegen.h" // first: see codegen.h
 #include "commands.h"
 
 #include "command_run.h"

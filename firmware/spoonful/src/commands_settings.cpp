@@ -1,6 +1,7 @@
 // commands_settings.cpp - the commands that read and change what the robot keeps: "$name",
 // "$name=value" (settings and food names) and "$P" (poses). Each value is checked in full, then
 // against the table plane, before the settings' owner (SettingsStore) is told of the edit.
+#include "codegen.h" // first: see codegen.h
 #include "command_run.h"
 
 #include "kinematics.h"

@@ -1,5 +1,6 @@
 // feeding.cpp - the cycle's states, its gates and what it reports: see feeding.h. The motion
 // of each state is planned in feeding_plan.cpp, the paths are checked in feeding_check.cpp.
+#include "codegen.h" // first: see codegen.h
 #include "feeding.h"
 #include "kinematics.h"
 

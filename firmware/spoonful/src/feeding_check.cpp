@@ -1,6 +1,7 @@
 // feeding_check.cpp - the cycle's path checks: every bowl's whole cycle checked against the
 // table plane ahead of time, one segment a frame while the robot is idle, and the check an
 // order makes before anything moves. See feeding.h.
+#include "codegen.h" // first: see codegen.h
 #include "feeding.h"
 #include "kinematics.h"
 

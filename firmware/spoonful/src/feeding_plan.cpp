@@ -1,6 +1,7 @@
 // feeding_plan.cpp - the motion each state of the cycle asks for: its target, speed, ramp and
 // where it may blend into the next. See feeding.h and docs/figures.md (motion through the
 // whole cycle).
+#include "codegen.h" // first: see codegen.h
 #include "feeding.h"
 #include "kinematics.h"
 

@@ -3,6 +3,7 @@
 // Time stamps are the low 16 bits of millis(), as in zx.h: every span timed here (debounce,
 // hold, scan pace, hover dwell) is far below the 65.5 s that 16 bits count, and the loop
 // passes far more often than that.
+#include "codegen.h" // first: see codegen.h
 #include "inputs.h"
 
 namespace spoonful {

@@ -1,4 +1,5 @@
 // kinematics.cpp - see kinematics.h.
+#include "codegen.h" // first: see codegen.h
 #include "kinematics.h"
 #include "motion.h"
 #include "platform.h"

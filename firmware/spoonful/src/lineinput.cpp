@@ -1,4 +1,5 @@
 // lineinput.cpp - see lineinput.h.
+#include "codegen.h" // first: see codegen.h
 #include "lineinput.h"
 
 #include "hal.h"

@@ -1,4 +1,5 @@
 // lock.cpp - the setup lock: see lock.h, docs/protocol.md ("The setup lock"), docs/eeprom.md.
+#include "codegen.h" // first: see codegen.h
 #include "lock.h"
 
 namespace spoonful {

@@ -1,4 +1,5 @@
 // motion.cpp - see motion.h.
+#include "codegen.h" // first: see codegen.h
 #include "motion.h"
 
 #include <string.h>

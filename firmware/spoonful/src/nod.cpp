@@ -2,6 +2,7 @@
 //
 // The hump is (1 - cos)/2 sampled in 32 steps (17 values, mirrored), interpolated: 16-bit
 // arithmetic only, a 17-byte table in flash.
+#include "codegen.h" // first: see codegen.h
 #include "nod.h"
 
 #include "kinematics.h"

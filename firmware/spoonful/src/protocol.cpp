@@ -1,6 +1,7 @@
 // protocol.cpp - the tables of wire protocol v1 and their look-ups: setting names and ranges,
 // slot names, event words, reply words and data-line fields. The numbers and the telemetry line
 // are coded in protocol_codec.cpp. Compiled into the firmware and into the console's core alike.
+#include "codegen.h" // first: see codegen.h
 #include "protocol.h"
 #include "platform.h"
 

@@ -1,6 +1,7 @@
 // protocol_codec.cpp - the numbers of wire protocol v1 as text and bytes: decimal and integer
 // arguments, the telemetry line, and $V's state= checksum. The names and words are protocol.cpp's
 // tables. Compiled into the firmware and into the console's core alike.
+#include "codegen.h" // first: see codegen.h
 #include "protocol.h"
 #include "platform.h"
 

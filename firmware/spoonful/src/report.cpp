@@ -1,4 +1,5 @@
 // report.cpp - see report.h.
+#include "codegen.h" // first: see codegen.h
 #include "report.h"
 #include "platform.h"
 #include "settings.h"

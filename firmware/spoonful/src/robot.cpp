@@ -1,4 +1,5 @@
 // robot.cpp - the main loop of the feeding robot: see robot.h.
+#include "codegen.h" // first: see codegen.h
 #include "robot.h"
 #include "commands.h"
 #include "kinematics.h"

@@ -4,6 +4,7 @@
 // geometry with arm.h's default calibration); the numeric defaults and ranges come from
 // proto::settingRange(), so the wire and the store share one definition. Constant tables sit in
 // flash on the AVR (SF_FLASH): the Uno has 2 KB of SRAM and the Settings struct takes 318 bytes.
+#include "codegen.h" // first: see codegen.h
 #include "settings.h"
 
 #include "arm.h"

@@ -4,6 +4,7 @@
 // docs/eeprom.md describes the layout and why the writes come in the order they do. The image is
 // produced and parsed byte by byte, field by field: no buffer (the Uno's SRAM is 2 KB) and no
 // dependence on how a compiler pads the Settings struct (the host and the AVR differ).
+#include "codegen.h" // first: see codegen.h
 #include "store.h"
 #include "kinematics.h"
 

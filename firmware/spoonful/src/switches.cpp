@@ -3,6 +3,7 @@
 // The filter waits for quiet rather than counting equal samples: the loop's passes vary from
 // microseconds to tens of milliseconds (an EEPROM write, an I2C poll), and a level that has
 // not changed for the debounce time is settled however many samples saw it.
+#include "codegen.h" // first: see codegen.h
 #include "switches.h"
 
 namespace spoonful {

@@ -50,6 +50,7 @@
 // word starts and three 17-byte rows of the alignment are the stack; each food is only
 // searched for a better score than the foods before it, and an alignment stops as soon as a
 // whole row is over the bound. Figures for the Uno: docs/figures.md.
+#include "codegen.h" // first: see codegen.h
 #include "voice.h"
 
 #include "platform.h"

@@ -14,6 +14,7 @@
 //   at most 15 bytes; a missing sensor NACKs its address byte, so 1 byte.
 // Registers are read one at a time, as the vendor library does: multi-byte reads with an
 // auto-incrementing register pointer are not documented for this part.
+#include "codegen.h" // first: see codegen.h
 #include "zx.h"
 
 #include "protocol.h"
