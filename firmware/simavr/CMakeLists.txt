@@ -48,6 +48,7 @@ add_executable(spoonful-avrsim
   uart_line.h uart_line.cpp
   servo_probe.h servo_probe.cpp
   zx_slave.h zx_slave.cpp
+  switch_press.h switch_press.cpp
   twi_mend.h twi_mend.cpp
   person.h person.cpp
   elf_facts.h elf_facts.cpp

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "sim_options.h"
 #include "sim_person.h"
 #include "figures_text.h"
+#include "switch_press.h"
 #include "uno_chip.h"
 
 using spoonful::sim::ControlLine;
@@ -67,6 +69,11 @@ const char kUsage[] =
     "  person SCRIPT | zx unplug|plug | z N|away | swipe right|left|up | hover\n"
     "  switch N down|up   pull accessibility switch N's pin low or let it go (1: PC0 = A0,\n"
     "                     2: PC1 = A1; the harness is the pull-up the firmware turns on)\n"
+    "  press N MS [B]     switch N closed for MS simulated ms from now, bouncing B times\n"
+    "                     (1 ms each) at either end before it settles (default 0)\n"
+    "  byte HH            byte 0xHH onto the serial line, as from the host (18: STOP)\n"
+    "  at T COMMAND       run COMMAND when the simulated clock reaches T s (servos' t=);\n"
+    "                     its answer comes as a note: \"avrsim: at T COMMAND: ok\"\n"
     "  reset              press the reset button (EXTRF); SRAM is kept, as on the chip\n"
     "  power              switch the board off and on (PORF): SRAM undefined, EEPROM kept\n"
     "  watchdog           withhold the main loop's watchdog kicks until the watchdog resets\n"
@@ -112,8 +119,9 @@ public:
 
 private:
     void control(const std::string &line);
-    void reply(const std::string &text) { std::fprintf(stderr, "%s\n", text.c_str()); }
+    void reply(const std::string &text);
     void millisecond();
+    bool timedCommand(const ControlLine &c);
 
     const Config &c_;
     UnoChip &chip_;
@@ -122,6 +130,9 @@ private:
     avrsim::ControlInput input_;
     bool quit_ = false;
     std::string sentLine_; // the robot's current output line, for the person's cues
+    avrsim::SwitchPresses presses_;
+    std::multimap<uint64_t, std::string> later_; // "at": commands by the cycle they are due
+    std::string running_;                        // the "at" command being run, for its answer
     uint64_t nextMonitor_ = 0;
 };
 
@@ -140,6 +151,17 @@ void Harness::millisecond()
 {
     chip_.runUntil((chip_.cycle() / kCyclesPerMs + 1) * kCyclesPerMs);
     chip_.tick();
+    // Due "at" commands first, so that a press they start makes its first contact this ms.
+    while (!later_.empty() && later_.begin()->first <= chip_.cycle()) {
+        char at[32];
+        std::snprintf(at, sizeof at, "at %.3f ", later_.begin()->first / 16e6);
+        running_ = at + later_.begin()->second;
+        const std::string line = later_.begin()->second;
+        later_.erase(later_.begin());
+        control(line);
+        running_.clear();
+    }
+    presses_.tick(chip_.cycle() / kCyclesPerMs, [this](uint8_t i, bool closed) { chip_.setSwitch(i, closed); });
     person_.tick(chip_.cycle());
     std::string out;
     chip_.line().takeSent(chip_.cycle(), out);
@@ -173,9 +195,14 @@ void Harness::control(const std::string &raw)
         sensorCommand(c, chip_.zx(), [this](bool on) { chip_.zx().setPlugged(on); });
     if (!sensor.empty())
         return reply(sensor);
-    const std::string sw = switchCommand(c, [this](uint8_t i, bool closed) { chip_.setSwitch(i, closed); });
+    const std::string sw = switchCommand(c, [this](uint8_t i, bool closed) {
+        presses_.cancel(i);
+        chip_.setSwitch(i, closed);
+    });
     if (!sw.empty())
         return reply(sw);
+    if (timedCommand(c))
+        return;
 
     if (word == "person") {
         std::string error;
@@ -221,7 +248,65 @@ void Harness::control(const std::string &raw)
     for (char ch : word)
         shown += (ch >= 0x20 && ch < 0x7F) ? ch : '?';
     reply("error: unknown command '" + shown +
-          "' (person, zx, z, swipe, hover, switch, reset, power, watchdog, servos, stats, quit)");
+          "' (person, zx, z, swipe, hover, switch, press, byte, at, reset, power, watchdog, servos, stats, quit)");
+}
+
+void Harness::reply(const std::string &text)
+{
+    if (running_.empty()) {
+        std::fprintf(stderr, "%s\n", text.c_str());
+        return;
+    }
+    // An "at" command's answer is a note: the control channel's answers stay one per line read.
+    const bool error = text.compare(0, 6, "error:") == 0;
+    std::fprintf(stderr, "avrsim: %s%s: %s\n", error ? "error: " : "", running_.c_str(), text.c_str());
+}
+
+// press, byte, at: what a test needs to act at a moment of the chip's time rather than the
+// wall clock's. False when the word is none of them.
+bool Harness::timedCommand(const ControlLine &c)
+{
+    char *end = nullptr;
+    if (c.word == "press") {
+        const long n = std::strtol(c.rest.c_str(), &end, 10);
+        const long ms = std::strtol(end, &end, 10);
+        const long bounces = *end ? std::strtol(end, &end, 10) : 0;
+        if ((n != 1 && n != 2) || ms < 1 || ms > 60000 || bounces < 0 ||
+            bounces > static_cast<long>(avrsim::SwitchPresses::kMaxBounces) || *end)
+            reply("error: press wants a switch 1 or 2, a time 1-60000 ms and bounces 0-50");
+        else {
+            presses_.press(static_cast<uint8_t>(n - 1), chip_.cycle() / kCyclesPerMs, static_cast<uint32_t>(ms),
+                           static_cast<unsigned>(bounces));
+            reply("ok");
+        }
+        return true;
+    }
+    if (c.word == "byte") {
+        const long b = std::strtol(c.rest.c_str(), &end, 16);
+        if (c.rest.empty() || *end || b < 0 || b > 0xFF) {
+            reply("error: byte wants one byte in hex (18: STOP)");
+        } else {
+            const uint8_t value = static_cast<uint8_t>(b);
+            chip_.line().send(&value, 1);
+            reply("ok");
+        }
+        return true;
+    }
+    if (c.word == "at") {
+        const double t = std::strtod(c.rest.c_str(), &end);
+        const size_t space = c.rest.find(' ');
+        const uint64_t cycle = static_cast<uint64_t>(t * 16e6 + 0.5);
+        if (end == c.rest.c_str() || (*end && *end != ' ') || space == std::string::npos || t < 0)
+            reply("error: at wants a time in simulated seconds and a command");
+        else if (cycle < chip_.cycle())
+            reply("error: at " + c.rest.substr(0, space) + " is past (t=" + std::to_string(chip_.cycle() / 16e6) + ")");
+        else {
+            later_.emplace(cycle, c.rest.substr(space + 1));
+            reply("ok");
+        }
+        return true;
+    }
+    return false;
 }
 
 int Harness::run()
