@@ -42,14 +42,10 @@ int16_t sinTenths(int16_t a)
     return negative ? static_cast<int16_t>(-v) : v;
 }
 
-namespace {
-
-// length * sin(angle) with the angle in tenths of a degree: at most a length, so 16 bits.
 __attribute__((noinline)) int16_t scaledSin(int16_t length, int16_t tenths)
 {
     return static_cast<int16_t>(static_cast<int32_t>(length) * sinTenths(tenths) / 16384);
 }
-} // namespace
 
 int16_t dhTenths(const Settings &s, uint8_t joint, int16_t servo)
 {

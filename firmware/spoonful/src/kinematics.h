@@ -24,6 +24,8 @@ struct ArmHeights {
 // hold every angle the arm makes: a DH angle is a servo angle (0..1800) less an offset
 // (-1800..1800), so a sum of three, plus 900 for a cosine, is within +-11700.
 int16_t sinTenths(int16_t tenths);
+// length * sin(tenths), rounded toward zero: at most a length, so 16 bits.
+int16_t scaledSin(int16_t length, int16_t tenths);
 // DH theta_i in tenths of a degree for joint i (0-based base..wrist pitch) from servo tenths.
 int16_t dhTenths(const Settings &s, uint8_t joint, int16_t servo);
 ArmHeights armHeights(const Settings &s, const int16_t pose[proto::kJoints]);

@@ -41,39 +41,19 @@ __attribute__((noinline)) int16_t amplitude(uint8_t sizeDeg, uint8_t share, uint
         static_cast<int16_t>((static_cast<uint16_t>(sizeDeg * share * 5u) * v + 128u) >> 8) * sign);
 }
 
-// x, y, z of the spoon tip in eighths of the kinematics' 1/1000 in: within +-3125, so that a
-// difference is 16 bits and the sum of three squares stays below 2^31.
-struct Point {
-    int16_t c[3];
-};
-
-// reach sin(tenths) in eighths: a shift, not a division.
-__attribute__((noinline)) int16_t eighths(int16_t reach, int16_t tenths)
+// The square of the spoon tip's distance from the mouth pose's tip m, less m's reach squared
+// (the same for every pose, so comparisons hold), in the kinematics' 1/1000 in: the law of
+// cosines in the arm's own coordinates, r (r - 2 r_m cos(base turn)) + (z - z_m)^2. A turn's
+// cosine is the same whichever the base servo's direction, and one sine costs far less than
+// the tip's x and y. Every tip lies within 22,000 of the shoulder, so the square of a distance
+// is below 1.94e9 and r_m^2 below 4.9e8: the result and each term fit 32 bits.
+__attribute__((noinline)) int32_t distance2(const Settings &s, const int16_t *pose, const ArmHeights &m,
+                                            int16_t mouthBase)
 {
-    return static_cast<int16_t>((static_cast<int32_t>(reach) * sinTenths(tenths)) >> 17);
-}
-
-__attribute__((noinline)) Point tip(const Settings &s, const int16_t pose[proto::kJoints])
-{
-    const ArmHeights h = armHeights(s, pose);
-    const int16_t theta = dhTenths(s, proto::Base, pose[proto::Base]);
-    Point p;
-    p.c[0] = eighths(h.tipReach, static_cast<int16_t>(theta + 900));
-    p.c[1] = eighths(h.tipReach, theta);
-    p.c[2] = static_cast<int16_t>(h.tip >> 3);
-    return p;
-}
-
-// The square of the distance from the tip at pose to the point m.
-__attribute__((noinline)) int32_t distance2(const Settings &s, const int16_t *pose, const Point &m)
-{
-    const Point a = tip(s, pose);
-    int32_t sum = 0;
-    for (uint8_t i = 0; i < 3; ++i) {
-        const int16_t d = static_cast<int16_t>(a.c[i] - m.c[i]); // within +-6250
-        sum += static_cast<int32_t>(d) * d;
-    }
-    return sum;
+    const ArmHeights a = armHeights(s, pose);
+    const int16_t c = scaledSin(m.tipReach, static_cast<int16_t>(pose[proto::Base] - mouthBase + 900));
+    const int32_t dz = static_cast<int32_t>(a.tip) - m.tip;
+    return static_cast<int32_t>(a.tipReach) * (static_cast<int32_t>(a.tipReach) - 2 * static_cast<int32_t>(c)) + dz * dz;
 }
 
 } // namespace
@@ -116,8 +96,9 @@ bool nodDirections(const Settings &s, const int16_t pose[proto::kJoints], uint8_
         toward = 0;
     // Down first (towards the food): the DH pitch falls when the servo moves against dir4.
     const int8_t down = static_cast<int8_t>(-s.value(proto::Setting::Dir4));
-    const Point mouth = tip(s, mouthPose);
-    const int32_t here = distance2(s, pose, mouth);
+    const ArmHeights mouth = armHeights(s, mouthPose);
+    const int16_t mouthBase = mouthPose[proto::Base];
+    const int32_t here = distance2(s, pose, mouth, mouthBase);
     // Both joints, then the wrist alone either way, then the base alone: try t gives the base
     // toward (t 0, 1, 4) or 0, the wrist down (t 0, 2), up (t 1, 3) or 0 (t 4). Each with the
     // whole nod checked at sixteen points of its way out (the way back retraces them): within
@@ -135,7 +116,7 @@ bool nodDirections(const Settings &s, const int16_t pose[proto::kJoints], uint8_
             p[proto::Base] = static_cast<int16_t>(pose[proto::Base] + amplitude(sizeDeg, baseShare, v, bs));
             p[proto::WristPitch] =
                 static_cast<int16_t>(pose[proto::WristPitch] + amplitude(sizeDeg, wristShare, v, ws));
-            safe = validPose(p) && aboveTable(s, p) && distance2(s, p, mouth) >= here;
+            safe = validPose(p) && aboveTable(s, p) && distance2(s, p, mouth, mouthBase) >= here;
         }
         if (safe) {
             baseSign = bs;
