@@ -18,6 +18,10 @@ void SwitchPresses::press(uint8_t which0, uint64_t nowMs, uint32_t holdMs, unsig
     which0 &= 1;
     if (bounces > kMaxBounces)
         bounces = kMaxBounces;
+    // Two changes in one tick would be one (the last): the first contact comes at a tick of
+    // its own, or the first bounce is lost.
+    if (anyTick_ && nowMs <= ticked_)
+        nowMs = ticked_ + 1;
     changes_[which0].clear();
     settle(which0, nowMs, true, bounces);
     // The release begins no sooner than the press has settled: a hold shorter than the bounce
@@ -31,6 +35,8 @@ void SwitchPresses::cancel(uint8_t which0) { changes_[which0 & 1].clear(); }
 
 void SwitchPresses::tick(uint64_t nowMs, const std::function<void(uint8_t, bool)> &set)
 {
+    ticked_ = nowMs;
+    anyTick_ = true;
     for (uint8_t i = 0; i < kSwitches; ++i) {
         std::vector<Change> &c = changes_[i];
         size_t due = 0;

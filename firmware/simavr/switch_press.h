@@ -21,8 +21,8 @@ public:
     static constexpr int kSwitches = 2;
     static constexpr unsigned kMaxBounces = 50;
 
-    // Switch which0 closes at nowMs and opens holdMs after its first contact; replaces any
-    // press of that switch still under way.
+    // Switch which0 closes at nowMs (or at the next tick, if the one of nowMs has been) and
+    // opens holdMs after its first contact; replaces any press of that switch under way.
     void press(uint8_t which0, uint64_t nowMs, uint32_t holdMs, unsigned bounces);
     void cancel(uint8_t which0); // "switch N down|up": the person's hand takes over
     // Every change due by nowMs, in order, through set(which0, closed).
@@ -36,6 +36,8 @@ private:
     void settle(uint8_t which0, uint64_t atMs, bool closed, unsigned bounces);
 
     std::vector<Change> changes_[kSwitches]; // in time order
+    uint64_t ticked_ = 0;                    // the last tick's ms
+    bool anyTick_ = false;
 };
 
 } // namespace avrsim
