@@ -21,7 +21,12 @@ FirmwareBox::FirmwareBox(spoonful::Connection *connection, QWidget *parent)
     : QGroupBox(parent), connection_(connection)
 {
     setObjectName(QStringLiteral("firmware"));
-    image_ = spoonful::FirmwareImage::load(spoonful::FirmwareImage::carriedPath());
+    // No image found is said as such: reading a file with no name would only warn on the
+    // console's output (QFile) and say less.
+    if (const QString carried = spoonful::FirmwareImage::carriedPath(); !carried.isEmpty())
+        image_ = spoonful::FirmwareImage::load(carried);
+    else
+        image_.error = tr("none was built or installed with it"); // said again in words by retranslate()
 
     auto *v = new QVBoxLayout(this);
     carriedLine_ = new QLabel(this);
@@ -110,6 +115,8 @@ void FirmwareBox::retranslate()
         carriedLine_->setText(tr("This console carries firmware %1 (%2 bytes).")
                                   .arg(image_.version.isEmpty() ? tr("of unknown version") : image_.version)
                                   .arg(image_.flash.size()));
+    else if (image_.path.isEmpty())
+        carriedLine_->setText(tr("This console carries no firmware image: %1.").arg(tr("none was built or installed with it")));
     else
         carriedLine_->setText(tr("This console carries no firmware image: %1").arg(image_.error));
     refresh();
