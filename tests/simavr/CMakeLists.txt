@@ -4,7 +4,8 @@
 # with SPOONFUL_AVR=OFF (no Uno image wanted) there are none, as for firmware/avr.
 set(_avrsim_tests tst_avrsim_link tst_avrsim_cycle tst_avrsim_faults tst_avrsim_burst
   tst_avrsim_safety_guard tst_avrsim_safety_mouth tst_avrsim_safety_input
-  tst_avrsim_lock tst_avrsim_lock_idle tst_avrsim_voice tst_avrsim_inputs tst_avrsim_inputs_stop)
+  tst_avrsim_lock tst_avrsim_lock_idle tst_avrsim_voice tst_avrsim_inputs tst_avrsim_inputs_stop
+  tst_avrsim_inputs_face)
 
 if(NOT SPOONFUL_AVR)
   return()
