@@ -1,7 +1,7 @@
 // panelcolumns.h - a view's boxes in three columns side by side, in a scroll area of its own.
 //
-// At 1280 x 800 the Teach and Settings views show every box this way without scrolling
-// (docs/console.md, "Fitting a 1280 x 800 screen"); the scroll area is there for larger text.
+// At 1280 x 800 the Teach view shows every box this way without scrolling, up to 125 % text
+// (docs/console.md, "Fitting a 1280 x 800 screen"); the scroll area is there for more.
 // The boxes go in in their tab order, so the keyboard walks the columns one after the other.
 #ifndef SPOONFUL_APP_PANELCOLUMNS_H
 #define SPOONFUL_APP_PANELCOLUMNS_H

@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QEvent>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
@@ -65,12 +66,16 @@ SpoonJogBox::SpoonJogBox(ConsoleModel *model, JogRepeater *jog, QWidget *parent)
     cg->addWidget(level_, 2, 1);
     cg->addWidget(right_, 2, 2);
     cg->addWidget(down_, 3, 1);
-    cg->addWidget(toward_, 1, 3);
-    cg->addWidget(away_, 3, 3);
+    // Toward and away under the cross rather than beside it: the box then fits a third of the
+    // Teach view's width at 125 % text (docs/console.md, "Fitting a 1280 x 800 screen").
+    auto *depth = new QHBoxLayout;
+    depth->addWidget(toward_);
+    depth->addWidget(away_);
+    cg->addLayout(depth, 4, 0, 1, 3);
     tip_ = new QLabel;
     tip_->setObjectName(QStringLiteral("teach.tip"));
     tip_->setWordWrap(true);
-    cg->addWidget(tip_, 4, 0, 1, 4);
+    cg->addWidget(tip_, 5, 0, 1, 3);
 
     connect(step_, &QComboBox::currentIndexChanged, this,
             [](int i) { QSettings().setValue(QStringLiteral("teach/cartStep"), i); });

@@ -98,8 +98,9 @@ void TeachPanel::build()
     status_->setWordWrap(true);
     outer->addWidget(status_);
 
-    // Three columns: moving the arm (joints, then the spoon), keeping what was reached (pose
-    // slots, food names), trying it.
+    // Three columns: the joints; the spoon and keeping what was reached (pose slots); the food
+    // names and trying it. Each column fits a third of 1280 px at 125 % text; the tab order is
+    // still joints, spoon, poses, food names, trying.
     const PanelColumns panel = panelColumns();
     panel.scroll->setFocusPolicy(Qt::NoFocus);
     const auto &column = panel.column;
@@ -115,9 +116,9 @@ void TeachPanel::build()
     foods_ = new FoodNamesBox(model_);
     try_ = new TryBox(model_, [this] { return poses_->slot(); });
     column[0]->addWidget(joints_);
-    column[0]->addWidget(spoon_);
+    column[1]->addWidget(spoon_);
     column[1]->addWidget(poses_);
-    column[1]->addWidget(foods_);
+    column[2]->addWidget(foods_);
     column[2]->addWidget(try_);
     for (QVBoxLayout *c : column)
         c->addStretch(1);
