@@ -59,21 +59,25 @@ ModuleSetupBox::ModuleSetupBox(QWidget *parent) : QGroupBox(parent)
     status_->setObjectName(QStringLiteral("hc06.status"));
     status_->setTextFormat(Qt::PlainText);
 
+    // Two settings a row (port and name, PIN and speed): the box spans the Connect view's
+    // width, and four rows of it made the view scroll at 125 % text.
     auto *g = new QGridLayout(this);
-    g->addWidget(warning_, 0, 0, 1, 3);
+    g->addWidget(warning_, 0, 0, 1, 6);
     g->addWidget(portLabel_, 1, 0);
     g->addWidget(port_, 1, 1);
     g->addWidget(detect_, 1, 2);
-    g->addWidget(nameLabel_, 2, 0);
-    g->addWidget(name_, 2, 1);
-    g->addWidget(rename_, 2, 2);
-    g->addWidget(pinLabel_, 3, 0);
-    g->addWidget(pin_, 3, 1);
-    g->addWidget(setPin_, 3, 2);
-    g->addWidget(baudLabel_, 4, 0);
-    g->addWidget(baud_, 4, 1);
-    g->addWidget(setBaud_, 4, 2);
-    g->addWidget(status_, 5, 0, 1, 3);
+    g->addWidget(nameLabel_, 1, 3);
+    g->addWidget(name_, 1, 4);
+    g->addWidget(rename_, 1, 5);
+    g->addWidget(pinLabel_, 2, 0);
+    g->addWidget(pin_, 2, 1);
+    g->addWidget(setPin_, 2, 2);
+    g->addWidget(baudLabel_, 2, 3);
+    g->addWidget(baud_, 2, 4);
+    g->addWidget(setBaud_, 2, 5);
+    g->addWidget(status_, 3, 0, 1, 6);
+    g->setColumnStretch(1, 1);
+    g->setColumnStretch(4, 1);
 
     connect(detect_, &QPushButton::clicked, this, [this] {
         if (Hc06Setup *s = setup())
