@@ -5,7 +5,7 @@
 #include <QEvent>
 #include <QHeaderView>
 #include <QTreeWidget>
-#include <QVBoxLayout>
+#include <QHBoxLayout>
 
 #include "connection.h"
 #include "inputtrybox.h"
@@ -22,8 +22,17 @@ enum Column { kTime, kSource, kWhat, kColumns };
 InputEventsView::InputEventsView(Connection *connection, QWidget *parent) : QGroupBox(parent)
 {
     setObjectName(QStringLiteral("live.inputEvents"));
-    auto *layout = new QVBoxLayout(this);
+    // The list beside the try box, not over it: the arm row then asks for the try box's height
+    // and no more, and the list takes whatever the row has (a list's own minimum and preferred
+    // heights made the Live view scroll at 1280 x 800 with larger text).
+    auto *layout = new QHBoxLayout(this);
     list_ = new QTreeWidget(this);
+    list_->setMinimumHeight(fontMetrics().lineSpacing() * 4); // the header and three events
+    list_->setMinimumWidth(fontMetrics().averageCharWidth() * 26); // a time, a source, the start of what
+    // What happened takes the width there is and is cut short (…) where it has less, never a
+    // scroll bar; its tooltip holds the robot's own line.
+    list_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    list_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Ignored);
     list_->setObjectName(QStringLiteral("live.inputEventList"));
     list_->setColumnCount(kColumns);
     list_->setRootIsDecorated(false);
@@ -35,7 +44,7 @@ InputEventsView::InputEventsView(Connection *connection, QWidget *parent) : QGro
     list_->header()->setStretchLastSection(true);
     layout->addWidget(list_, 1);
     try_ = new InputTryBox(connection, this);
-    layout->addWidget(try_);
+    layout->addWidget(try_, 0, Qt::AlignTop);
     if (connection) {
         connect(connection->client(), &RobotClient::eventReceived, this, &InputEventsView::addEvent);
         // A new robot, or the same one after a restart: the moment the source was is gone.

@@ -23,6 +23,9 @@ namespace spoonful::ui {
 // "No robot connected" and why, above everything else.
 void LivePanel::buildBanner(QVBoxLayout *outer)
 {
+    // The tab's frame is margin enough above and below: the view fits 1280 x 800 at 125 % text.
+    const QMargins m = outer->contentsMargins();
+    outer->setContentsMargins(m.left(), 4, m.right(), 4);
     banner_ = liveDisplay(this, "liveBanner");
     QFont big = banner_->font();
     big.setBold(true);
@@ -44,9 +47,12 @@ void LivePanel::buildGlance(QVBoxLayout *content)
     stateWords_->setFont(words);
     glance->addWidget(stateBadge_);
     glance->addWidget(stateWords_, 1);
-    steps_ = new CycleSteps(content_);
-    glance->addWidget(steps_, 2);
     content->addLayout(glance);
+    // The cycle's steps on a line of their own under the state: beside it they squeezed its
+    // words into several lines while a spoonful went, which made the view taller than a
+    // 1280 x 800 window has with larger text.
+    steps_ = new CycleSteps(content_);
+    content->addWidget(steps_);
     cycle_ = new CycleReadout(content_);
     content->addWidget(cycle_);
 }
