@@ -2,12 +2,14 @@
 // comparison with the robot and the upload are ConsoleModel's (core/consolemodel.h).
 #include "settingspanel.h"
 
+#include <QApplication>
 #include <QEvent>
 #include <QFrame>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 #include "connection.h"
@@ -18,7 +20,6 @@
 #include "robotclient.h"
 #include "settinggroupbox.h"
 #include "messagelabel.h"
-#include "panelcolumns.h"
 #include "unlockbox.h"
 
 namespace spoonful::ui {
@@ -61,6 +62,11 @@ SettingsPanel::SettingsPanel(Connection *connection, QWidget *parent)
     refreshRobotLine();
 }
 
+SettingsPanel::~SettingsPanel()
+{
+    disconnect(focusWatch_);
+}
+
 void SettingsPanel::build()
 {
     auto *outer = new QVBoxLayout(this);
@@ -75,29 +81,63 @@ void SettingsPanel::build()
     outer->addWidget(banner_);
     connect(banner_, &DifferenceBanner::message, this, &SettingsPanel::showMessage);
 
-    // Three columns: the profile and the robot's own things (lock, firmware), the motion, mouth
-    // and bowl groups, then the ways of choosing and the calibration. The tab order stays the
-    // order they are made in (profile, lock, groups, firmware).
-    const PanelColumns panel = panelColumns(this);
-    QWidget *content = panel.content;
-    const auto &column = panel.column;
-    outer->addWidget(panel.scroll, 1);
-
-    profile_ = new ProfileBox(model_, content);
-    column[0]->addWidget(profile_);
-    connect(profile_, &ProfileBox::message, this, &SettingsPanel::showMessage);
-    connect(profile_, &ProfileBox::refused, this, &SettingsPanel::refreshValues);
-    unlock_ = new UnlockBox(connection_->client(), content);
-    column[0]->addWidget(unlock_);
+    // Three pages, each a few boxes side by side, so that every page fits a 1280 x 800 window
+    // at 125 % text with no scroll bar (docs/console.md, "Fitting a 1280 x 800 screen"): what
+    // a feed does (motion, the mouth, the bowls), choosing without speech and the calibration,
+    // then the profile and the robot's own things (lock, firmware). Each page reads left to
+    // right, and the keyboard walks it in that order.
+    pages_ = new QTabWidget(this);
+    pages_->setObjectName(QStringLiteral("settings.pages"));
+    pages_->setDocumentMode(true);
+    outer->addWidget(pages_, 1);
+    // Each page in a scroll area of its own, for a smaller screen or still larger text: the
+    // page scrolls there, and the upload stays in sight.
+    auto page = [this](const char *name) {
+        auto *p = new QWidget;
+        p->setObjectName(QLatin1String(name));
+        auto *columns = new QHBoxLayout(p);
+        auto *scroll = new QScrollArea;
+        scroll->setWidgetResizable(true);
+        scroll->setFrameShape(QFrame::NoFrame);
+        scroll->setFocusPolicy(Qt::NoFocus);
+        scroll->setWidget(p);
+        pages_->addTab(scroll, QString());
+        return columns;
+    };
+    // A column of boxes, at the top of the page.
+    auto column = [](QHBoxLayout *columns, std::initializer_list<QWidget *> boxes) {
+        auto *c = new QVBoxLayout;
+        for (QWidget *b : boxes)
+            c->addWidget(b);
+        c->addStretch(1);
+        columns->addLayout(c, 1);
+    };
     for (int g = 0; g < SettingGroupBox::kGroups; ++g) {
-        groups_[g] = new SettingGroupBox(model_, SettingGroupBox::Group(g), content);
-        column[g < int(SettingGroupBox::Group::Inputs) ? 1 : 2]->addWidget(groups_[g]);
+        groups_[g] = new SettingGroupBox(model_, SettingGroupBox::Group(g));
         connect(groups_[g], &SettingGroupBox::message, this, &SettingsPanel::showMessage);
         connect(groups_[g], &SettingGroupBox::refused, this, &SettingsPanel::refreshValues);
     }
-    column[0]->addWidget(new FirmwareBox(connection_, content));
-    for (QVBoxLayout *c : column)
-        c->addStretch(1);
+    using Group = SettingGroupBox::Group;
+    auto group = [this](Group g) -> QWidget * { return groups_[size_t(g)]; };
+    QHBoxLayout *feedingColumns = page("settings.page.feeding");
+    for (Group g : {Group::Motion, Group::Mouth, Group::BowlsAndTable})
+        column(feedingColumns, {group(g)});
+    QHBoxLayout *choosingColumns = page("settings.page.choosing");
+    column(choosingColumns, {group(Group::Inputs)});
+    column(choosingColumns, {group(Group::Calibration)});
+    QHBoxLayout *robotColumns = page("settings.page.profile");
+    profile_ = new ProfileBox(model_);
+    connect(profile_, &ProfileBox::message, this, &SettingsPanel::showMessage);
+    connect(profile_, &ProfileBox::refused, this, &SettingsPanel::refreshValues);
+    unlock_ = new UnlockBox(connection_->client());
+    column(robotColumns, {profile_});
+    column(robotColumns, {unlock_, new FirmwareBox(connection_)});
+    // A field given the focus on a page not shown (a shortcut, a difference looked for) shows
+    // its page. Disconnected in ~SettingsPanel: deleting the focused child moves the focus.
+    focusWatch_ = connect(qApp, &QApplication::focusChanged, this, [this](QWidget *, QWidget *now) {
+        if (now && isAncestorOf(now))
+            showPageOf(now);
+    });
 
     auto *actions = new QHBoxLayout;
     message_ = new MessageLabel(this);
@@ -112,11 +152,21 @@ void SettingsPanel::build()
 
 void SettingsPanel::retranslate()
 {
+    pages_->setTabText(0, tr("Feeding"));
+    pages_->setTabText(1, tr("Choosing and calibration"));
+    pages_->setTabText(2, tr("Profile, lock and firmware"));
     upload_->setText(tr("&Upload to robot"));
     upload_->setAccessibleName(tr("Upload this profile to the robot and save it there"));
     upload_->setToolTip(tr("Sends every value and pose that differs, then saves them in the robot's memory"));
     refreshDifferences();
     refreshRobotLine();
+}
+
+void SettingsPanel::showPageOf(const QWidget *w)
+{
+    for (int i = 0; i < pages_->count(); ++i)
+        if (pages_->widget(i)->isAncestorOf(w))
+            pages_->setCurrentIndex(i);
 }
 
 void SettingsPanel::changeEvent(QEvent *event)

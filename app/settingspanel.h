@@ -19,6 +19,7 @@
 
 class QLabel;
 class QPushButton;
+class QTabWidget;
 
 #include "words.h"
 
@@ -37,14 +38,18 @@ class UnlockBox;
 class SettingGroupBox;
 
 class SettingsPanel : public QWidget {
+
     Q_OBJECT
 public:
     explicit SettingsPanel(spoonful::Connection *connection, QWidget *parent = nullptr);
+    ~SettingsPanel() override;
 
 public slots:
     // What the Import and Export buttons do once their file dialog has a file.
     void importFrom(const QString &path);
     void exportTo(const QString &path);
+    // Shows the page (feeding; choosing and calibration; profile, lock and firmware) that holds w.
+    void showPageOf(const QWidget *w);
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -64,6 +69,8 @@ private:
     int lastFlags_ = -1;
 
     QLabel *robotLine_ = nullptr;
+    QTabWidget *pages_ = nullptr;
+    QMetaObject::Connection focusWatch_;
     DifferenceBanner *banner_ = nullptr;
     ProfileBox *profile_ = nullptr;
     UnlockBox *unlock_ = nullptr; // the setup lock: its code goes with the profile when asked

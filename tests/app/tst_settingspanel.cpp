@@ -246,6 +246,8 @@ private slots:
     {
         // The damaged file is reported with the store's message, and left alone.
         auto *library = find<QLabel>("settings.library");
+        QVERIFY(!library->isVisible()); // on the third page, "Profile, lock and firmware"
+        panel_->showPageOf(library);
         QVERIFY(library->isVisible());
         QVERIFY2(library->text().contains("ana-bed.json"), qPrintable(library->text()));
 
