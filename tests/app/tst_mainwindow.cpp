@@ -41,6 +41,8 @@ class TestMainWindow : public QObject {
     Q_OBJECT
 
     std::unique_ptr<MainWindow> w_;
+    QFont normalFont_;     // the application's font as the test started
+    int textPercent_ = 100; // the text size the window was opened with, in % of normalFont_
 
     RobotClient *client() { return w_->connection()->client(); }
     proto::State state() { return client()->hasTelemetry() ? client()->telemetry().state : proto::State::Starting; }
@@ -111,6 +113,7 @@ private slots:
     {
         QVERIFY(!spoonful::testing::ownConfiguration(QStringLiteral("tst_mainwindow")).isEmpty());
         Language::apply(QStringLiteral("en"));
+        normalFont_ = QApplication::font();
         openWindow();
     }
     void cleanupTestCase() { w_.reset(); }
@@ -537,19 +540,46 @@ private slots:
         return back && most.width() <= least.width() && tallest <= least.height() && scrolledAt.isEmpty();
     }
 
-    // At 1280 x 800 (a common laptop, the aim) every view fits without scrolling: its
-    // panel's minimum size fits the room its tab gives it, so the tab's scroll bars stay away.
-    // Live, Teach and Settings (the three) also by their height at the width they have,
-    // which the tab's scroll area goes by, and no scroll bar shown; Live also through a whole
-    // spoonful. Teach and Settings hold their groups in a scroll area of their own (for larger
-    // text): at this size what is in it must fit too, in its columns, with no scroll bar shown.
+    // The window opened again with the application's text at percent of its size, as a
+    // caregiver's larger system text would give it from the start (the offscreen platform
+    // ignores QT_FONT_DPI, so the font itself is scaled).
+    void reopenWithText(int percent)
+    {
+        if (percent == textPercent_)
+            return;
+        w_.reset();
+        QFont font = normalFont_;
+        font.setPointSizeF(normalFont_.pointSizeF() * percent / 100.0);
+        QApplication::setFont(font);
+        textPercent_ = percent;
+        openWindow();
+        QVERIFY(waitReadyIdle());
+    }
+
+    // At 1280 x 800 (a common laptop, the aim) every view fits without scrolling, at
+    // the default text and at 115 % and 125 %: its panel's minimum size fits the room its tab
+    // gives it, so the tab's scroll bars stay away. Live, Teach, Settings (the three)
+    // and Connect also by their height at the width they have, which the tab's scroll area goes
+    // by; Live also through a whole spoonful. Teach and Settings hold their groups in a scroll
+    // area of their own: what is in it must fit too, in its columns. And no scroll bar anywhere
+    // in those four views is shown.
+    void everyViewFits1280x800_data()
+    {
+        QTest::addColumn<int>("percent");
+        QTest::newRow("text 100 %") << 100;
+        QTest::newRow("text 115 %") << 115;
+        QTest::newRow("text 125 %") << 125;
+    }
     void everyViewFits1280x800()
     {
+        QFETCH(int, percent);
+        reopenWithText(percent);
+        QVERIFY(waitReadyIdle());
         const QSize before = w_->size();
         const QSize screen(1280, 800);
         w_->resize(screen);
         QTRY_COMPARE(w_->size(), screen);
-        QStringList tooBig, scrollsInside;
+        QStringList tooBig, scrollsInside, barsShown;
         for (int i = 0; i < MainWindow::kViews; ++i) {
             const auto view = MainWindow::View(i);
             const QString key = MainWindow::viewKey(view);
@@ -564,8 +594,9 @@ private slots:
             // The tab's scroll area goes by the height at its width when the panel has one.
             const int tall = panel->hasHeightForWidth() ? panel->heightForWidth(room.width()) : -1;
             const bool bars = area->verticalScrollBar()->isVisible() || area->horizontalScrollBar()->isVisible();
-            qInfo("%s: needs %d x %d (%d high at %d wide), has %d x %d%s", qPrintable(key), need.width(),
-                  need.height(), tall, room.width(), room.width(), room.height(), bars ? ", scroll bars shown" : "");
+            qInfo("%d %%, %s: needs %d x %d (%d high at %d wide), has %d x %d%s", percent, qPrintable(key),
+                  need.width(), need.height(), tall, room.width(), room.width(), room.height(),
+                  bars ? ", scroll bars shown" : "");
             if (need.width() > room.width() || need.height() > room.height())
                 tooBig << key;
             // The three views and Connect, where a caregiver starts, also by their height
@@ -574,30 +605,57 @@ private slots:
                                view == MainWindow::View::Teach || view == MainWindow::View::Settings;
             if (named && (tall > room.height() || bars))
                 tooBig << key + QStringLiteral(" (at its width)");
+            // No scroll bar at all in them: neither the tab's, nor a box's own, nor a list's.
+            if (named)
+                for (QScrollBar *bar : panel->findChildren<QScrollBar *>())
+                    if (bar->isVisible()) {
+                        QWidget *owner = bar->parentWidget() ? bar->parentWidget()->parentWidget() : nullptr;
+                        barsShown << key + QLatin1Char(' ') +
+                                         (owner ? owner->objectName() + QLatin1Char(' ') + owner->metaObject()->className()
+                                                : QString());
+                    }
             if (view == MainWindow::View::Live && !liveFitsDuringACycle(panel, area))
                 tooBig << QStringLiteral("live during a cycle");
-            for (QScrollArea *inner : panel->findChildren<QScrollArea *>()) {
-                if (!inner->isVisible() || !inner->widget())
-                    continue;
-                const QSize innerRoom = inner->maximumViewportSize();
-                QWidget *content = inner->widget();
-                const QSize innerNeed = content->minimumSizeHint();
-                // Word-wrapped lines and wrapping form rows need more height the narrower they
-                // are: the height at the width the area gives is what decides its scroll bar.
-                const int tall = content->hasHeightForWidth() ? content->heightForWidth(innerRoom.width()) : -1;
-                const bool bars = inner->verticalScrollBar()->isVisible() || inner->horizontalScrollBar()->isVisible();
-                qInfo("  inside %s: needs %d x %d (%d high at %d wide), has %d x %d%s", qPrintable(key),
-                      innerNeed.width(), innerNeed.height(), tall, innerRoom.width(), innerRoom.width(),
-                      innerRoom.height(), bars ? ", scroll bars shown" : "");
-                if (innerNeed.width() > innerRoom.width() || innerNeed.height() > innerRoom.height() ||
-                    tall > innerRoom.height() || bars)
-                    scrollsInside << key;
+            // What is in a scroll area of the view's own (Teach's columns, each Settings page).
+            auto checkInside = [&] {
+                for (QScrollArea *inner : panel->findChildren<QScrollArea *>()) {
+                    if (!inner->isVisible() || !inner->widget())
+                        continue;
+                    const QSize innerRoom = inner->maximumViewportSize();
+                    QWidget *content = inner->widget();
+                    const QSize innerNeed = content->minimumSizeHint();
+                    // Word-wrapped lines and wrapping form rows need more height the narrower
+                    // they are: the height at the width the area gives decides its scroll bar.
+                    const int tall = content->hasHeightForWidth() ? content->heightForWidth(innerRoom.width()) : -1;
+                    const bool bars = inner->verticalScrollBar()->isVisible() || inner->horizontalScrollBar()->isVisible();
+                    qInfo("  inside %s %s: needs %d x %d (%d high at %d wide), has %d x %d%s", qPrintable(key),
+                          qPrintable(content->objectName()), innerNeed.width(), innerNeed.height(), tall,
+                          innerRoom.width(), innerRoom.width(), innerRoom.height(), bars ? ", scroll bars shown" : "");
+                    if (innerNeed.width() > innerRoom.width() || innerNeed.height() > innerRoom.height() ||
+                        tall > innerRoom.height() || bars)
+                        scrollsInside << key + QLatin1Char(' ') + content->objectName();
+                }
+            };
+            // Every page of a view's own tabs (Settings), each shown in turn.
+            const QList<QTabWidget *> paged = panel->findChildren<QTabWidget *>();
+            if (paged.isEmpty())
+                checkInside();
+            for (QTabWidget *pages : paged) {
+                const int shown = pages->currentIndex();
+                for (int p = 0; p < pages->count(); ++p) {
+                    pages->setCurrentIndex(p);
+                    QCoreApplication::processEvents();
+                    checkInside();
+                }
+                pages->setCurrentIndex(shown);
             }
         }
         w_->resize(before);
         QVERIFY2(tooBig.isEmpty(), qPrintable(tooBig.join(", ")));
         QVERIFY2(scrollsInside.isEmpty(), qPrintable(scrollsInside.join(", ")));
+        QVERIFY2(barsShown.isEmpty(), qPrintable(barsShown.join(", ")));
     }
+    void backToNormalText() { reopenWithText(100); }
 
     void layoutAndViewPersist()
     {
