@@ -4,30 +4,13 @@
 // tried are the ones said before anything is asked of BlueZ.
 #include <QtTest>
 
-#include <QTranslator>
-
 #include "bluetoothscan.h"
 #include "messagelabel.h"
+#include "robotwait.h"
 #include "testconfig.h"
 
 using namespace spoonful;
 using namespace spoonful::ui;
-
-namespace {
-
-// Every text of the scan's context, marked, with its arguments still to fill in.
-class MarkingTranslator : public QTranslator {
-public:
-    bool isEmpty() const override { return false; }
-    QString translate(const char *context, const char *source, const char *, int) const override
-    {
-        if (QByteArray(context) != "spoonful::ui::BluetoothScan")
-            return QString();
-        return QStringLiteral("<<") + QString::fromUtf8(source) + QStringLiteral(">>");
-    }
-};
-
-} // namespace
 
 class TestBluetoothScan : public QObject {
     Q_OBJECT
@@ -55,9 +38,9 @@ private slots:
         QCOMPARE(scan.latestMessage(), english);
         QVERIFY(problem);
 
-        MarkingTranslator marks;
+        test::MarkingTranslator marks{"spoonful::ui::BluetoothScan"};
         QVERIFY(QCoreApplication::installTranslator(&marks));
-        QTRY_COMPARE(line.text(), QStringLiteral("<<") + english + QStringLiteral(">>"));
+        QTRY_COMPARE(line.text(), marks.marked(english));
         QCOMPARE(scan.latestMessage(), line.text());
         QCOMPARE(plain, english); // said once, as it was
         QVERIFY(QCoreApplication::removeTranslator(&marks));
@@ -74,9 +57,9 @@ private slots:
         scan.pair(QBluetoothAddress());
         scan.pair(QBluetoothAddress(QStringLiteral("98:D3:31:FB:2C:11")), QStringLiteral("no spaces allowed"));
         QVERIFY(line.text().startsWith(QStringLiteral("A PIN is 1 to 16")));
-        MarkingTranslator marks;
+        test::MarkingTranslator marks{"spoonful::ui::BluetoothScan"};
         QVERIFY(QCoreApplication::installTranslator(&marks));
-        QTRY_VERIFY(line.text().startsWith(QStringLiteral("<<A PIN is 1 to 16")));
+        QTRY_VERIFY(line.text().startsWith(QStringLiteral("«A PIN is 1 to 16")));
         QVERIFY(QCoreApplication::removeTranslator(&marks));
         QTRY_VERIFY(line.text().startsWith(QStringLiteral("A PIN is 1 to 16")));
     }

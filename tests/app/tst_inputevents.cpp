@@ -13,7 +13,6 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
-#include <QTranslator>
 #include <QTreeWidget>
 
 #include "connection.h"
@@ -32,22 +31,6 @@ using namespace spoonful::ui;
 namespace {
 
 constexpr int kLong = 60000; // ms: generous, for a loaded two-core machine
-
-// Every text of the two contexts, marked: what a language switch must bring to the screen.
-class MarkingTranslator : public QTranslator {
-public:
-    bool isEmpty() const override { return false; }
-    QString translate(const char *context, const char *source, const char *, int n) const override
-    {
-        const QByteArray c(context);
-        if (c != "spoonful::RobotWords" && c != "spoonful::ui::InputTryBox" && c != "spoonful::ui::InputEventsView")
-            return QString();
-        QString text = QStringLiteral("<<") + QString::fromUtf8(source) + QStringLiteral(">>");
-        if (n >= 0)
-            text.replace(QStringLiteral("%n"), QString::number(n));
-        return text;
-    }
-};
 
 } // namespace
 
@@ -224,15 +207,15 @@ private slots:
         QVERIFY(chooseMode(1));
         click("live.trySwitch1");
         QTRY_VERIFY_WITH_TIMEOUT(rowsHave(QStringLiteral("Switch 1: Switch 1 pressed")), kLong);
-        MarkingTranslator marks;
+        test::MarkingTranslator marks{"spoonful::RobotWords", "spoonful::ui::InputTryBox", "spoonful::ui::InputEventsView"};
         QVERIFY(QCoreApplication::installTranslator(&marks));
-        QTRY_VERIFY(rowsHave(QStringLiteral("<<Switch %1>>: <<Switch %1 pressed>>").arg(1)));
-        QVERIFY(view()->title().startsWith(QStringLiteral("<<")));
-        QVERIFY(find<QLabel>("live.tryHint")->text().startsWith(QStringLiteral("<<")));
-        QVERIFY(find<QPushButton>("live.trySwitch2")->text().startsWith(QStringLiteral("<<")));
+        QTRY_VERIFY(rowsHave(QStringLiteral("«Switch %1»: «Switch %1 pressed»").arg(1)));
+        QVERIFY(view()->title().startsWith(QStringLiteral("«")));
+        QVERIFY(find<QLabel>("live.tryHint")->text().startsWith(QStringLiteral("«")));
+        QVERIFY(find<QPushButton>("live.trySwitch2")->text().startsWith(QStringLiteral("«")));
         QVERIFY(QCoreApplication::removeTranslator(&marks));
         QTRY_VERIFY(rowsHave(QStringLiteral("Switch 1: Switch 1 pressed")));
-        QVERIFY(!find<QLabel>("live.tryHint")->text().contains(QStringLiteral("<<")));
+        QVERIFY(!find<QLabel>("live.tryHint")->text().contains(QStringLiteral("«")));
     }
 
     void notOnTheSimulator()

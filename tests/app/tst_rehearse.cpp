@@ -13,7 +13,6 @@
 
 #include <QLabel>
 #include <QPushButton>
-#include <QTranslator>
 
 #include "connection.h"
 #include "livepanel.h"
@@ -33,19 +32,6 @@ using namespace spoonful::ui;
 namespace {
 
 constexpr int kLong = 60000; // ms: generous, for a loaded two-core machine
-
-// Every text of the box's context and core's event words, marked.
-class MarkingTranslator : public QTranslator {
-public:
-    bool isEmpty() const override { return false; }
-    QString translate(const char *context, const char *source, const char *, int) const override
-    {
-        const QByteArray c(context);
-        if (c != "spoonful::ui::RehearseBox" && c != "spoonful::RobotWords")
-            return QString();
-        return QStringLiteral("<<") + QString::fromUtf8(source) + QStringLiteral(">>");
-    }
-};
 
 } // namespace
 
@@ -243,15 +229,15 @@ private slots:
     {
         click("live.rehearseUnplug");
         QTRY_VERIFY_WITH_TIMEOUT(message().contains(QStringLiteral("distance sensor")), kLong);
-        MarkingTranslator marks;
+        test::MarkingTranslator marks{"spoonful::ui::RehearseBox", "spoonful::RobotWords"}; // the box and core's event words
         QVERIFY(QCoreApplication::installTranslator(&marks));
-        QTRY_VERIFY(box()->title().startsWith(QStringLiteral("<<")));
-        QVERIFY(find<QPushButton>("live.rehearseLeanIn")->text().startsWith(QStringLiteral("<<")));
-        QVERIFY(find<QPushButton>("live.rehearseUnplug")->text().startsWith(QStringLiteral("<<")));
-        QTRY_VERIFY(message().startsWith(QStringLiteral("<<")));
+        QTRY_VERIFY(box()->title().startsWith(QStringLiteral("«")));
+        QVERIFY(find<QPushButton>("live.rehearseLeanIn")->text().startsWith(QStringLiteral("«")));
+        QVERIFY(find<QPushButton>("live.rehearseUnplug")->text().startsWith(QStringLiteral("«")));
+        QTRY_VERIFY(message().startsWith(QStringLiteral("«")));
         QVERIFY(QCoreApplication::removeTranslator(&marks));
-        QTRY_VERIFY(!message().contains(QStringLiteral("<<")));
-        QVERIFY(!box()->title().contains(QStringLiteral("<<")));
+        QTRY_VERIFY(!message().contains(QStringLiteral("«")));
+        QVERIFY(!box()->title().contains(QStringLiteral("«")));
     }
 
     // SimLink takes the words spoonful-sim reads for the person and the resets.

@@ -8,6 +8,7 @@
 #include <QElapsedTimer>
 #include <QTranslator>
 #include <functional>
+#include <initializer_list>
 
 #include "robotclient.h"
 
@@ -33,20 +34,34 @@ inline RobotResult wait(const std::function<void(RobotClient::Callback)> &call, 
     return result;
 }
 
-// Returns every string of the contexts starting with prefix as «source».
+// Marks every string of the contexts it is given, «source» unless told another mark, so a
+// test sees a language change reach each text. A context ending in "::" stands for every
+// context in that namespace (the default: the whole console); any other is matched exactly.
+// Plurals' %n is filled in by QCoreApplication::translate, as for a real translation.
 class MarkingTranslator : public QTranslator {
 public:
-    explicit MarkingTranslator(const QByteArray &prefix = "spoonful::ui::") : prefix_(prefix) {}
+    MarkingTranslator(std::initializer_list<QByteArray> contexts = {"spoonful::ui::"},
+                      const QString &open = QStringLiteral("«"), const QString &close = QStringLiteral("»"))
+        : contexts_(contexts), open_(open), close_(close)
+    {
+    }
+    explicit MarkingTranslator(const QByteArray &context) : MarkingTranslator({context}) {}
+
     QString translate(const char *context, const char *source, const char *, int) const override
     {
-        if (!QByteArray(context).startsWith(prefix_))
-            return QString();
-        return QStringLiteral("«%1»").arg(QString::fromUtf8(source));
+        const QByteArray c(context);
+        for (const QByteArray &marked : contexts_)
+            if (marked.endsWith("::") ? c.startsWith(marked) : c == marked)
+                return open_ + QString::fromUtf8(source) + close_;
+        return QString();
     }
     bool isEmpty() const override { return false; }
+    // The text as a marked translation gives it.
+    QString marked(const QString &text) const { return open_ + text + close_; }
 
 private:
-    QByteArray prefix_;
+    QByteArrayList contexts_;
+    QString open_, close_;
 };
 
 } // namespace test
