@@ -21,8 +21,9 @@ void FeedingCycle::begin(Motion &motion, ZxSensor &zx, const Settings &settings,
     state_ = State::Starting;
 }
 
-// Out of line: inlined into its two callers it cost the Uno 4 B more flash.
-__attribute__((noinline)) bool FeedingCycle::moveState(State s) const
+// Inline: with the code generation options of codegen.h, out of line cost the Uno 8 B more
+// flash (without them, 4 B less).
+bool FeedingCycle::moveState(State s) const
 {
     return s == State::Scooping || s == State::Carrying || s == State::Approaching ||
            s == State::Returning || s == State::Moving;
