@@ -5,6 +5,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts LinguistTools)
 set(APP_SOURCES
   main.cpp
   mainwindow.h mainwindow.cpp
+  textsize.h textsize.cpp
   connectpanel.h connectpanel.cpp
   connectionstatusbox.h connectionstatusbox.cpp
   simulatedrobotbox.h simulatedrobotbox.cpp

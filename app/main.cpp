@@ -26,6 +26,7 @@
 #include "mainwindow.h"
 #include "screenshots.h"
 #include "stopbar.h"
+#include "textsize.h"
 
 using namespace spoonful;
 using namespace spoonful::ui;
@@ -174,6 +175,8 @@ int main(int argc, char **argv)
         Language::apply(QStringLiteral("en")); // the documentation's pictures
     else
         Language::apply(Language::preferred());
+    if (!parser.isSet(screenshots))
+        TextSizeMenu::apply(TextSizeMenu::preferred()); // the pictures at the normal size
 
     MainWindow window;
 

@@ -26,6 +26,7 @@
 #include "stopbar.h"
 #include "stopkeys.h"
 #include "teachpanel.h"
+#include "textsize.h"
 #include "trafficview.h"
 #include "voicepanel.h"
 
@@ -209,6 +210,7 @@ void MainWindow::buildMenus()
         lengths->addAction(a);
     }
     (lengthUnit() == LengthUnit::Millimetres ? millimetresAction_ : inchesAction_)->setChecked(true);
+    viewMenu_->addMenu(new TextSizeMenu(this));
 
     languageMenu_ = menuBar()->addMenu(QString());
     languageGroup_ = new QActionGroup(this);

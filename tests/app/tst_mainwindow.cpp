@@ -17,6 +17,7 @@
 #include <QClipboard>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QStatusBar>
@@ -31,6 +32,7 @@
 #include "simlink.h"
 #include "stopbar.h"
 #include "stopkeys.h"
+#include "textsize.h"
 #include "trafficview.h"
 #include "testconfig.h"
 
@@ -41,8 +43,6 @@ class TestMainWindow : public QObject {
     Q_OBJECT
 
     std::unique_ptr<MainWindow> w_;
-    QFont normalFont_;     // the application's font as the test started
-    int textPercent_ = 100; // the text size the window was opened with, in % of normalFont_
 
     RobotClient *client() { return w_->connection()->client(); }
     proto::State state() { return client()->hasTelemetry() ? client()->telemetry().state : proto::State::Starting; }
@@ -113,7 +113,6 @@ private slots:
     {
         QVERIFY(!spoonful::testing::ownConfiguration(QStringLiteral("tst_mainwindow")).isEmpty());
         Language::apply(QStringLiteral("en"));
-        normalFont_ = QApplication::font();
         openWindow();
     }
     void cleanupTestCase() { w_.reset(); }
@@ -540,20 +539,26 @@ private slots:
         return back && most.width() <= least.width() && tallest <= least.height() && scrolledAt.isEmpty();
     }
 
-    // The window opened again with the application's text at percent of its size, as a
-    // caregiver's larger system text would give it from the start (the offscreen platform
-    // ignores QT_FONT_DPI, so the font itself is scaled).
+    // The window opened again with the application's text at percent of its size, as the
+    // console starts with a text size kept in the preferences (TextSizeMenu; the offscreen
+    // platform ignores QT_FONT_DPI, so the font itself is scaled, as larger system text does).
     void reopenWithText(int percent)
     {
-        if (percent == textPercent_)
+        if (percent == TextSizeMenu::current())
             return;
         w_.reset();
-        QFont font = normalFont_;
-        font.setPointSizeF(normalFont_.pointSizeF() * percent / 100.0);
-        QApplication::setFont(font);
-        textPercent_ = percent;
+        TextSizeMenu::apply(percent);
         openWindow();
         QVERIFY(waitReadyIdle());
+    }
+    // The text size changed from the keyboard while the window is open: Ctrl++ / Ctrl+- until
+    // it is percent.
+    void changeTextTo(int percent)
+    {
+        for (int i = 0; i < 4 && TextSizeMenu::current() != percent; ++i)
+            QTest::keySequence(w_.get(), TextSizeMenu::current() < percent ? QKeySequence(Qt::CTRL | Qt::Key_Equal)
+                                                                            : QKeySequence(QKeySequence::ZoomOut));
+        QCOMPARE(TextSizeMenu::current(), percent);
     }
 
     // At 1280 x 800 (a common laptop, the aim) every view fits without scrolling, at
@@ -566,14 +571,22 @@ private slots:
     void everyViewFits1280x800_data()
     {
         QTest::addColumn<int>("percent");
-        QTest::newRow("text 100 %") << 100;
-        QTest::newRow("text 115 %") << 115;
-        QTest::newRow("text 125 %") << 125;
+        QTest::addColumn<bool>("fromTheKeyboard"); // changed in the open window, not at start
+        QTest::newRow("text 100 %") << 100 << false;
+        QTest::newRow("text 115 %") << 115 << false;
+        QTest::newRow("text 125 %") << 125 << false;
+        QTest::newRow("text 125 %, Ctrl++ twice") << 125 << true;
     }
     void everyViewFits1280x800()
     {
         QFETCH(int, percent);
-        reopenWithText(percent);
+        QFETCH(bool, fromTheKeyboard);
+        if (fromTheKeyboard) {
+            reopenWithText(100);
+            changeTextTo(percent);
+        } else {
+            reopenWithText(percent);
+        }
         QVERIFY(waitReadyIdle());
         const QSize before = w_->size();
         const QSize screen(1280, 800);
@@ -654,6 +667,35 @@ private slots:
         QVERIFY2(tooBig.isEmpty(), qPrintable(tooBig.join(", ")));
         QVERIFY2(scrollsInside.isEmpty(), qPrintable(scrollsInside.join(", ")));
         QVERIFY2(barsShown.isEmpty(), qPrintable(barsShown.join(", ")));
+    }
+    // View > Text size: Ctrl++ (or Ctrl+=), Ctrl+- and Ctrl+0, kept in the preferences; a font
+    // a widget sized itself (the Stop button's, twice the text) follows.
+    void textSizeFromTheKeyboard()
+    {
+        reopenWithText(100);
+        QPushButton *stop = w_->stopBar()->stopButton();
+        auto stopIsTwiceTheText = [&] {
+            return qAbs(stop->font().pointSizeF() - 2.0 * QApplication::font().pointSizeF()) < 0.05;
+        };
+        QVERIFY(stopIsTwiceTheText());
+        const qreal normal = QApplication::font().pointSizeF();
+        QTest::keySequence(w_.get(), QKeySequence(Qt::CTRL | Qt::Key_Equal));
+        QCOMPARE(TextSizeMenu::current(), 115);
+        QCOMPARE(QSettings().value("console/textSize").toInt(), 115);
+        QVERIFY(qAbs(QApplication::font().pointSizeF() - normal * 1.15) < 0.05);
+        QVERIFY(stopIsTwiceTheText());
+        QTest::keySequence(w_.get(), QKeySequence::ZoomIn);
+        QTest::keySequence(w_.get(), QKeySequence::ZoomIn); // no larger than the largest
+        QCOMPARE(TextSizeMenu::current(), 125);
+        QCOMPARE(TextSizeMenu::preferred(), 125);
+        QTest::keySequence(w_.get(), QKeySequence::ZoomOut);
+        QCOMPARE(TextSizeMenu::current(), 115);
+        QTest::keySequence(w_.get(), QKeySequence(Qt::CTRL | Qt::Key_0));
+        QCOMPARE(TextSizeMenu::current(), 100);
+        QCOMPARE(QSettings().value("console/textSize").toInt(), 100);
+        QVERIFY(qAbs(QApplication::font().pointSizeF() - normal) < 0.05);
+        QVERIFY(stopIsTwiceTheText());
+        QVERIFY(w_->findChild<QMenu *>(QStringLiteral("textSizeMenu")));
     }
     void backToNormalText() { reopenWithText(100); }
 
