@@ -241,7 +241,8 @@ void MainWindow::buildMenus()
                "Enter: press the focused button (Space is Stop).\n"
                "Ctrl+R: Resume after a stop.\n"
                "Ctrl+1 ... Ctrl+6: Connect, Live, Teach, Settings, Voice, Traffic.\n"
-               "Tab, Shift+Tab: move between controls; Alt + underlined letter: that control."));
+               "Tab, Shift+Tab: move between controls; Alt + underlined letter: that control.") +
+                QLatin1Char('\n') + tr("Ctrl++, Ctrl+-, Ctrl+0: larger, smaller, normal text."));
     });
     aboutAction_ = helpMenu_->addAction(QString(), this, [this] {
         QMessageBox::about(this, tr("About Spoonful Console"),
