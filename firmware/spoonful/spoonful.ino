@@ -32,7 +32,10 @@ static spoonful::Robot robot; // static, no heap, no constructor code: the whole
 // init(), which sets up Timer0 for millis() and PWM and interrupts every millisecond. The sketch
 // uses neither (its clock is the servo timer's, every timer is set up by its own driver), and
 // leaving the core's timekeeping out spares the Uno's flash some 150 bytes.
-int main()
+// OS_main: main() never returns and is entered with interrupts off (avr-libc's start-up clears
+// SREG, and the reset-flag capture in .init3 leaves it so), so its prologue need not save the
+// frame pointer nor guard the stack pointer's change: 10 B less.
+__attribute__((OS_main)) int main()
 {
     hal.begin(uno::uartUbrr(SPOONFUL_BAUD));
     robot.begin(hal);
