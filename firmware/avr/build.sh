@@ -31,7 +31,7 @@ out=${1:-${TMPDIR:-/tmp}/spoonful-uno}
 core_root=${ARDUINO_AVR:-/usr/share/arduino/hardware/arduino/avr}
 cxxstd=${SPOONFUL_CXXSTD:-gnu++14}
 read -r -a extra_defines <<< "${SPOONFUL_DEFINES:-}"
-flash_limit=24670 # the aim is 24000: see above
+flash_limit=24630 # the aim is 24000: see above
 sram_limit=1400
 
 die() { echo "build.sh: $*" >&2; exit 1; }

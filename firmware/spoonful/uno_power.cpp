@@ -21,7 +21,7 @@ namespace uno {
 namespace {
 
 constexpr uint8_t kBit = portBit(kSoftStartPin);
-volatile uint8_t highTicks = kPowerMinHigh; // read by compare A at each period start
+volatile uint8_t highTicks; // read by compare A at each period start; set before it is enabled
 uint8_t level;                              // main loop only
 
 void stopTimer()

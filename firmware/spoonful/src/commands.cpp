@@ -54,7 +54,7 @@ void CommandRun::voice(const LineInput::Line &line)
     const Settings &s = r_.settings();
     uint8_t bowls = static_cast<uint8_t>(s.value(Setting::Bowls));
     for (uint8_t i = 0; i < proto::kMaxBowls; ++i)
-        foods[i] = i < bowls ? s.foods[i] : "";
+        foods[i] = i < bowls ? s.foods[i] : nullptr; // no bowl: no score (voice::match)
     voice::Match m = voice::match(line.text, line.length, foods, proto::kMaxBowls);
     // What each voice::Kind reports, and its reply unless it starts something.
     const uint8_t k = static_cast<uint8_t>(m.kind);

@@ -10,13 +10,15 @@ namespace spoonful {
 using proto::Error;
 
 namespace {
-// A cycle's segments, slot by slot; its bowl slots are offset by the bowl (-1: rest, -2: mouth).
-const int8_t kCycleSlots[] = {-1, proto::Approach, proto::Dip, proto::Scoop, proto::Lift, -2, -1};
-const uint8_t kCycleSegments = sizeof(kCycleSlots) - 1;
+// A cycle's slots in order: rest, the bowl's approach, dip, scoop and lift, the mouth, rest.
+// Worked out rather than read from a table: a table in RAM was the last of the image's .data,
+// and with none the start-up's copy of it is not linked.
+const uint8_t kCycleSegments = 2 + proto::kPhases;
 uint8_t cycleSlot(uint8_t bowl0, uint8_t i)
 {
-    int8_t s = kCycleSlots[i];
-    return s == -1 ? proto::kSlotRest : s == -2 ? proto::kSlotMouth : proto::bowlSlot(bowl0, static_cast<uint8_t>(s));
+    return i == 0 || i == kCycleSegments ? proto::kSlotRest
+         : i == kCycleSegments - 1       ? proto::kSlotMouth
+                                         : proto::bowlSlot(bowl0, static_cast<uint8_t>(i - 1));
 }
 } // namespace
 

@@ -33,7 +33,7 @@ constexpr uint8_t kMaxPhrase = 63;
 
 // phrase: bytes as received (UTF-8, any case, optional '*' ... '#'/'.' framing, CR/LF).
 // foods: count names (folded as foodName() makes them; any UTF-8 is folded again); empty
-// names are skipped (a bowl not in use).
+// names and null pointers are skipped (a bowl not in use).
 Match match(const char *phrase, uint8_t length, const char *const *foods, uint8_t count);
 
 // Is this word (lower-case ASCII, n letters) a stop word of any language ("stop" within one
