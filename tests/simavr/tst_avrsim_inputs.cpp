@@ -144,7 +144,7 @@ private slots:
         QCOMPARE(inputEvents(f_, from), QStringList());
         // Offers from about t+0.12 (the release settled): bowl 1, bowl 2 from t+0.92, bowl 3
         // from t+1.72. The second press is down from t+1.5 to t+1.9, across bowl 3's moment.
-        const double t = ahead(f_, 0.5);
+        const double t = ahead(f_, 1.5);
         QVERIFY(t > 0);
         control(f_, at(t, "press 1 100 2"));
         control(f_, at(t + 1.5, "press 1 400 2"));

@@ -93,7 +93,7 @@ private slots:
         QCOMPARE(f_.finish(), QString());
     }
 
-    // $G mouth at 30 deg/s: 5 degrees into the move the person swipes twice and hovers, and
+    // $G mouth at 15 deg/s (about 5 s): 5 degrees into the move the person swipes twice and hovers, and
     // both switches are pressed while it goes on. Nothing is ordered; the arm ends at the mouth.
     void onTheWayToTheMouth()
     {
@@ -102,13 +102,13 @@ private slots:
         set(f_, "gestures=1");
         set(f_, "switches=2");
         set(f_, "nod=10");
-        set(f_, "speed=30");
+        set(f_, "speed=15");
         QVERIFY(f_.waitSimulated(0.1));
         control(f_, "person until-moved 5; z 150; swipe right; wait 0.2; swipe left; wait 0.2; hover; wait 1.2; away");
         const int from = f_.eventCount();
         const spoonful::RobotResult r = f_.send("$G mouth");
         QVERIFY2(r.ok, qPrintable(r.message()));
-        const double t = ahead(f_, 0.5);
+        const double t = ahead(f_, 1.5);
         QVERIFY(t > 0);
         control(f_, at(t, "press 1 100 2"));
         control(f_, at(t + 0.4, "press 2 100 2"));

@@ -17,6 +17,9 @@ constexpr double kFrame = 0.020;
 // A stop is taken within a main-loop pass; the width latched for the next frame may still go
 // out, and a change is dated by its first pulse (up to 2.5 ms wide).
 constexpr double kWithinAFrame = kFrame + 0.005;
+// How far ahead of the chip's clock a test puts its "at" commands: room for the control
+// channel's round trips, each of which can take a tenth of a simulated second on a loaded machine.
+constexpr double kAhead = 1.5;
 
 void set(AvrSimFixture &f, const QByteArray &assign)
 {
@@ -50,11 +53,69 @@ QStringList inputEvents(const AvrSimFixture &f, int from)
     return out;
 }
 
-// "last-pulse-change=+N cycles" of the harness's note on the STOP byte, in seconds (0: none).
-double stopSettle(const QByteArray &note)
+// "key=+N cycles" (or "key=N") of a harness note or stats line, in seconds (0: none).
+double cyclesOf(const QByteArray &note, const QByteArray &key)
 {
-    const int at = note.indexOf("last-pulse-change=+");
-    return at < 0 ? 0 : note.mid(at + 19).split(' ').value(0).toDouble() / 16e6;
+    const int at = note.indexOf(key + "=");
+    if (at < 0)
+        return 0;
+    QByteArray v = note.mid(at + key.size() + 1).split(' ').value(0);
+    if (v.startsWith('+'))
+        v = v.mid(1);
+    return v.toDouble() / 16e6;
+}
+
+// A stop is seen by the main loop's next pass: a pass that is long then (a cycle's planning
+// between phases, a command's) makes it later by as much. "stats clear" before the stop and
+// "stats" after it, each at a moment of the chip's time, give the longest pass in between.
+void clearPassesAt(AvrSimFixture &f, double t)
+{
+    control(f, at(t, "stats clear"));
+}
+// The decoded pins at simulated moment t, from the harness's note of "at t servos" (asked for
+// with askPins before t). The pins' own record, not the time of their last change: the
+// harness's "last-change=" can move with pulse jitter that it takes back (servo_probe.cpp),
+// while the pins stay within a tenth.
+void askPins(AvrSimFixture &f, double t)
+{
+    control(f, at(t, "servos"));
+}
+Pose pinsAt(AvrSimFixture &f, double t, int notes)
+{
+    Pose p{-1, -1, -1, -1, -1, -1};
+    const QByteArray line = f.sim.waitForNote(at(t, "servos: servos "), kCycleMs, notes);
+    const QList<QByteArray> parts = line.mid(line.indexOf("j=") + 2).split(' ').value(0).split(',');
+    for (int j = 0; j < 6 && parts.size() == 6; ++j)
+        p[j] = qRound(parts[j].toDouble() * 10);
+    return p;
+}
+
+// The stop at stopAt holds the arm within a frame: the pins moved in the 0.1 s before it, and
+// those of kInFlight after it (the frame in flight and the pulse that confirms it) are the ones
+// held 0.5 s later. notes: the note count before askStop().
+void askStop(AvrSimFixture &f, double stopAt)
+{
+    askPins(f, stopAt - 0.1);
+    askPins(f, stopAt + AvrSimFixture::kInFlight);
+    askPins(f, stopAt + 0.5);
+}
+void checkStop(AvrSimFixture &f, double stopAt, int notes)
+{
+    const Pose before = pinsAt(f, stopAt - 0.1, notes);
+    const Pose after = pinsAt(f, stopAt + AvrSimFixture::kInFlight, notes);
+    const Pose later = pinsAt(f, stopAt + 0.5, notes);
+    qInfo("pins 0.1 s before the stop %s, a frame after %s, 0.5 s after %s", qPrintable(poseText(before)),
+          qPrintable(poseText(after)), qPrintable(poseText(later)));
+    QVERIFY2(before[0] >= 0 && after[0] >= 0 && later[0] >= 0, "the harness did not note the pins");
+    QVERIFY2(maxDifference(before, after) > 10, "the arm was not moving up to the stop");
+    QVERIFY2(maxDifference(after, later) <= kPinTolerance, "the arm moved on after the stop's frame");
+}
+double longestPassUntil(AvrSimFixture &f, double t)
+{
+    const int notes = f.sim.noteCount();
+    control(f, at(t, "stats"));
+    const QByteArray line = f.sim.waitForNote(at(t, "stats: stats "), kCycleMs, notes);
+    return line.isEmpty() ? -1 : cyclesOf(line, "loop_max_cycles");
 }
 
 } // namespace
@@ -63,8 +124,8 @@ class TestAvrSimInputsStop : public QObject {
     Q_OBJECT
 
 private slots:
-    // With $speed at 30 deg/s the way to bowl 1 takes seconds. The press goes down at t and
-    // bounces 2 times (4 ms), so the stop is due at t + 0.604 s, mid-move.
+    // With $speed at 20 deg/s the way to bowl 1 takes about 4 s. The press goes down at t (1.5 s
+    // after the order) and bounces 2 times (4 ms), so the stop is due at t + 0.604 s, mid-move.
     void longPressStopsMidMove_data()
     {
         QTest::addColumn<QByteArray>("mode");
@@ -83,29 +144,33 @@ private slots:
         for (const QByteArray &a : mode.split(';'))
             set(f_, a);
         set(f_, "hold=600");
-        set(f_, "speed=30");
+        set(f_, "speed=20");
         const Servos rest = f_.servos();
         const int from = f_.eventCount();
         const spoonful::RobotResult r = f_.send("$F 1");
         QVERIFY2(r.ok, qPrintable(r.message()));
-        const double t = ahead(f_, 0.5);
+        const double t = ahead(f_, kAhead);
         QVERIFY(t > 0);
         const QString n = QString::number(sw);
         control(f_, at(t, "press " + n.toLatin1() + " 2500 2"));
+        const double stopAt = t + 0.604;
+        const int notes0 = f_.sim.noteCount();
+        askStop(f_, stopAt);
+        clearPassesAt(f_, stopAt - 0.2);
+        const double pass = longestPassUntil(f_, stopAt + 0.2);
+        QVERIFY(pass >= 0);
         QVERIFY2(f_.waitEvent("switch " + n + " hold", kCycleMs, from) >= 0, "no long press");
         QVERIFY2(f_.waitEvent("stop", kReplyMs, from) >= 0, "no stop");
-        const double stopAt = t + 0.604;
         QVERIFY(f_.settle() >= 0);
         const Servos stopped = f_.servos();
-        // Moving up to the stop, still from then on.
-        QVERIFY2(stopped.lastChange > stopAt - 0.1, qPrintable(QString("the pins stood still from t=%1 s, the stop came at %2 s").arg(stopped.lastChange).arg(stopAt)));
-        QVERIFY2(stopped.lastChange <= stopAt + kWithinAFrame, qPrintable(QString("a pin changed %1 s after the stop").arg(stopped.lastChange - stopAt)));
+        qInfo("longest main-loop pass around the stop %.4f s", pass);
+        QVERIFY2(pass < kFrame, "a long pass delayed the stop"); // else the frame after it is later
+        checkStop(f_, stopAt, notes0);
         QVERIFY2(maxDifference(stopped.joints, rest.joints) > 20, "the arm had not left");
         QVERIFY2(maxDifference(stopped.joints, f_.pose(proto::bowlSlot(0, proto::Approach))) > 20,
                  "the move had already ended: the stop was not mid-move");
         QVERIFY(f_.waitSimulated(3.0)); // released at t + 2.5 s: a long press is never a short one too
-        const Servos after = f_.servos();
-        QCOMPARE(after.lastChange, stopped.lastChange);
+        QVERIFY2(maxDifference(f_.servos().joints, stopped.joints) <= kPinTolerance, qPrintable(poseText(f_.servos().joints)));
         QCOMPARE(f_.state(), 'H');
         QCOMPARE(inputEvents(f_, from), QStringList({"cycle 1 start", "switch " + n + " hold", "stop"}));
         QCOMPARE(f_.finish(), QString());
@@ -123,20 +188,25 @@ private slots:
         QVERIFY(f_.waitSimulated(0.1));
         const Servos rest = f_.servos();
         const int from = f_.eventCount();
-        const double t = ahead(f_, 0.5);
+        const double t = ahead(f_, kAhead);
         QVERIFY(t > 0);
         control(f_, at(t, "press 2 1500 2"));
         control(f_, at(t + 0.03, "press 1 70 2"));
-        QVERIFY2(f_.waitEvent("stop", kCycleMs, from) >= 0, qPrintable(inputEvents(f_, from).join(", ")));
         const double stopAt = t + 0.504;
+        const int notes0 = f_.sim.noteCount();
+        askStop(f_, stopAt);
+        clearPassesAt(f_, stopAt - 0.2);
+        const double pass = longestPassUntil(f_, stopAt + 0.2);
+        QVERIFY(pass >= 0);
+        QVERIFY2(f_.waitEvent("stop", kCycleMs, from) >= 0, qPrintable(inputEvents(f_, from).join(", ")));
         QVERIFY(f_.settle() >= 0);
         const Servos held = f_.servos();
+        qInfo("longest main-loop pass around the stop %.4f s", pass);
+        QVERIFY2(pass < kFrame, "a long pass delayed the stop");
+        checkStop(f_, stopAt, notes0);
         QVERIFY2(maxDifference(held.joints, rest.joints) > 20, qPrintable("stopped where the nod began: " + poseText(held.joints)));
-        QVERIFY2(held.lastChange > stopAt - 0.1, qPrintable(QString("the nod stood still from t=%1 s").arg(held.lastChange)));
-        QVERIFY2(held.lastChange <= stopAt + kWithinAFrame, qPrintable(QString("a pin changed %1 s after the stop").arg(held.lastChange - stopAt)));
         QVERIFY(f_.waitSimulated(3.0)); // nothing jumps back, nothing is served
-        QCOMPARE(f_.servos().lastChange, held.lastChange);
-        QCOMPARE(f_.servos().joints, held.joints);
+        QVERIFY2(maxDifference(f_.servos().joints, held.joints) <= kPinTolerance, qPrintable(poseText(f_.servos().joints)));
         QCOMPARE(inputEvents(f_, from), QStringList({"switch 1 press", "select 1 rice", "switch 2 hold", "stop"}));
         QCOMPARE(f_.state(), 'I');
         QCOMPARE(f_.finish(), QString());
@@ -161,10 +231,12 @@ private slots:
         QVERIFY2(maxDifference(f_.servos().joints, rest.joints) <= kPinTolerance, "the nod did not come back");
         from = f_.eventCount();
         const int notes = f_.sim.noteCount();
-        const double t = ahead(f_, 0.5);
+        const double t = ahead(f_, kAhead);
         QVERIFY(t > 0);
         control(f_, at(t, "press 2 70 2")); // served at about t + 0.094 s
         control(f_, at(t + 0.35, "byte 18"));
+        const int notes0 = f_.sim.noteCount();
+        askStop(f_, t + 0.351); // the byte's stop bit, 1.04 ms after it goes onto the wire
         int index = -1;
         const QByteArray note = f_.sim.waitForNote("stop t=", kCycleMs, notes, &index);
         QVERIFY2(!note.isEmpty(), "the harness saw no STOP");
@@ -172,10 +244,12 @@ private slots:
         QVERIFY(f_.settle() >= 0);
         const Servos held = f_.servos();
         QVERIFY2(maxDifference(held.joints, rest.joints) > 20, qPrintable("stopped where the nod began: " + poseText(held.joints)));
-        QVERIFY2(held.lastChange > t + 0.35 - 0.1, qPrintable(QString("the nod stood still from t=%1 s").arg(held.lastChange)));
-        QVERIFY2(stopSettle(note) <= kWithinAFrame, note.constData());
+        checkStop(f_, t + 0.351, notes0);
+        // From the STOP's stop bit: the pass that takes it, then at most the frame in flight.
+        qInfo("%s", note.constData());
+        QVERIFY2(cyclesOf(note, "last-pulse-change") <= cyclesOf(note, "taken") + kWithinAFrame, note.constData());
         QVERIFY(f_.waitSimulated(3.0));
-        QCOMPARE(f_.servos().lastChange, held.lastChange);
+        QVERIFY2(maxDifference(f_.servos().joints, held.joints) <= kPinTolerance, qPrintable(poseText(f_.servos().joints)));
         QCOMPARE(inputEvents(f_, from), QStringList({"switch 2 press", "serve 1 rice", "stop"}));
         QCOMPARE(f_.state(), 'I');
         QCOMPARE(f_.finish(), QString());
