@@ -1,7 +1,7 @@
 // textsize.h - the console's text size, a caregiver's choice: View > Text size > Larger (Ctrl++),
 // Smaller (Ctrl+-), Normal (Ctrl+0), kept in the preferences ("console/textSize", percent).
 //
-// The sizes are the ones every view is laid out and tested for at 1280 x 800 (tst_mainwindow,
+// The sizes are the ones every view is laid out and tested for at 1280 x 800 (tst_fitscreen,
 // docs/console.md): 100, 115 and 125 % of the font the console started with. A change takes
 // effect at once: the application font is scaled, and so is every font a widget set with a
 // size of its own (the Stop button's, the state's), by the same ratio, so the window looks as

@@ -3,6 +3,8 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets) # imported targets are per directory
 spoonful_add_test(NAME tst_mainwindow SOURCES tst_mainwindow.cpp
   LIBS spoonful_app Qt6::Widgets TIMEOUT 240)
+# Every view at 1280 x 800 with the text at 100, 115 and 125 %, and View > Text size.
+spoonful_add_test(NAME tst_fitscreen SOURCES tst_fitscreen.cpp LIBS spoonful_app Qt6::Widgets TIMEOUT 240)
 spoonful_add_test(NAME tst_connectpanel
   SOURCES tst_connectpanel.cpp ${CMAKE_SOURCE_DIR}/tests/sim/sim_process.cpp
   LIBS spoonful_app Qt6::Widgets TIMEOUT 120)
