@@ -15,8 +15,10 @@
 #   static SRAM: N bytes (of 2048)
 # It fails on a compiler error, or when flash > 25000 or static SRAM > 1400 bytes (the
 # project's budgets: room for growth, and for the stack). The flash budget the project aims for
-# is 24000; it stands at 25000, just above the image (24,988 B), while the last of the switches,
-# gestures and nod (about 3.9 KB once wired in) are won back: nothing may grow meanwhile.
+# is 24000; the limit stands at 24630, just above the image (24,622 B), while the last of the
+# switches, gestures and nod (about 3.9 KB once wired in) are won back: nothing may grow
+# meanwhile, and each step that wins bytes lowers it. The sources carry the code generation
+# options that pay (src/codegen.h), since the flags here are the IDE's and stay as they are.
 # docs/figures.md says where the bytes went, where they were won back and where the rest is.
 # The chip itself holds 32,256 B beside the bootloader.
 #
