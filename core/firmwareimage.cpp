@@ -53,6 +53,10 @@ FirmwareImage FirmwareImage::load(const QString &path)
 {
     FirmwareImage image;
     image.path = path;
+    if (path.isEmpty()) { // QFile would try, and warn on stderr that there is no name
+        image.error = QCoreApplication::translate("FirmwareImage", "no firmware image was named");
+        return image;
+    }
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
         image.error = QCoreApplication::translate("FirmwareImage", "cannot read %1: %2").arg(path, f.errorString());

@@ -122,6 +122,11 @@ private slots:
         bad.close();
         QVERIFY(FirmwareImage::load(bad.fileName()).error.contains("line 1"));
         QVERIFY(!FirmwareImage::load(dir_.filePath("none.hex")).valid());
+        // No name: an error of its own, and no QFile warning on stderr.
+        QTest::failOnWarning(QRegularExpression(".*"));
+        const FirmwareImage unnamed = FirmwareImage::load(QString());
+        QVERIFY(!unnamed.valid());
+        QVERIFY(unnamed.error.contains("no firmware image"));
     }
 
     void avrdudeMissing()
