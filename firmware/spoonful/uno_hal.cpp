@@ -31,7 +31,9 @@ void UnoHal::begin(uint16_t ubrr)
     // The switches' pins are inputs with the pull-up on: open (or unplugged) reads high.
     DDRC &= static_cast<uint8_t>(~uno::kSwitchBits);
     PORTC |= uno::kSwitchBits;
-    sei(); // every driver is set up: the chip comes out of reset with interrupts off
+    // The drivers' begin functions rely on interrupts being off until here (the chip comes out
+    // of reset so): none guards its set-up with cli() of its own (18 B of the Uno's flash).
+    sei(); // every driver is set up
 }
 
 uint32_t UnoHal::millis() { return uno::servoMillis(); }

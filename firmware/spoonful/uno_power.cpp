@@ -35,14 +35,11 @@ void stopTimer()
 
 void powerBegin()
 {
-    const uint8_t sreg = SREG;
-    cli();
     stopTimer();
     TCCR2A = 0; // the core had set up PWM on OC2A/OC2B (D11/D3, two servo pins): off
     PORTB &= static_cast<uint8_t>(~kBit);
     DDRB |= kBit;
     level = 0;
-    SREG = sreg;
 }
 
 void powerSet(uint8_t newLevel)

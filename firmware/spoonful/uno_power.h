@@ -13,7 +13,7 @@
 
 namespace uno {
 
-void powerBegin();              // D12 an output, LOW
+void powerBegin();              // D12 an output, LOW; with interrupts off (UnoHal::begin)
 void powerSet(uint8_t level);
 uint8_t powerLevel();
 

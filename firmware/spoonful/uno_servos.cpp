@@ -64,8 +64,6 @@ inline __attribute__((always_inline)) void prepare(uint8_t s)
 
 __attribute__((noinline)) void servosBegin()
 {
-    const uint8_t sreg = SREG;
-    cli();
     PORTB &= static_cast<uint8_t>(~kMaskB);
     PORTD &= static_cast<uint8_t>(~kMaskD);
     DDRB |= kMaskB; // driven low rather than floating, so a powered servo sees no noise
@@ -83,7 +81,6 @@ __attribute__((noinline)) void servosBegin()
     TIFR1 = _BV(OCF1A) | _BV(OCF1B) | _BV(TOV1) | _BV(ICF1);
     TIMSK1 = _BV(OCIE1A) | _BV(OCIE1B);
     TCCR1B = _BV(WGM12) | _BV(CS11); // mode 4 (CTC, TOP = OCR1A), clk/8
-    SREG = sreg;
 }
 
 bool servoSet(uint8_t joint, int16_t decidegrees)

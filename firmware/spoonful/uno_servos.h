@@ -15,7 +15,7 @@ namespace uno {
 
 constexpr int16_t kServoMaxDecidegrees = 1800;
 
-void servosBegin();                                  // pins low, timer running, no pulses
+void servosBegin(); // pins low, timer running, no pulses; with interrupts off (UnoHal::begin)
 bool servoSet(uint8_t joint, int16_t decidegrees);   // false (and no change) if out of range
 uint16_t servoFrames();                              // frames started since servosBegin()
 // Milliseconds since servosBegin(), from the frames and Timer1's count: the robot's clock, so

@@ -35,8 +35,12 @@ extern "C" void spoonful_capture_reset_flags(void) __attribute__((naked, used, s
 extern "C" void spoonful_capture_reset_flags(void)
 {
     uint8_t flags = MCUSR;
-    MCUSR = 0;
-    wdt_disable();
+    MCUSR = 0; // first: a set WDRF forces WDE on
+    // The watchdog off, as wdt_disable() but without its interrupt guard and its read of
+    // WDTCSR: interrupts are off here (SREG was cleared in .init2), and the timed sequence
+    // writes WDCE and WDE whatever the register held.
+    wdt_reset();
+    watchdogWrite(0);
     if (flags == 0 && marker == kWatchdogMarker)
         flags = _BV(WDRF); // the bootloader took the flags, the marker tells
     marker = 0;
@@ -47,11 +51,8 @@ namespace uno {
 
 void watchdogBegin()
 {
-    const uint8_t sreg = SREG;
-    cli();
     wdt_reset();
     watchdogWrite(_BV(WDIE) | _BV(WDE) | _BV(WDP2) | _BV(WDP1)); // 1 s, interrupt then reset
-    SREG = sreg;
 }
 
 void watchdogKick() { wdt_reset(); }

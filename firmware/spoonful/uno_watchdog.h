@@ -18,7 +18,7 @@
 
 namespace uno {
 
-void watchdogBegin(); // 1 s timeout, interrupt then reset
+void watchdogBegin(); // 1 s timeout, interrupt then reset; with interrupts off (UnoHal::begin)
 void watchdogKick();
 spoonful::ResetCause resetCause();
 uint8_t resetFlags(); // MCUSR as found at start-up (or WDRF from the marker)
