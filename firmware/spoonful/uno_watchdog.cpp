@@ -75,8 +75,11 @@ spoonful::ResetCause resetCause()
 
 // The main loop has not kicked for 1 s. Stop the pulses now (a pulse cut short is harmless,
 // one held high for 16 ms is not), leave the marker and reset without a second timeout.
-ISR(WDT_vect)
+// Naked: it never returns, so nothing of the interrupted code is saved (8 B of flash); only the
+// zero register, which a multiplication may have been using, is made zero for the code below.
+ISR(WDT_vect, ISR_NAKED)
 {
+    __asm__ __volatile__("clr __zero_reg__");
     uno::servosHalt();
     marker = kWatchdogMarker;
     watchdogWrite(_BV(WDE)); // reset mode, 16 ms
