@@ -4,107 +4,118 @@
 <context>
     <name>FirmwareBox</name>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="100" />
+        <location filename="../app/firmwarebox.cpp" line="29" />
+        <location filename="../app/firmwarebox.cpp" line="119" />
+        <source>none was built or installed with it</source>
+        <translation>no se compiló ni se instaló ninguna con ella</translation>
+    </message>
+    <message>
+        <location filename="../app/firmwarebox.cpp" line="105" />
         <source>Firmware</source>
         <translation>Firmware</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="101" />
+        <location filename="../app/firmwarebox.cpp" line="106" />
         <source>Uno's &amp;USB port:</source>
         <translation>Puerto &amp;USB del Uno:</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="102" />
+        <location filename="../app/firmwarebox.cpp" line="107" />
         <source>The Uno's USB serial port (usually /dev/ttyACM0), not the Bluetooth link</source>
         <translation>El puerto serie USB del Uno (normalmente /dev/ttyACM0), no el enlace Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="103" />
+        <location filename="../app/firmwarebox.cpp" line="108" />
         <source>The Uno's USB port</source>
         <translation>El puerto USB del Uno</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="104" />
+        <location filename="../app/firmwarebox.cpp" line="109" />
         <source>Before flashing: unplug the HC-06 from D0/D1 (it shares the Uno's serial line and the flash fails while it is there), and connect the Uno with its USB cable. The arm goes limp while the Uno restarts: rest it on the table.</source>
         <translation>Antes de grabar: desconecte el HC-06 de D0/D1 (comparte la línea serie del Uno y la grabación falla mientras está conectado) y conecte el Uno con su cable USB. El brazo queda sin fuerza mientras el Uno se reinicia: apóyelo sobre la mesa.</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="107" />
+        <location filename="../app/firmwarebox.cpp" line="112" />
         <source>Flash &amp;now</source>
         <translation>&amp;Grabar ahora</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="108" />
+        <location filename="../app/firmwarebox.cpp" line="113" />
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="110" />
+        <location filename="../app/firmwarebox.cpp" line="115" />
         <source>This console carries firmware %1 (%2 bytes).</source>
         <translation>Esta consola incluye el firmware %1 (%2 bytes).</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="111" />
+        <location filename="../app/firmwarebox.cpp" line="116" />
         <source>of unknown version</source>
         <translation>de versión desconocida</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="114" />
+        <location filename="../app/firmwarebox.cpp" line="119" />
+        <source>This console carries no firmware image: %1.</source>
+        <translation>Esta consola no incluye ninguna imagen de firmware: %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/firmwarebox.cpp" line="121" />
         <source>This console carries no firmware image: %1</source>
         <translation>Esta consola no incluye ninguna imagen de firmware: %1</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="127" />
+        <location filename="../app/firmwarebox.cpp" line="134" />
         <source>The robot runs firmware %1, older than the %2 this console carries. Update it: connect the Uno by USB and press "Update the robot's firmware".</source>
         <translation>El robot ejecuta el firmware %1, más antiguo que el %2 que incluye esta consola. Actualícelo: conecte el Uno por USB y pulse "Actualizar el firmware del robot".</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="132" />
+        <location filename="../app/firmwarebox.cpp" line="139" />
         <source>The robot runs firmware %1, the same as this console's.</source>
         <translation>El robot ejecuta el firmware %1, el mismo que el de esta consola.</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="135" />
+        <location filename="../app/firmwarebox.cpp" line="142" />
         <source>The robot runs firmware %1, newer than the %2 this console carries: update the console, not the robot.</source>
         <translation>El robot ejecuta el firmware %1, más reciente que el %2 que incluye esta consola: actualice la consola, no el robot.</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="139" />
+        <location filename="../app/firmwarebox.cpp" line="146" />
         <source>The robot runs firmware %1.</source>
         <translation>El robot ejecuta el firmware %1.</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="140" />
+        <location filename="../app/firmwarebox.cpp" line="147" />
         <source>Connect to the robot to compare its firmware with this console's.</source>
         <translation>Conéctese al robot para comparar su firmware con el de esta consola.</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="145" />
+        <location filename="../app/firmwarebox.cpp" line="152" />
         <source>&amp;Update the robot's firmware...</source>
         <translation>&amp;Actualizar el firmware del robot...</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="145" />
+        <location filename="../app/firmwarebox.cpp" line="152" />
         <source>&amp;Flash the Uno...</source>
         <translation>&amp;Grabar el firmware en el Uno...</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="170" />
+        <location filename="../app/firmwarebox.cpp" line="177" />
         <source>Waiting for the Uno's bootloader...</source>
         <translation>Esperando al cargador de arranque (bootloader) del Uno...</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="179" />
+        <location filename="../app/firmwarebox.cpp" line="186" />
         <source>Writing the firmware... %1%</source>
         <translation>Escribiendo el firmware... %1%</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="181" />
+        <location filename="../app/firmwarebox.cpp" line="188" />
         <source>Verifying... %1%</source>
         <translation>Verificando... %1%</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="189" />
+        <location filename="../app/firmwarebox.cpp" line="196" />
         <source>Firmware %1 written and verified. Plug the HC-06 back in and connect to the robot.</source>
         <translation>Firmware %1 escrito y verificado. Vuelva a conectar el HC-06 y conéctese al robot.</translation>
     </message>
@@ -112,22 +123,27 @@
 <context>
     <name>FirmwareImage</name>
     <message>
-        <location filename="../core/firmwareimage.cpp" line="58" />
+        <location filename="../core/firmwareimage.cpp" line="57" />
+        <source>no firmware image was named</source>
+        <translation>no se indicó ninguna imagen de firmware</translation>
+    </message>
+    <message>
+        <location filename="../core/firmwareimage.cpp" line="62" />
         <source>cannot read %1: %2</source>
         <translation>no se puede leer %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/firmwareimage.cpp" line="82" />
+        <location filename="../core/firmwareimage.cpp" line="86" />
         <source>%1, line %2: not an Intel HEX record</source>
         <translation>%1, línea %2: no es un registro Intel HEX</translation>
     </message>
     <message>
-        <location filename="../core/firmwareimage.cpp" line="90" />
+        <location filename="../core/firmwareimage.cpp" line="94" />
         <source>%1 is larger than the Uno's 32,256 bytes of flash</source>
         <translation>%1 es mayor que los 32.256 bytes de memoria flash del Uno</translation>
     </message>
     <message>
-        <location filename="../core/firmwareimage.cpp" line="103" />
+        <location filename="../core/firmwareimage.cpp" line="107" />
         <source>%1 holds no complete image</source>
         <translation>%1 no contiene ninguna imagen completa</translation>
     </message>
@@ -2148,7 +2164,7 @@
 <context>
     <name>spoonful::ui::ConnectPanel</name>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="77" />
+        <location filename="../app/bluetoothbox.cpp" line="80" />
         <source>Type or choose the robot's Bluetooth address first (six pairs of hex digits, e.g. 98:D3:31:FB:2C:11).</source>
         <translation>Escriba o elija primero la dirección Bluetooth del robot (seis pares de dígitos hexadecimales, p. ej. 98:D3:31:FB:2C:11).</translation>
     </message>
@@ -2248,157 +2264,157 @@
         <translation>Conectar al robot simulado</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="93" />
+        <location filename="../app/serialportbox.cpp" line="96" />
         <source>Serial port (USB cable, /dev/rfcomm0)</source>
         <translation>Puerto serie (cable USB, /dev/rfcomm0)</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="94" />
+        <location filename="../app/serialportbox.cpp" line="97" />
         <source>Serial ports found</source>
         <translation>Puertos serie encontrados</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="96" />
+        <location filename="../app/serialportbox.cpp" line="99" />
         <source>Refresh the list of serial ports</source>
         <translation>Actualizar la lista de puertos serie</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="97" />
+        <location filename="../app/serialportbox.cpp" line="100" />
         <source>&amp;Port:</source>
         <translation>&amp;Puerto:</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="98" />
+        <location filename="../app/serialportbox.cpp" line="101" />
         <source>/dev/ttyACM0, /dev/rfcomm0, /dev/pts/3 ...</source>
         <translation>/dev/ttyACM0, /dev/rfcomm0, /dev/pts/3 ...</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="99" />
+        <location filename="../app/serialportbox.cpp" line="102" />
         <source>Serial port path</source>
         <translation>Ruta del puerto serie</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="100" />
+        <location filename="../app/serialportbox.cpp" line="103" />
         <source>Any serial device, pseudo-terminals and /dev/rfcomm0 included; Enter connects</source>
         <translation>Cualquier dispositivo serie, incluidos los pseudoterminales y /dev/rfcomm0; Intro conecta</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="101" />
+        <location filename="../app/serialportbox.cpp" line="104" />
         <source>&amp;Baud rate:</source>
         <translation>Velocidad (&amp;baudios):</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="102" />
+        <location filename="../app/serialportbox.cpp" line="105" />
         <source>Baud rate</source>
         <translation>Velocidad en baudios</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="104" />
+        <location filename="../app/serialportbox.cpp" line="107" />
         <source>Connect to the serial port</source>
         <translation>Conectar al puerto serie</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="105" />
+        <location filename="../app/serialportbox.cpp" line="108" />
         <source>Serial port status</source>
         <translation>Estado del puerto serie</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="147" />
+        <location filename="../app/bluetoothbox.cpp" line="150" />
         <source>Bluetooth (HC-06)</source>
         <translation>Bluetooth (HC-06)</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="95" />
+        <location filename="../app/serialportbox.cpp" line="98" />
         <source>Re&amp;fresh list</source>
         <translation>Actuali&amp;zar lista</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="103" />
+        <location filename="../app/serialportbox.cpp" line="106" />
         <source>Connect to this p&amp;ort</source>
         <translation>C&amp;onectar a este puerto</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="177" />
+        <location filename="../app/bluetoothbox.cpp" line="180" />
         <source>Stop sear&amp;ching</source>
         <translation>Detener la bús&amp;queda</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="177" />
+        <location filename="../app/bluetoothbox.cpp" line="180" />
         <source>Search for devi&amp;ces</source>
         <translation>Bus&amp;car dispositivos</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="178" />
+        <location filename="../app/bluetoothbox.cpp" line="181" />
         <source>Stop the Bluetooth search</source>
         <translation>Detener la búsqueda Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="179" />
+        <location filename="../app/bluetoothbox.cpp" line="182" />
         <source>Search for Bluetooth devices</source>
         <translation>Buscar dispositivos Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="149" />
+        <location filename="../app/bluetoothbox.cpp" line="152" />
         <source>Bluetooth devices found</source>
         <translation>Dispositivos Bluetooth encontrados</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="150" />
+        <location filename="../app/bluetoothbox.cpp" line="153" />
         <source>Addr&amp;ess:</source>
         <translation>Dir&amp;ección:</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="151" />
+        <location filename="../app/bluetoothbox.cpp" line="154" />
         <source>98:D3:31:FB:2C:11</source>
         <translation>98:D3:31:FB:2C:11</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="152" />
+        <location filename="../app/bluetoothbox.cpp" line="155" />
         <source>Bluetooth address</source>
         <translation>Dirección Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="153" />
+        <location filename="../app/bluetoothbox.cpp" line="156" />
         <source>P&amp;IN:</source>
         <translation>P&amp;IN:</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="155" />
+        <location filename="../app/bluetoothbox.cpp" line="158" />
         <source>The module's PIN</source>
         <translation>El PIN del módulo</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="156" />
+        <location filename="../app/bluetoothbox.cpp" line="159" />
         <source>The PIN the robot's module asks for when pairing: 1234 unless it was changed at set-up</source>
         <translation>El PIN que pide el módulo del robot al emparejar: 1234 salvo que se haya cambiado durante la configuración</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="157" />
+        <location filename="../app/bluetoothbox.cpp" line="160" />
         <source>P&amp;air</source>
         <translation>E&amp;mparejar</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="158" />
+        <location filename="../app/bluetoothbox.cpp" line="161" />
         <source>Pair with the Bluetooth device</source>
         <translation>Emparejar con el dispositivo Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="159" />
+        <location filename="../app/bluetoothbox.cpp" line="162" />
         <source>Co&amp;nnect</source>
         <translation>Co&amp;nectar</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="160" />
+        <location filename="../app/bluetoothbox.cpp" line="163" />
         <source>Connect over Bluetooth</source>
         <translation>Conectar por Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="161" />
+        <location filename="../app/bluetoothbox.cpp" line="164" />
         <source>Bluetooth status</source>
         <translation>Estado del Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="163" />
+        <location filename="../app/bluetoothbox.cpp" line="166" />
         <source>Pair the robot's module once (PIN 1234), then connect.</source>
         <translation>Empareje el módulo del robot una vez (PIN 1234) y después conéctese.</translation>
     </message>
@@ -2512,158 +2528,158 @@
         <translation>Elija un robot abajo para volver a intentarlo.</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="150" />
+        <location filename="../app/serialportbox.cpp" line="153" />
         <source>No serial ports found. Plug in the robot's USB cable and refresh, or type a port below.</source>
         <translation>No se han encontrado puertos serie. Conecte el cable USB del robot y actualice, o escriba un puerto abajo.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="120" />
+        <location filename="../app/bluetoothbox.cpp" line="123" />
         <source>Search stopped.</source>
         <translation>Búsqueda detenida.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="191" />
-        <location filename="../app/bluetoothbox.cpp" line="196" />
+        <location filename="../app/bluetoothbox.cpp" line="194" />
+        <location filename="../app/bluetoothbox.cpp" line="199" />
         <source>(no name)</source>
         <translation>(sin nombre)</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="192" />
+        <location filename="../app/bluetoothbox.cpp" line="195" />
         <source>(your robot, paired before)</source>
         <translation>(su robot, emparejado antes)</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="199" />
+        <location filename="../app/bluetoothbox.cpp" line="202" />
         <source>(paired)</source>
         <translation>(emparejado)</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="201" />
+        <location filename="../app/bluetoothbox.cpp" line="204" />
         <source>- your robot</source>
         <translation>- su robot</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="203" />
+        <location filename="../app/bluetoothbox.cpp" line="206" />
         <source>- probably the robot</source>
         <translation>- probablemente el robot</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="86" />
+        <location filename="../app/modulesetupbox.cpp" line="90" />
         <source>A module name is 1 to 20 letters, digits or signs, without spaces or accents.</source>
         <translation>El nombre del módulo tiene de 1 a 20 letras, cifras o signos, sin espacios ni acentos.</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="95" />
+        <location filename="../app/modulesetupbox.cpp" line="99" />
         <source>A PIN is 4 digits.</source>
         <translation>El PIN tiene 4 cifras.</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="125" />
+        <location filename="../app/modulesetupbox.cpp" line="129" />
         <source>Type the USB-serial adapter's port first, e.g. /dev/ttyUSB0.</source>
         <translation>Escriba primero el puerto del adaptador USB-serie, p. ej. /dev/ttyUSB0.</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="153" />
+        <location filename="../app/modulesetupbox.cpp" line="157" />
         <source>Talking to the module (it answers after a pause of about a second per command)...</source>
         <translation>Hablando con el módulo (responde tras una pausa de un segundo por orden)...</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="181" />
+        <location filename="../app/modulesetupbox.cpp" line="185" />
         <source>Set up the Bluetooth module (HC-06, over a USB-serial adapter)</source>
         <translation>Configurar el módulo Bluetooth (HC-06, con un adaptador USB-serie)</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="182" />
+        <location filename="../app/modulesetupbox.cpp" line="186" />
         <source>The module still has its factory PIN 1234: any phone nearby can pair with the robot and command the arm. Give it a PIN of its own here (docs/hc06.md has the wiring).</source>
         <translation>El módulo aún tiene su PIN de fábrica 1234: cualquier teléfono cercano puede emparejarse con el robot y mandar el brazo. Dele aquí un PIN propio (docs/hc06.md explica el cableado).</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="185" />
+        <location filename="../app/modulesetupbox.cpp" line="189" />
         <source>Adap&amp;ter:</source>
         <translation>Adap&amp;tador:</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="186" />
+        <location filename="../app/modulesetupbox.cpp" line="190" />
         <source>The USB-serial adapter's port</source>
         <translation>El puerto del adaptador USB-serie</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="187" />
+        <location filename="../app/modulesetupbox.cpp" line="191" />
         <source>Find modu&amp;le</source>
         <translation>Buscar mó&amp;dulo</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="188" />
+        <location filename="../app/modulesetupbox.cpp" line="192" />
         <source>Find the module's baud rate and commands</source>
         <translation>Averiguar la velocidad y las órdenes del módulo</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="189" />
+        <location filename="../app/modulesetupbox.cpp" line="193" />
         <source>Na&amp;me:</source>
         <translation>No&amp;mbre:</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="190" />
+        <location filename="../app/modulesetupbox.cpp" line="194" />
         <source>New module name</source>
         <translation>Nuevo nombre del módulo</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="191" />
+        <location filename="../app/modulesetupbox.cpp" line="195" />
         <source>Rename</source>
         <translation>Renombrar</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="192" />
+        <location filename="../app/modulesetupbox.cpp" line="196" />
         <source>Rename the module</source>
         <translation>Renombrar el módulo</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="193" />
+        <location filename="../app/modulesetupbox.cpp" line="197" />
         <source>Ne&amp;w PIN:</source>
         <translation>&amp;Nuevo PIN:</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="194" />
+        <location filename="../app/modulesetupbox.cpp" line="198" />
         <source>New module PIN</source>
         <translation>Nuevo PIN del módulo</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="195" />
+        <location filename="../app/modulesetupbox.cpp" line="199" />
         <source>Set PIN</source>
         <translation>Cambiar PIN</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="196" />
+        <location filename="../app/modulesetupbox.cpp" line="200" />
         <source>Set the module's PIN</source>
         <translation>Cambiar el PIN del módulo</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="197" />
+        <location filename="../app/modulesetupbox.cpp" line="201" />
         <source>Ba&amp;ud:</source>
         <translation>Ba&amp;udios:</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="198" />
+        <location filename="../app/modulesetupbox.cpp" line="202" />
         <source>The module's new baud rate</source>
         <translation>La nueva velocidad del módulo en baudios</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="199" />
+        <location filename="../app/modulesetupbox.cpp" line="203" />
         <source>Set baud</source>
         <translation>Cambiar velocidad</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="200" />
+        <location filename="../app/modulesetupbox.cpp" line="204" />
         <source>Set the module's baud rate</source>
         <translation>Cambiar la velocidad del módulo</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="201" />
+        <location filename="../app/modulesetupbox.cpp" line="205" />
         <source>Module set-up status</source>
         <translation>Estado de la configuración del módulo</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="203" />
+        <location filename="../app/modulesetupbox.cpp" line="207" />
         <source>Take the module off the robot's D0/D1 and wire it to a USB-serial adapter; nothing may be connected to it over Bluetooth (its light blinks).</source>
         <translation>Desconecte el módulo de D0/D1 del robot y conéctelo a un adaptador USB-serie; no debe haber nada conectado a él por Bluetooth (su luz parpadea).</translation>
     </message>
@@ -2770,42 +2786,42 @@
 <context>
     <name>spoonful::ui::InputEventsView</name>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="100" />
+        <location filename="../app/inputeventsview.cpp" line="109" />
         <source>Switches and gestures</source>
         <translation>Pulsadores y gestos</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="101" />
+        <location filename="../app/inputeventsview.cpp" line="110" />
         <source>Input events</source>
         <translation>Eventos de entrada</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="102" />
+        <location filename="../app/inputeventsview.cpp" line="111" />
         <source>Time</source>
         <translation>Hora</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="102" />
+        <location filename="../app/inputeventsview.cpp" line="111" />
         <source>Source</source>
         <translation>Origen</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="102" />
+        <location filename="../app/inputeventsview.cpp" line="111" />
         <source>What happened</source>
         <translation>Qué pasó</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="103" />
+        <location filename="../app/inputeventsview.cpp" line="112" />
         <source>Latest input events</source>
         <translation>Últimos eventos de entrada</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="105" />
+        <location filename="../app/inputeventsview.cpp" line="114" />
         <source>What the switches, the gesture sensor and the scan did, latest first, including bounces that were filtered</source>
         <translation>Lo que hicieron los pulsadores, el sensor de gestos y el recorrido, lo último primero, incluidos los rebotes filtrados</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="107" />
+        <location filename="../app/inputeventsview.cpp" line="116" />
         <source>Press a switch or move a hand in front of the sensor: each event shows here</source>
         <translation>Pulse un pulsador o mueva una mano ante el sensor: cada evento aparece aquí</translation>
     </message>
@@ -3398,27 +3414,27 @@
 <context>
     <name>spoonful::ui::MainWindow</name>
     <message>
-        <location filename="../app/mainwindow.cpp" line="112" />
+        <location filename="../app/mainwindow.cpp" line="113" />
         <source>Stop sent.</source>
         <translation>Parada enviada.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="137" />
+        <location filename="../app/mainwindow.cpp" line="138" />
         <source>Resumed.</source>
         <translation>Reanudado.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="137" />
+        <location filename="../app/mainwindow.cpp" line="138" />
         <source>Not resumed: %1.</source>
         <translation>No reanudado: %1.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="236" />
+        <location filename="../app/mainwindow.cpp" line="238" />
         <source>Keyboard</source>
         <translation>Teclado</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="237" />
+        <location filename="../app/mainwindow.cpp" line="239" />
         <source>Esc: Stop, from anywhere, even while typing.
 Space: Stop, except in a text field, where it types a space.
 Enter: press the focused button (Space is Stop).
@@ -3434,11 +3450,16 @@ Tab, Mayús+Tab: pasar de un control a otro; Alt + letra subrayada: ese control.
     </message>
     <message>
         <location filename="../app/mainwindow.cpp" line="245" />
+        <source>Ctrl++, Ctrl+-, Ctrl+0: larger, smaller, normal text.</source>
+        <translation>Ctrl++, Ctrl+-, Ctrl+0: texto más grande, más pequeño, normal.</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="248" />
         <source>About Spoonful Console</source>
         <translation>Acerca de Spoonful Console</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="246" />
+        <location filename="../app/mainwindow.cpp" line="249" />
         <source>Spoonful Console
 
 Teach, watch and relay voice to a Spoonful feeding robot, or to the simulated one.
@@ -3449,142 +3470,142 @@ Enseñe, vigile y transmita la voz a un robot de alimentación Spoonful, o al si
 Software libre.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="254" />
+        <location filename="../app/mainwindow.cpp" line="257" />
         <source>Spoonful Console</source>
         <translation>Spoonful Console</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="255" />
+        <location filename="../app/mainwindow.cpp" line="258" />
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="255" />
+        <location filename="../app/mainwindow.cpp" line="258" />
         <source>Live</source>
         <translation>En directo</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="255" />
+        <location filename="../app/mainwindow.cpp" line="258" />
         <source>Teach</source>
         <translation>Enseñar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="255" />
+        <location filename="../app/mainwindow.cpp" line="258" />
         <source>Settings</source>
         <translation>Ajustes</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="256" />
+        <location filename="../app/mainwindow.cpp" line="259" />
         <source>Voice</source>
         <translation>Voz</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="256" />
+        <location filename="../app/mainwindow.cpp" line="259" />
         <source>Traffic</source>
         <translation>Tráfico</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="259" />
+        <location filename="../app/mainwindow.cpp" line="262" />
         <source>%1 (Ctrl+%2)</source>
         <translation>%1 (Ctrl+%2)</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="262" />
+        <location filename="../app/mainwindow.cpp" line="265" />
         <source>Views</source>
         <translation>Vistas</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="263" />
+        <location filename="../app/mainwindow.cpp" line="266" />
         <source>Connection status</source>
         <translation>Estado de la conexión</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="264" />
+        <location filename="../app/mainwindow.cpp" line="267" />
         <source>Factory PIN: set the module up</source>
         <translation>PIN de fábrica: configure el módulo</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="265" />
+        <location filename="../app/mainwindow.cpp" line="268" />
         <source>The robot's module may have its factory PIN: go to its set-up</source>
         <translation>Puede que el módulo del robot tenga su PIN de fábrica: vaya a su configuración</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="267" />
+        <location filename="../app/mainwindow.cpp" line="270" />
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="268" />
+        <location filename="../app/mainwindow.cpp" line="271" />
         <source>&amp;Stop</source>
         <translation>&amp;Parar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="268" />
+        <location filename="../app/mainwindow.cpp" line="271" />
         <source>Esc, Space</source>
         <translation>Esc, Espacio</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="269" />
+        <location filename="../app/mainwindow.cpp" line="272" />
         <source>R&amp;esume</source>
         <translation>R&amp;eanudar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="270" />
+        <location filename="../app/mainwindow.cpp" line="273" />
         <source>Connect to the s&amp;imulated robot</source>
         <translation>Conectar al robot s&amp;imulado</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="271" />
+        <location filename="../app/mainwindow.cpp" line="274" />
         <source>&amp;Disconnect</source>
         <translation>&amp;Desconectar</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="272" />
+        <location filename="../app/mainwindow.cpp" line="275" />
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="273" />
+        <location filename="../app/mainwindow.cpp" line="276" />
         <source>&amp;View</source>
         <translation>&amp;Vista</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="274" />
+        <location filename="../app/mainwindow.cpp" line="277" />
         <source>Len&amp;gths in</source>
         <translation>Lon&amp;gitudes en</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="275" />
+        <location filename="../app/mainwindow.cpp" line="278" />
         <source>&amp;Inches (as the paper)</source>
         <translation>&amp;Pulgadas (como el artículo)</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="276" />
+        <location filename="../app/mainwindow.cpp" line="279" />
         <source>&amp;Millimetres</source>
         <translation>&amp;Milímetros</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="277" />
+        <location filename="../app/mainwindow.cpp" line="280" />
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="278" />
+        <location filename="../app/mainwindow.cpp" line="281" />
         <source>&amp;System language</source>
         <translation>Idioma del &amp;sistema</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="279" />
+        <location filename="../app/mainwindow.cpp" line="282" />
         <source>&amp;Help</source>
         <translation>Ay&amp;uda</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="280" />
+        <location filename="../app/mainwindow.cpp" line="283" />
         <source>&amp;Keyboard</source>
         <translation>&amp;Teclado</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="281" />
+        <location filename="../app/mainwindow.cpp" line="284" />
         <source>&amp;About</source>
         <translation>&amp;Acerca de</translation>
     </message>
@@ -3778,12 +3799,12 @@ Software libre.</translation>
 <context>
     <name>spoonful::ui::SettingsPanel</name>
     <message>
-        <location filename="../app/settingspanel.cpp" line="35" />
+        <location filename="../app/settingspanel.cpp" line="36" />
         <source>No profile could be opened or made: %1</source>
         <translation>No se pudo abrir ni crear ningún perfil: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="49" />
+        <location filename="../app/settingspanel.cpp" line="50" />
         <source>Uploading: %1 of %2 changes sent…</source>
         <translation>Enviando: %1 de %2 cambios…</translation>
     </message>
@@ -4193,17 +4214,17 @@ Software libre.</translation>
         <translation>Diferencias entre este perfil y el robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="115" />
+        <location filename="../app/settingspanel.cpp" line="158" />
         <source>&amp;Upload to robot</source>
         <translation>&amp;Enviar al robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="116" />
+        <location filename="../app/settingspanel.cpp" line="159" />
         <source>Upload this profile to the robot and save it there</source>
         <translation>Enviar este perfil al robot y guardarlo allí</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="117" />
+        <location filename="../app/settingspanel.cpp" line="160" />
         <source>Sends every value and pose that differs, then saves them in the robot's memory</source>
         <translation>Envía cada valor y pose que difiera y después los guarda en la memoria del robot</translation>
     </message>
@@ -4235,37 +4256,52 @@ Software libre.</translation>
         <translation>En el robot: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="164" />
+        <location filename="../app/settingspanel.cpp" line="155" />
+        <source>Feeding</source>
+        <translation>Alimentación</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="156" />
+        <source>Choosing and calibration</source>
+        <translation>Elección y calibración</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="157" />
+        <source>Profile, lock and firmware</source>
+        <translation>Perfil, bloqueo y firmware</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="214" />
         <source>No robot connected: this profile can be edited here and uploaded later.</source>
         <translation>Ningún robot conectado: este perfil se puede editar aquí y enviar más tarde.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="168" />
+        <location filename="../app/settingspanel.cpp" line="218" />
         <source>Reading the robot's settings…</source>
         <translation>Leyendo los ajustes del robot…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="171" />
+        <location filename="../app/settingspanel.cpp" line="221" />
         <source>The robot's firmware does not speak this console's protocol.</source>
         <translation>El firmware del robot no habla el protocolo de esta consola.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="175" />
+        <location filename="../app/settingspanel.cpp" line="225" />
         <source>The robot holds this profile.</source>
         <translation>El robot tiene los valores de este perfil.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="177" />
+        <location filename="../app/settingspanel.cpp" line="227" />
         <source>The robot holds other values than this profile: upload the profile, or take the robot's values.</source>
         <translation>El robot tiene valores distintos de los de este perfil: envíe el perfil o tome los valores del robot.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="180" />
+        <location filename="../app/settingspanel.cpp" line="230" />
         <source>The robot has changes that are not yet in its memory (they are lost at power-off until an upload or "Keep on the robot").</source>
         <translation>El robot tiene cambios que aún no están en su memoria (se pierden al apagarlo, salvo que se envíe el perfil o se use "Conservar en el robot").</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="183" />
+        <location filename="../app/settingspanel.cpp" line="233" />
         <source>The robot's memory held no valid settings at start-up: it runs on factory defaults.</source>
         <translation>La memoria del robot no tenía ajustes válidos al arrancar: funciona con los valores de fábrica.</translation>
     </message>
@@ -4336,17 +4372,17 @@ Software libre.</translation>
         <translation>No se exportó: %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="212" />
+        <location filename="../app/settingspanel.cpp" line="262" />
         <source>Uploading…</source>
         <translation>Enviando…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="217" />
+        <location filename="../app/settingspanel.cpp" line="267" />
         <source>Uploaded: %1.</source>
         <translation>Enviado: %1.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="217" />
+        <location filename="../app/settingspanel.cpp" line="267" />
         <source>Not uploaded: %1</source>
         <translation>No se envió: %1</translation>
     </message>
@@ -4773,112 +4809,112 @@ Software libre.</translation>
         <translation>Teclas: 1-6 eligen una articulación; Izquierda/Derecha o -/+ la mueven (Mayús con las flechas: pasos gruesos). Mantener pulsado un botón o una tecla sigue moviendo la articulación; al soltarlo, se detiene.</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="83" />
+        <location filename="../app/spoonjogbox.cpp" line="88" />
         <source>Move the spoon (kept at its angle)</source>
         <translation>Mover la cuchara (manteniendo su ángulo)</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="84" />
+        <location filename="../app/spoonjogbox.cpp" line="89" />
         <source>S&amp;tep:</source>
         <translation>Pa&amp;so:</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="88" />
+        <location filename="../app/spoonjogbox.cpp" line="93" />
         <source>Spoon step size</source>
         <translation>Tamaño del paso de la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="89" />
+        <location filename="../app/spoonjogbox.cpp" line="94" />
         <source>&amp;Up</source>
         <translation>&amp;Arriba</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="90" />
+        <location filename="../app/spoonjogbox.cpp" line="95" />
         <source>&amp;Down</source>
         <translation>Aba&amp;jo</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="91" />
+        <location filename="../app/spoonjogbox.cpp" line="96" />
         <source>Towards the &amp;mouth</source>
         <translation>Hacia la &amp;boca</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="92" />
+        <location filename="../app/spoonjogbox.cpp" line="97" />
         <source>&amp;Away from the mouth</source>
         <translation>&amp;Lejos de la boca</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="93" />
+        <location filename="../app/spoonjogbox.cpp" line="98" />
         <source>&amp;Left</source>
         <translation>&amp;Izquierda</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="94" />
+        <location filename="../app/spoonjogbox.cpp" line="99" />
         <source>&amp;Right</source>
         <translation>&amp;Derecha</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="95" />
+        <location filename="../app/spoonjogbox.cpp" line="100" />
         <source>Le&amp;vel the spoon</source>
         <translation>Ni&amp;velar la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="96" />
+        <location filename="../app/spoonjogbox.cpp" line="101" />
         <source>Spoon up</source>
         <translation>Cuchara hacia arriba</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="97" />
+        <location filename="../app/spoonjogbox.cpp" line="102" />
         <source>Spoon down</source>
         <translation>Cuchara hacia abajo</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="98" />
+        <location filename="../app/spoonjogbox.cpp" line="103" />
         <source>Spoon towards the mouth</source>
         <translation>Cuchara hacia la boca</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="99" />
+        <location filename="../app/spoonjogbox.cpp" line="104" />
         <source>Spoon away from the mouth</source>
         <translation>Cuchara lejos de la boca</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="100" />
+        <location filename="../app/spoonjogbox.cpp" line="105" />
         <source>Spoon to the robot's left</source>
         <translation>Cuchara hacia la izquierda del robot</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="101" />
+        <location filename="../app/spoonjogbox.cpp" line="106" />
         <source>Spoon to the robot's right</source>
         <translation>Cuchara hacia la derecha del robot</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="102" />
+        <location filename="../app/spoonjogbox.cpp" line="107" />
         <source>Level the spoon</source>
         <translation>Nivelar la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="103" />
+        <location filename="../app/spoonjogbox.cpp" line="108" />
         <source>To the robot's left, looking from the robot towards the mouth</source>
         <translation>Hacia la izquierda del robot, mirando desde el robot hacia la boca</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="104" />
+        <location filename="../app/spoonjogbox.cpp" line="109" />
         <source>To the robot's right, looking from the robot towards the mouth</source>
         <translation>Hacia la derecha del robot, mirando desde el robot hacia la boca</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="105" />
+        <location filename="../app/spoonjogbox.cpp" line="110" />
         <source>Turn the spoon level without moving its tip</source>
         <translation>Poner la cuchara horizontal sin mover su punta</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="106" />
+        <location filename="../app/spoonjogbox.cpp" line="111" />
         <source>Spoon position</source>
         <translation>Posición de la cuchara</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="126" />
+        <location filename="../app/spoonjogbox.cpp" line="131" />
         <source>Spoon tip: x %1, y %2, z %3%4; pitch %5° (0 is level)</source>
         <translation>Punta de la cuchara: x %1, y %2, z %3%4; inclinación %5° (0 es horizontal)</translation>
     </message>
@@ -5069,32 +5105,32 @@ Software libre.</translation>
         <translation>Una prueba baja la velocidad del robot a la velocidad de prueba, ejecuta la pose o el ciclo y restablece la velocidad al terminar (el ciclo ha acabado, el movimiento ha llegado o el brazo vuelve a estar inactivo). Parar funciona como siempre.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="174" />
+        <location filename="../app/teachpanel.cpp" line="175" />
         <source>No robot connected: connect one to teach it.</source>
         <translation>Ningún robot conectado: conecte uno para enseñarle.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="178" />
+        <location filename="../app/teachpanel.cpp" line="179" />
         <source>Connecting to the robot…</source>
         <translation>Conectando con el robot…</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="181" />
+        <location filename="../app/teachpanel.cpp" line="182" />
         <source>This robot's firmware does not speak this console's protocol: see the connection.</source>
         <translation>El firmware de este robot no habla el protocolo de esta consola: consulte la conexión.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="185" />
+        <location filename="../app/teachpanel.cpp" line="186" />
         <source>Waiting for the robot's status…</source>
         <translation>Esperando el estado del robot…</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="187" />
+        <location filename="../app/teachpanel.cpp" line="188" />
         <source>The robot is starting up (a slow move to rest); jogging works once it is done.</source>
         <translation>El robot está arrancando (un movimiento lento a reposo); el movimiento paso a paso funcionará cuando termine.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="189" />
+        <location filename="../app/teachpanel.cpp" line="190" />
         <source>Ready. Selected joint: %1.</source>
         <translation>Listo. Articulación seleccionada: %1.</translation>
     </message>
@@ -5104,7 +5140,7 @@ Software libre.</translation>
         <translation>%1°</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="219" />
+        <location filename="../app/teachpanel.cpp" line="220" />
         <source>The robot stopped jogging: the jog lines stopped coming in time.</source>
         <translation>El robot dejó de moverse paso a paso: las órdenes de movimiento no llegaron a tiempo.</translation>
     </message>
@@ -5129,7 +5165,7 @@ Software libre.</translation>
         <translation>El robot rechazó el movimiento: %1</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="163" />
+        <location filename="../app/spoonjogbox.cpp" line="168" />
         <source>Not moved: %1</source>
         <translation>No se movió: %1</translation>
     </message>
@@ -5172,6 +5208,29 @@ Software libre.</translation>
         <location filename="../app/trybox.cpp" line="217" />
         <source>Not stored: %1</source>
         <translation>No se almacenó: %1</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::TextSizeMenu</name>
+    <message>
+        <location filename="../app/textsize.cpp" line="90" />
+        <source>&amp;Text size</source>
+        <translation>&amp;Tamaño del texto</translation>
+    </message>
+    <message>
+        <location filename="../app/textsize.cpp" line="91" />
+        <source>&amp;Larger text</source>
+        <translation>Texto más &amp;grande</translation>
+    </message>
+    <message>
+        <location filename="../app/textsize.cpp" line="92" />
+        <source>&amp;Smaller text</source>
+        <translation>Texto más &amp;pequeño</translation>
+    </message>
+    <message>
+        <location filename="../app/textsize.cpp" line="93" />
+        <source>&amp;Normal text</source>
+        <translation>Texto &amp;normal</translation>
     </message>
 </context>
 <context>

@@ -4,107 +4,118 @@
 <context>
     <name>FirmwareBox</name>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="100" />
+        <location filename="../app/firmwarebox.cpp" line="29" />
+        <location filename="../app/firmwarebox.cpp" line="119" />
+        <source>none was built or installed with it</source>
+        <translation>aucune n'a été compilée ni installée avec elle</translation>
+    </message>
+    <message>
+        <location filename="../app/firmwarebox.cpp" line="105" />
         <source>Firmware</source>
         <translation>Firmware</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="101" />
+        <location filename="../app/firmwarebox.cpp" line="106" />
         <source>Uno's &amp;USB port:</source>
         <translation>Port &amp;USB de l'Uno :</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="102" />
+        <location filename="../app/firmwarebox.cpp" line="107" />
         <source>The Uno's USB serial port (usually /dev/ttyACM0), not the Bluetooth link</source>
         <translation>Le port série USB de l'Uno (en général /dev/ttyACM0), pas la liaison Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="103" />
+        <location filename="../app/firmwarebox.cpp" line="108" />
         <source>The Uno's USB port</source>
         <translation>Le port USB de l’Uno</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="104" />
+        <location filename="../app/firmwarebox.cpp" line="109" />
         <source>Before flashing: unplug the HC-06 from D0/D1 (it shares the Uno's serial line and the flash fails while it is there), and connect the Uno with its USB cable. The arm goes limp while the Uno restarts: rest it on the table.</source>
         <translation>Avant de flasher : débranchez le HC-06 de D0/D1 (il partage la ligne série de l'Uno et le flashage échoue tant qu'il y est branché), et reliez l'Uno par son câble USB. Le bras se relâche pendant que l'Uno redémarre : posez-le sur la table.</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="107" />
+        <location filename="../app/firmwarebox.cpp" line="112" />
         <source>Flash &amp;now</source>
         <translation>Flasher mai&amp;ntenant</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="108" />
+        <location filename="../app/firmwarebox.cpp" line="113" />
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="110" />
+        <location filename="../app/firmwarebox.cpp" line="115" />
         <source>This console carries firmware %1 (%2 bytes).</source>
         <translation>Cette console contient le firmware %1 (%2 octets).</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="111" />
+        <location filename="../app/firmwarebox.cpp" line="116" />
         <source>of unknown version</source>
         <translation>de version inconnue</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="114" />
+        <location filename="../app/firmwarebox.cpp" line="119" />
+        <source>This console carries no firmware image: %1.</source>
+        <translation>Cette console ne contient aucune image de firmware : %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/firmwarebox.cpp" line="121" />
         <source>This console carries no firmware image: %1</source>
         <translation>Cette console ne contient aucune image de firmware : %1</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="127" />
+        <location filename="../app/firmwarebox.cpp" line="134" />
         <source>The robot runs firmware %1, older than the %2 this console carries. Update it: connect the Uno by USB and press "Update the robot's firmware".</source>
         <translation>Le robot utilise le firmware %1, plus ancien que le %2 que contient cette console. Mettez-le à jour : reliez l'Uno en USB et appuyez sur « Mettre à jour le firmware du robot ».</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="132" />
+        <location filename="../app/firmwarebox.cpp" line="139" />
         <source>The robot runs firmware %1, the same as this console's.</source>
         <translation>Le robot utilise le firmware %1, le même que celui de cette console.</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="135" />
+        <location filename="../app/firmwarebox.cpp" line="142" />
         <source>The robot runs firmware %1, newer than the %2 this console carries: update the console, not the robot.</source>
         <translation>Le robot utilise le firmware %1, plus récent que le %2 que contient cette console : mettez à jour la console, pas le robot.</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="139" />
+        <location filename="../app/firmwarebox.cpp" line="146" />
         <source>The robot runs firmware %1.</source>
         <translation>Le robot utilise le firmware %1.</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="140" />
+        <location filename="../app/firmwarebox.cpp" line="147" />
         <source>Connect to the robot to compare its firmware with this console's.</source>
         <translation>Connectez-vous au robot pour comparer son firmware avec celui de cette console.</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="145" />
+        <location filename="../app/firmwarebox.cpp" line="152" />
         <source>&amp;Update the robot's firmware...</source>
         <translation>&amp;Mettre à jour le firmware du robot...</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="145" />
+        <location filename="../app/firmwarebox.cpp" line="152" />
         <source>&amp;Flash the Uno...</source>
         <translation>&amp;Flasher l'Uno...</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="170" />
+        <location filename="../app/firmwarebox.cpp" line="177" />
         <source>Waiting for the Uno's bootloader...</source>
         <translation>En attente du bootloader de l'Uno...</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="179" />
+        <location filename="../app/firmwarebox.cpp" line="186" />
         <source>Writing the firmware... %1%</source>
         <translation>Écriture du firmware... %1 %</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="181" />
+        <location filename="../app/firmwarebox.cpp" line="188" />
         <source>Verifying... %1%</source>
         <translation>Vérification... %1 %</translation>
     </message>
     <message>
-        <location filename="../app/firmwarebox.cpp" line="189" />
+        <location filename="../app/firmwarebox.cpp" line="196" />
         <source>Firmware %1 written and verified. Plug the HC-06 back in and connect to the robot.</source>
         <translation>Firmware %1 écrit et vérifié. Rebranchez le HC-06 et connectez-vous au robot.</translation>
     </message>
@@ -112,22 +123,27 @@
 <context>
     <name>FirmwareImage</name>
     <message>
-        <location filename="../core/firmwareimage.cpp" line="58" />
+        <location filename="../core/firmwareimage.cpp" line="57" />
+        <source>no firmware image was named</source>
+        <translation>aucune image de firmware n'a été indiquée</translation>
+    </message>
+    <message>
+        <location filename="../core/firmwareimage.cpp" line="62" />
         <source>cannot read %1: %2</source>
         <translation>impossible de lire %1 : %2</translation>
     </message>
     <message>
-        <location filename="../core/firmwareimage.cpp" line="82" />
+        <location filename="../core/firmwareimage.cpp" line="86" />
         <source>%1, line %2: not an Intel HEX record</source>
         <translation>%1, ligne %2 : ce n'est pas un enregistrement Intel HEX</translation>
     </message>
     <message>
-        <location filename="../core/firmwareimage.cpp" line="90" />
+        <location filename="../core/firmwareimage.cpp" line="94" />
         <source>%1 is larger than the Uno's 32,256 bytes of flash</source>
         <translation>%1 dépasse les 32 256 octets de mémoire flash de l'Uno</translation>
     </message>
     <message>
-        <location filename="../core/firmwareimage.cpp" line="103" />
+        <location filename="../core/firmwareimage.cpp" line="107" />
         <source>%1 holds no complete image</source>
         <translation>%1 ne contient aucune image complète</translation>
     </message>
@@ -2148,7 +2164,7 @@
 <context>
     <name>spoonful::ui::ConnectPanel</name>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="77" />
+        <location filename="../app/bluetoothbox.cpp" line="80" />
         <source>Type or choose the robot's Bluetooth address first (six pairs of hex digits, e.g. 98:D3:31:FB:2C:11).</source>
         <translation>Saisissez ou choisissez d'abord l'adresse Bluetooth du robot (six paires de chiffres hexadécimaux, par ex. 98:D3:31:FB:2C:11).</translation>
     </message>
@@ -2248,157 +2264,157 @@
         <translation>Se connecter au robot simulé</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="93" />
+        <location filename="../app/serialportbox.cpp" line="96" />
         <source>Serial port (USB cable, /dev/rfcomm0)</source>
         <translation>Port série (câble USB, /dev/rfcomm0)</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="94" />
+        <location filename="../app/serialportbox.cpp" line="97" />
         <source>Serial ports found</source>
         <translation>Ports série trouvés</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="96" />
+        <location filename="../app/serialportbox.cpp" line="99" />
         <source>Refresh the list of serial ports</source>
         <translation>Rafraîchir la liste des ports série</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="97" />
+        <location filename="../app/serialportbox.cpp" line="100" />
         <source>&amp;Port:</source>
         <translation>&amp;Port :</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="98" />
+        <location filename="../app/serialportbox.cpp" line="101" />
         <source>/dev/ttyACM0, /dev/rfcomm0, /dev/pts/3 ...</source>
         <translation>/dev/ttyACM0, /dev/rfcomm0, /dev/pts/3 ...</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="99" />
+        <location filename="../app/serialportbox.cpp" line="102" />
         <source>Serial port path</source>
         <translation>Chemin du port série</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="100" />
+        <location filename="../app/serialportbox.cpp" line="103" />
         <source>Any serial device, pseudo-terminals and /dev/rfcomm0 included; Enter connects</source>
         <translation>Tout périphérique série, pseudo-terminaux et /dev/rfcomm0 compris ; Entrée connecte</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="101" />
+        <location filename="../app/serialportbox.cpp" line="104" />
         <source>&amp;Baud rate:</source>
         <translation>Dé&amp;bit (bauds) :</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="102" />
+        <location filename="../app/serialportbox.cpp" line="105" />
         <source>Baud rate</source>
         <translation>Débit en bauds</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="104" />
+        <location filename="../app/serialportbox.cpp" line="107" />
         <source>Connect to the serial port</source>
         <translation>Se connecter au port série</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="105" />
+        <location filename="../app/serialportbox.cpp" line="108" />
         <source>Serial port status</source>
         <translation>État du port série</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="147" />
+        <location filename="../app/bluetoothbox.cpp" line="150" />
         <source>Bluetooth (HC-06)</source>
         <translation>Bluetooth (HC-06)</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="95" />
+        <location filename="../app/serialportbox.cpp" line="98" />
         <source>Re&amp;fresh list</source>
         <translation>Ra&amp;fraîchir la liste</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="103" />
+        <location filename="../app/serialportbox.cpp" line="106" />
         <source>Connect to this p&amp;ort</source>
         <translation>Se c&amp;onnecter à ce port</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="177" />
+        <location filename="../app/bluetoothbox.cpp" line="180" />
         <source>Stop sear&amp;ching</source>
         <translation>Arrêter la re&amp;cherche</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="177" />
+        <location filename="../app/bluetoothbox.cpp" line="180" />
         <source>Search for devi&amp;ces</source>
         <translation>Re&amp;chercher des appareils</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="178" />
+        <location filename="../app/bluetoothbox.cpp" line="181" />
         <source>Stop the Bluetooth search</source>
         <translation>Arrêter la recherche Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="179" />
+        <location filename="../app/bluetoothbox.cpp" line="182" />
         <source>Search for Bluetooth devices</source>
         <translation>Rechercher des appareils Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="149" />
+        <location filename="../app/bluetoothbox.cpp" line="152" />
         <source>Bluetooth devices found</source>
         <translation>Appareils Bluetooth trouvés</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="150" />
+        <location filename="../app/bluetoothbox.cpp" line="153" />
         <source>Addr&amp;ess:</source>
         <translation>Adr&amp;esse :</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="151" />
+        <location filename="../app/bluetoothbox.cpp" line="154" />
         <source>98:D3:31:FB:2C:11</source>
         <translation>98:D3:31:FB:2C:11</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="152" />
+        <location filename="../app/bluetoothbox.cpp" line="155" />
         <source>Bluetooth address</source>
         <translation>Adresse Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="153" />
+        <location filename="../app/bluetoothbox.cpp" line="156" />
         <source>P&amp;IN:</source>
         <translation>Co&amp;de PIN :</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="155" />
+        <location filename="../app/bluetoothbox.cpp" line="158" />
         <source>The module's PIN</source>
         <translation>Code PIN du module</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="156" />
+        <location filename="../app/bluetoothbox.cpp" line="159" />
         <source>The PIN the robot's module asks for when pairing: 1234 unless it was changed at set-up</source>
         <translation>Le code PIN que demande le module du robot lors de l'appairage : 1234, sauf s'il a été changé lors de l'installation</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="157" />
+        <location filename="../app/bluetoothbox.cpp" line="160" />
         <source>P&amp;air</source>
         <translation>Appa&amp;irer</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="158" />
+        <location filename="../app/bluetoothbox.cpp" line="161" />
         <source>Pair with the Bluetooth device</source>
         <translation>Appairer avec l'appareil Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="159" />
+        <location filename="../app/bluetoothbox.cpp" line="162" />
         <source>Co&amp;nnect</source>
         <translation>Co&amp;nnecter</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="160" />
+        <location filename="../app/bluetoothbox.cpp" line="163" />
         <source>Connect over Bluetooth</source>
         <translation>Se connecter par Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="161" />
+        <location filename="../app/bluetoothbox.cpp" line="164" />
         <source>Bluetooth status</source>
         <translation>État du Bluetooth</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="163" />
+        <location filename="../app/bluetoothbox.cpp" line="166" />
         <source>Pair the robot's module once (PIN 1234), then connect.</source>
         <translation>Appairez le module du robot une fois (code PIN 1234), puis connectez-vous.</translation>
     </message>
@@ -2512,158 +2528,158 @@
         <translation>Choisissez un robot ci-dessous pour réessayer.</translation>
     </message>
     <message>
-        <location filename="../app/serialportbox.cpp" line="150" />
+        <location filename="../app/serialportbox.cpp" line="153" />
         <source>No serial ports found. Plug in the robot's USB cable and refresh, or type a port below.</source>
         <translation>Aucun port série trouvé. Branchez le câble USB du robot et rafraîchissez, ou saisissez un port ci-dessous.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="120" />
+        <location filename="../app/bluetoothbox.cpp" line="123" />
         <source>Search stopped.</source>
         <translation>Recherche arrêtée.</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="191" />
-        <location filename="../app/bluetoothbox.cpp" line="196" />
+        <location filename="../app/bluetoothbox.cpp" line="194" />
+        <location filename="../app/bluetoothbox.cpp" line="199" />
         <source>(no name)</source>
         <translation>(sans nom)</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="192" />
+        <location filename="../app/bluetoothbox.cpp" line="195" />
         <source>(your robot, paired before)</source>
         <translation>(votre robot, déjà appairé)</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="199" />
+        <location filename="../app/bluetoothbox.cpp" line="202" />
         <source>(paired)</source>
         <translation>(appairé)</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="201" />
+        <location filename="../app/bluetoothbox.cpp" line="204" />
         <source>- your robot</source>
         <translation>- votre robot</translation>
     </message>
     <message>
-        <location filename="../app/bluetoothbox.cpp" line="203" />
+        <location filename="../app/bluetoothbox.cpp" line="206" />
         <source>- probably the robot</source>
         <translation>- sans doute le robot</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="86" />
+        <location filename="../app/modulesetupbox.cpp" line="90" />
         <source>A module name is 1 to 20 letters, digits or signs, without spaces or accents.</source>
         <translation>Le nom du module compte de 1 à 20 lettres, chiffres ou signes, sans espaces ni accents.</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="95" />
+        <location filename="../app/modulesetupbox.cpp" line="99" />
         <source>A PIN is 4 digits.</source>
         <translation>Le code PIN compte 4 chiffres.</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="125" />
+        <location filename="../app/modulesetupbox.cpp" line="129" />
         <source>Type the USB-serial adapter's port first, e.g. /dev/ttyUSB0.</source>
         <translation>Saisissez d'abord le port de l'adaptateur USB-série, par ex. /dev/ttyUSB0.</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="153" />
+        <location filename="../app/modulesetupbox.cpp" line="157" />
         <source>Talking to the module (it answers after a pause of about a second per command)...</source>
         <translation>Dialogue avec le module (il répond après une pause d'environ une seconde par commande)...</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="181" />
+        <location filename="../app/modulesetupbox.cpp" line="185" />
         <source>Set up the Bluetooth module (HC-06, over a USB-serial adapter)</source>
         <translation>Configurer le module Bluetooth (HC-06, par un adaptateur USB-série)</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="182" />
+        <location filename="../app/modulesetupbox.cpp" line="186" />
         <source>The module still has its factory PIN 1234: any phone nearby can pair with the robot and command the arm. Give it a PIN of its own here (docs/hc06.md has the wiring).</source>
         <translation>Le module a encore son code PIN d'usine 1234 : n'importe quel téléphone à proximité peut s'appairer au robot et commander le bras. Donnez-lui ici son propre code PIN (docs/hc06.md décrit le câblage).</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="185" />
+        <location filename="../app/modulesetupbox.cpp" line="189" />
         <source>Adap&amp;ter:</source>
         <translation>Adap&amp;tateur :</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="186" />
+        <location filename="../app/modulesetupbox.cpp" line="190" />
         <source>The USB-serial adapter's port</source>
         <translation>Le port de l'adaptateur USB-série</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="187" />
+        <location filename="../app/modulesetupbox.cpp" line="191" />
         <source>Find modu&amp;le</source>
         <translation>Trouver &amp;le module</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="188" />
+        <location filename="../app/modulesetupbox.cpp" line="192" />
         <source>Find the module's baud rate and commands</source>
         <translation>Trouver la vitesse et les commandes du module</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="189" />
+        <location filename="../app/modulesetupbox.cpp" line="193" />
         <source>Na&amp;me:</source>
         <translation>No&amp;m :</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="190" />
+        <location filename="../app/modulesetupbox.cpp" line="194" />
         <source>New module name</source>
         <translation>Nouveau nom du module</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="191" />
+        <location filename="../app/modulesetupbox.cpp" line="195" />
         <source>Rename</source>
         <translation>Renommer</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="192" />
+        <location filename="../app/modulesetupbox.cpp" line="196" />
         <source>Rename the module</source>
         <translation>Renommer le module</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="193" />
+        <location filename="../app/modulesetupbox.cpp" line="197" />
         <source>Ne&amp;w PIN:</source>
         <translation>Nou&amp;veau code PIN :</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="194" />
+        <location filename="../app/modulesetupbox.cpp" line="198" />
         <source>New module PIN</source>
         <translation>Nouveau code PIN du module</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="195" />
+        <location filename="../app/modulesetupbox.cpp" line="199" />
         <source>Set PIN</source>
         <translation>Changer le code PIN</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="196" />
+        <location filename="../app/modulesetupbox.cpp" line="200" />
         <source>Set the module's PIN</source>
         <translation>Changer le code PIN du module</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="197" />
+        <location filename="../app/modulesetupbox.cpp" line="201" />
         <source>Ba&amp;ud:</source>
         <translation>Ba&amp;uds :</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="198" />
+        <location filename="../app/modulesetupbox.cpp" line="202" />
         <source>The module's new baud rate</source>
         <translation>La nouvelle vitesse du module en bauds</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="199" />
+        <location filename="../app/modulesetupbox.cpp" line="203" />
         <source>Set baud</source>
         <translation>Changer la vitesse</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="200" />
+        <location filename="../app/modulesetupbox.cpp" line="204" />
         <source>Set the module's baud rate</source>
         <translation>Changer la vitesse du module</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="201" />
+        <location filename="../app/modulesetupbox.cpp" line="205" />
         <source>Module set-up status</source>
         <translation>État de la configuration du module</translation>
     </message>
     <message>
-        <location filename="../app/modulesetupbox.cpp" line="203" />
+        <location filename="../app/modulesetupbox.cpp" line="207" />
         <source>Take the module off the robot's D0/D1 and wire it to a USB-serial adapter; nothing may be connected to it over Bluetooth (its light blinks).</source>
         <translation>Débranchez le module des broches D0/D1 du robot et reliez-le à un adaptateur USB-série ; rien ne doit y être connecté en Bluetooth (son voyant clignote).</translation>
     </message>
@@ -2770,42 +2786,42 @@
 <context>
     <name>spoonful::ui::InputEventsView</name>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="100" />
+        <location filename="../app/inputeventsview.cpp" line="109" />
         <source>Switches and gestures</source>
         <translation>Contacteurs et gestes</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="101" />
+        <location filename="../app/inputeventsview.cpp" line="110" />
         <source>Input events</source>
         <translation>Événements d'entrée</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="102" />
+        <location filename="../app/inputeventsview.cpp" line="111" />
         <source>Time</source>
         <translation>Heure</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="102" />
+        <location filename="../app/inputeventsview.cpp" line="111" />
         <source>Source</source>
         <translation>Source</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="102" />
+        <location filename="../app/inputeventsview.cpp" line="111" />
         <source>What happened</source>
         <translation>Ce qui s'est passé</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="103" />
+        <location filename="../app/inputeventsview.cpp" line="112" />
         <source>Latest input events</source>
         <translation>Derniers événements d'entrée</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="105" />
+        <location filename="../app/inputeventsview.cpp" line="114" />
         <source>What the switches, the gesture sensor and the scan did, latest first, including bounces that were filtered</source>
         <translation>Ce qu'ont fait les contacteurs, le capteur de gestes et le défilement, le plus récent d'abord, rebonds filtrés compris</translation>
     </message>
     <message>
-        <location filename="../app/inputeventsview.cpp" line="107" />
+        <location filename="../app/inputeventsview.cpp" line="116" />
         <source>Press a switch or move a hand in front of the sensor: each event shows here</source>
         <translation>Appuyez sur un contacteur ou passez une main devant le capteur : chaque événement s'affiche ici</translation>
     </message>
@@ -3398,27 +3414,27 @@
 <context>
     <name>spoonful::ui::MainWindow</name>
     <message>
-        <location filename="../app/mainwindow.cpp" line="112" />
+        <location filename="../app/mainwindow.cpp" line="113" />
         <source>Stop sent.</source>
         <translation>Arrêt envoyé.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="137" />
+        <location filename="../app/mainwindow.cpp" line="138" />
         <source>Resumed.</source>
         <translation>Repris.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="137" />
+        <location filename="../app/mainwindow.cpp" line="138" />
         <source>Not resumed: %1.</source>
         <translation>Non repris : %1.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="236" />
+        <location filename="../app/mainwindow.cpp" line="238" />
         <source>Keyboard</source>
         <translation>Clavier</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="237" />
+        <location filename="../app/mainwindow.cpp" line="239" />
         <source>Esc: Stop, from anywhere, even while typing.
 Space: Stop, except in a text field, where it types a space.
 Enter: press the focused button (Space is Stop).
@@ -3434,11 +3450,16 @@ Tab, Maj+Tab : passer d'une commande à l'autre ; Alt + lettre soulignée : cett
     </message>
     <message>
         <location filename="../app/mainwindow.cpp" line="245" />
+        <source>Ctrl++, Ctrl+-, Ctrl+0: larger, smaller, normal text.</source>
+        <translation>Ctrl++, Ctrl+-, Ctrl+0 : texte plus grand, plus petit, normal.</translation>
+    </message>
+    <message>
+        <location filename="../app/mainwindow.cpp" line="248" />
         <source>About Spoonful Console</source>
         <translation>À propos de Spoonful Console</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="246" />
+        <location filename="../app/mainwindow.cpp" line="249" />
         <source>Spoonful Console
 
 Teach, watch and relay voice to a Spoonful feeding robot, or to the simulated one.
@@ -3449,142 +3470,142 @@ Apprenez, surveillez et transmettez la voix à un robot d'aide au repas Spoonful
 Logiciel libre.</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="254" />
+        <location filename="../app/mainwindow.cpp" line="257" />
         <source>Spoonful Console</source>
         <translation>Spoonful Console</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="255" />
+        <location filename="../app/mainwindow.cpp" line="258" />
         <source>Connect</source>
         <translation>Connexion</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="255" />
+        <location filename="../app/mainwindow.cpp" line="258" />
         <source>Live</source>
         <translation>En direct</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="255" />
+        <location filename="../app/mainwindow.cpp" line="258" />
         <source>Teach</source>
         <translation>Apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="255" />
+        <location filename="../app/mainwindow.cpp" line="258" />
         <source>Settings</source>
         <translation>Réglages</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="256" />
+        <location filename="../app/mainwindow.cpp" line="259" />
         <source>Voice</source>
         <translation>Voix</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="256" />
+        <location filename="../app/mainwindow.cpp" line="259" />
         <source>Traffic</source>
         <translation>Trafic</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="259" />
+        <location filename="../app/mainwindow.cpp" line="262" />
         <source>%1 (Ctrl+%2)</source>
         <translation>%1 (Ctrl+%2)</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="262" />
+        <location filename="../app/mainwindow.cpp" line="265" />
         <source>Views</source>
         <translation>Vues</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="263" />
+        <location filename="../app/mainwindow.cpp" line="266" />
         <source>Connection status</source>
         <translation>État de la connexion</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="264" />
+        <location filename="../app/mainwindow.cpp" line="267" />
         <source>Factory PIN: set the module up</source>
         <translation>Code PIN d'usine : configurez le module</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="265" />
+        <location filename="../app/mainwindow.cpp" line="268" />
         <source>The robot's module may have its factory PIN: go to its set-up</source>
         <translation>Le module du robot a peut-être encore son code PIN d'usine : allez à sa configuration</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="267" />
+        <location filename="../app/mainwindow.cpp" line="270" />
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="268" />
+        <location filename="../app/mainwindow.cpp" line="271" />
         <source>&amp;Stop</source>
         <translation>&amp;Arrêter</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="268" />
+        <location filename="../app/mainwindow.cpp" line="271" />
         <source>Esc, Space</source>
         <translation>Échap, Espace</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="269" />
+        <location filename="../app/mainwindow.cpp" line="272" />
         <source>R&amp;esume</source>
         <translation>Re&amp;prendre</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="270" />
+        <location filename="../app/mainwindow.cpp" line="273" />
         <source>Connect to the s&amp;imulated robot</source>
         <translation>Se connecter au robot &amp;simulé</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="271" />
+        <location filename="../app/mainwindow.cpp" line="274" />
         <source>&amp;Disconnect</source>
         <translation>&amp;Déconnecter</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="272" />
+        <location filename="../app/mainwindow.cpp" line="275" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="273" />
+        <location filename="../app/mainwindow.cpp" line="276" />
         <source>&amp;View</source>
         <translation>A&amp;ffichage</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="274" />
+        <location filename="../app/mainwindow.cpp" line="277" />
         <source>Len&amp;gths in</source>
         <translation>Lon&amp;gueurs en</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="275" />
+        <location filename="../app/mainwindow.cpp" line="278" />
         <source>&amp;Inches (as the paper)</source>
         <translation>&amp;Pouces (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="276" />
+        <location filename="../app/mainwindow.cpp" line="279" />
         <source>&amp;Millimetres</source>
         <translation>&amp;Millimètres</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="277" />
+        <location filename="../app/mainwindow.cpp" line="280" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="278" />
+        <location filename="../app/mainwindow.cpp" line="281" />
         <source>&amp;System language</source>
         <translation>Langue du &amp;système</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="279" />
+        <location filename="../app/mainwindow.cpp" line="282" />
         <source>&amp;Help</source>
         <translation>Aid&amp;e</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="280" />
+        <location filename="../app/mainwindow.cpp" line="283" />
         <source>&amp;Keyboard</source>
         <translation>&amp;Clavier</translation>
     </message>
     <message>
-        <location filename="../app/mainwindow.cpp" line="281" />
+        <location filename="../app/mainwindow.cpp" line="284" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
@@ -3778,12 +3799,12 @@ Logiciel libre.</translation>
 <context>
     <name>spoonful::ui::SettingsPanel</name>
     <message>
-        <location filename="../app/settingspanel.cpp" line="35" />
+        <location filename="../app/settingspanel.cpp" line="36" />
         <source>No profile could be opened or made: %1</source>
         <translation>Aucun profil n'a pu être ouvert ni créé : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="49" />
+        <location filename="../app/settingspanel.cpp" line="50" />
         <source>Uploading: %1 of %2 changes sent…</source>
         <translation>Envoi : %1 modifications sur %2 envoyées…</translation>
     </message>
@@ -4193,17 +4214,17 @@ Logiciel libre.</translation>
         <translation>Différences entre ce profil et le robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="115" />
+        <location filename="../app/settingspanel.cpp" line="158" />
         <source>&amp;Upload to robot</source>
         <translation>&amp;Envoyer au robot</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="116" />
+        <location filename="../app/settingspanel.cpp" line="159" />
         <source>Upload this profile to the robot and save it there</source>
         <translation>Envoyer ce profil au robot et l'y enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="117" />
+        <location filename="../app/settingspanel.cpp" line="160" />
         <source>Sends every value and pose that differs, then saves them in the robot's memory</source>
         <translation>Envoie chaque valeur et pose qui diffère, puis les enregistre dans la mémoire du robot</translation>
     </message>
@@ -4235,37 +4256,52 @@ Logiciel libre.</translation>
         <translation>Sur le robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="164" />
+        <location filename="../app/settingspanel.cpp" line="155" />
+        <source>Feeding</source>
+        <translation>Repas</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="156" />
+        <source>Choosing and calibration</source>
+        <translation>Choix et étalonnage</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="157" />
+        <source>Profile, lock and firmware</source>
+        <translation>Profil, verrou et firmware</translation>
+    </message>
+    <message>
+        <location filename="../app/settingspanel.cpp" line="214" />
         <source>No robot connected: this profile can be edited here and uploaded later.</source>
         <translation>Aucun robot connecté : ce profil peut être modifié ici et envoyé plus tard.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="168" />
+        <location filename="../app/settingspanel.cpp" line="218" />
         <source>Reading the robot's settings…</source>
         <translation>Lecture des réglages du robot…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="171" />
+        <location filename="../app/settingspanel.cpp" line="221" />
         <source>The robot's firmware does not speak this console's protocol.</source>
         <translation>Le micrologiciel du robot ne parle pas le protocole de cette console.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="175" />
+        <location filename="../app/settingspanel.cpp" line="225" />
         <source>The robot holds this profile.</source>
         <translation>Le robot a les valeurs de ce profil.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="177" />
+        <location filename="../app/settingspanel.cpp" line="227" />
         <source>The robot holds other values than this profile: upload the profile, or take the robot's values.</source>
         <translation>Le robot a d'autres valeurs que ce profil : envoyez le profil ou récupérez les valeurs du robot.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="180" />
+        <location filename="../app/settingspanel.cpp" line="230" />
         <source>The robot has changes that are not yet in its memory (they are lost at power-off until an upload or "Keep on the robot").</source>
         <translation>Le robot a des modifications qui ne sont pas encore dans sa mémoire (elles sont perdues à l'extinction, sauf après un envoi ou « Conserver sur le robot »).</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="183" />
+        <location filename="../app/settingspanel.cpp" line="233" />
         <source>The robot's memory held no valid settings at start-up: it runs on factory defaults.</source>
         <translation>La mémoire du robot ne contenait aucun réglage valide au démarrage : il fonctionne avec les réglages d'usine.</translation>
     </message>
@@ -4336,17 +4372,17 @@ Logiciel libre.</translation>
         <translation>Non exporté : %1</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="212" />
+        <location filename="../app/settingspanel.cpp" line="262" />
         <source>Uploading…</source>
         <translation>Envoi en cours…</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="217" />
+        <location filename="../app/settingspanel.cpp" line="267" />
         <source>Uploaded: %1.</source>
         <translation>Envoyé : %1.</translation>
     </message>
     <message>
-        <location filename="../app/settingspanel.cpp" line="217" />
+        <location filename="../app/settingspanel.cpp" line="267" />
         <source>Not uploaded: %1</source>
         <translation>Non envoyé : %1</translation>
     </message>
@@ -4773,112 +4809,112 @@ Logiciel libre.</translation>
         <translation>Touches : 1-6 choisissent une articulation ; Gauche/Droite ou -/+ la déplacent (Maj avec les flèches : pas grossiers). Maintenir un bouton ou une touche enfoncé poursuit le déplacement ; le relâcher l'arrête.</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="83" />
+        <location filename="../app/spoonjogbox.cpp" line="88" />
         <source>Move the spoon (kept at its angle)</source>
         <translation>Déplacer la cuillère (en gardant son angle)</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="84" />
+        <location filename="../app/spoonjogbox.cpp" line="89" />
         <source>S&amp;tep:</source>
         <translation>Pa&amp;s :</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="88" />
+        <location filename="../app/spoonjogbox.cpp" line="93" />
         <source>Spoon step size</source>
         <translation>Taille du pas de la cuillère</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="89" />
+        <location filename="../app/spoonjogbox.cpp" line="94" />
         <source>&amp;Up</source>
         <translation>&amp;Haut</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="90" />
+        <location filename="../app/spoonjogbox.cpp" line="95" />
         <source>&amp;Down</source>
         <translation>&amp;Bas</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="91" />
+        <location filename="../app/spoonjogbox.cpp" line="96" />
         <source>Towards the &amp;mouth</source>
         <translation>Ve&amp;rs la bouche</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="92" />
+        <location filename="../app/spoonjogbox.cpp" line="97" />
         <source>&amp;Away from the mouth</source>
         <translation>&amp;Loin de la bouche</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="93" />
+        <location filename="../app/spoonjogbox.cpp" line="98" />
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="94" />
+        <location filename="../app/spoonjogbox.cpp" line="99" />
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="95" />
+        <location filename="../app/spoonjogbox.cpp" line="100" />
         <source>Le&amp;vel the spoon</source>
         <translation>Mettre la cuillère à ni&amp;veau</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="96" />
+        <location filename="../app/spoonjogbox.cpp" line="101" />
         <source>Spoon up</source>
         <translation>Cuillère vers le haut</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="97" />
+        <location filename="../app/spoonjogbox.cpp" line="102" />
         <source>Spoon down</source>
         <translation>Cuillère vers le bas</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="98" />
+        <location filename="../app/spoonjogbox.cpp" line="103" />
         <source>Spoon towards the mouth</source>
         <translation>Cuillère vers la bouche</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="99" />
+        <location filename="../app/spoonjogbox.cpp" line="104" />
         <source>Spoon away from the mouth</source>
         <translation>Cuillère loin de la bouche</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="100" />
+        <location filename="../app/spoonjogbox.cpp" line="105" />
         <source>Spoon to the robot's left</source>
         <translation>Cuillère vers la gauche du robot</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="101" />
+        <location filename="../app/spoonjogbox.cpp" line="106" />
         <source>Spoon to the robot's right</source>
         <translation>Cuillère vers la droite du robot</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="102" />
+        <location filename="../app/spoonjogbox.cpp" line="107" />
         <source>Level the spoon</source>
         <translation>Mettre la cuillère à niveau</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="103" />
+        <location filename="../app/spoonjogbox.cpp" line="108" />
         <source>To the robot's left, looking from the robot towards the mouth</source>
         <translation>Vers la gauche du robot, en regardant du robot vers la bouche</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="104" />
+        <location filename="../app/spoonjogbox.cpp" line="109" />
         <source>To the robot's right, looking from the robot towards the mouth</source>
         <translation>Vers la droite du robot, en regardant du robot vers la bouche</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="105" />
+        <location filename="../app/spoonjogbox.cpp" line="110" />
         <source>Turn the spoon level without moving its tip</source>
         <translation>Mettre la cuillère à l'horizontale sans déplacer sa pointe</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="106" />
+        <location filename="../app/spoonjogbox.cpp" line="111" />
         <source>Spoon position</source>
         <translation>Position de la cuillère</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="126" />
+        <location filename="../app/spoonjogbox.cpp" line="131" />
         <source>Spoon tip: x %1, y %2, z %3%4; pitch %5° (0 is level)</source>
         <translation>Pointe de la cuillère : x %1, y %2, z %3%4 ; inclinaison %5° (0 = à plat)</translation>
     </message>
@@ -5069,32 +5105,32 @@ Logiciel libre.</translation>
         <translation>Un essai abaisse la vitesse du robot à la vitesse d'essai, exécute la pose ou le cycle, puis rétablit la vitesse une fois terminé (cycle achevé, mouvement arrivé ou bras de nouveau inactif). Arrêter fonctionne comme toujours.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="174" />
+        <location filename="../app/teachpanel.cpp" line="175" />
         <source>No robot connected: connect one to teach it.</source>
         <translation>Aucun robot connecté : connectez-en un pour lui apprendre des poses.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="178" />
+        <location filename="../app/teachpanel.cpp" line="179" />
         <source>Connecting to the robot…</source>
         <translation>Connexion au robot…</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="181" />
+        <location filename="../app/teachpanel.cpp" line="182" />
         <source>This robot's firmware does not speak this console's protocol: see the connection.</source>
         <translation>Le micrologiciel de ce robot ne parle pas le protocole de cette console : voir la connexion.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="185" />
+        <location filename="../app/teachpanel.cpp" line="186" />
         <source>Waiting for the robot's status…</source>
         <translation>En attente de l'état du robot…</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="187" />
+        <location filename="../app/teachpanel.cpp" line="188" />
         <source>The robot is starting up (a slow move to rest); jogging works once it is done.</source>
         <translation>Le robot démarre (un déplacement lent vers le repos) ; le déplacement pas à pas fonctionnera une fois le démarrage terminé.</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="189" />
+        <location filename="../app/teachpanel.cpp" line="190" />
         <source>Ready. Selected joint: %1.</source>
         <translation>Prêt. Articulation sélectionnée : %1.</translation>
     </message>
@@ -5104,7 +5140,7 @@ Logiciel libre.</translation>
         <translation>%1°</translation>
     </message>
     <message>
-        <location filename="../app/teachpanel.cpp" line="219" />
+        <location filename="../app/teachpanel.cpp" line="220" />
         <source>The robot stopped jogging: the jog lines stopped coming in time.</source>
         <translation>Le robot a arrêté le déplacement pas à pas : les lignes de déplacement ne sont pas arrivées à temps.</translation>
     </message>
@@ -5129,7 +5165,7 @@ Logiciel libre.</translation>
         <translation>Le robot a refusé le mouvement : %1</translation>
     </message>
     <message>
-        <location filename="../app/spoonjogbox.cpp" line="163" />
+        <location filename="../app/spoonjogbox.cpp" line="168" />
         <source>Not moved: %1</source>
         <translation>Non déplacé : %1</translation>
     </message>
@@ -5172,6 +5208,29 @@ Logiciel libre.</translation>
         <location filename="../app/trybox.cpp" line="217" />
         <source>Not stored: %1</source>
         <translation>Non enregistré : %1</translation>
+    </message>
+</context>
+<context>
+    <name>spoonful::ui::TextSizeMenu</name>
+    <message>
+        <location filename="../app/textsize.cpp" line="90" />
+        <source>&amp;Text size</source>
+        <translation>&amp;Taille du texte</translation>
+    </message>
+    <message>
+        <location filename="../app/textsize.cpp" line="91" />
+        <source>&amp;Larger text</source>
+        <translation>Texte plus &amp;grand</translation>
+    </message>
+    <message>
+        <location filename="../app/textsize.cpp" line="92" />
+        <source>&amp;Smaller text</source>
+        <translation>Texte plus &amp;petit</translation>
+    </message>
+    <message>
+        <location filename="../app/textsize.cpp" line="93" />
+        <source>&amp;Normal text</source>
+        <translation>Texte &amp;normal</translation>
     </message>
 </context>
 <context>
