@@ -1,9 +1,9 @@
-// tst_avrsim_inputs_stop.cpp - the stops of docs/inputs.md on the real Uno image: a long press
-// stops the arm mid-move in every mode, and a stop in the middle of a nod (a long press, or the
-// STOP byte) holds the spoon where the nod had taken it, within one servo frame, and drops the
-// serve waiting for it. The presses and the STOP byte are put at moments of the chip's time
-// (the harness's "at"), so that the stop falls where the test says whatever the machine's load;
-// each test checks on the decoded pins that it did.
+// tst_avrsim_inputs_stop.cpp - the long press of docs/inputs.md on the real Uno image: it stops
+// the arm mid-move in every mode, within one servo frame. The press is put at a moment of the
+// chip's time (the harness's "at"), so that the stop falls where the test says whatever the
+// machine's load; the test checks on the decoded pins that it did. The stop during a nod:
+// tst_avrsim_inputs_nod.cpp (the same helpers, kept apart so each file runs in under a minute
+// in the sanitized build).
 #include <QtTest>
 
 #include "avrsim_fixture.h"
@@ -152,7 +152,7 @@ private slots:
         const double t = ahead(f_, kAhead);
         QVERIFY(t > 0);
         const QString n = QString::number(sw);
-        control(f_, at(t, "press " + n.toLatin1() + " 2500 2"));
+        control(f_, at(t, "press " + n.toLatin1() + " 1200 2"));
         const double stopAt = t + 0.604;
         const int notes0 = f_.sim.noteCount();
         askStop(f_, stopAt);
@@ -169,91 +169,13 @@ private slots:
         QVERIFY2(maxDifference(stopped.joints, rest.joints) > 20, "the arm had not left");
         QVERIFY2(maxDifference(stopped.joints, f_.pose(proto::bowlSlot(0, proto::Approach))) > 20,
                  "the move had already ended: the stop was not mid-move");
-        QVERIFY(f_.waitSimulated(3.0)); // released at t + 2.5 s: a long press is never a short one too
+        QVERIFY(f_.waitSimulated(1.5)); // released at t + 1.2 s: a long press is never a short one too
         QVERIFY2(maxDifference(f_.servos().joints, stopped.joints) <= kPinTolerance, qPrintable(poseText(f_.servos().joints)));
         QCOMPARE(f_.state(), 'H');
         QCOMPARE(inputEvents(f_, from), QStringList({"cycle 1 start", "switch " + n + " hold", "stop"}));
         QCOMPARE(f_.finish(), QString());
     }
 
-    // Switch 1 selects bowl 1 (the "selected" nod, 1.28 s, from about t + 0.124 s); switch 2,
-    // down from t, is a long press: the stop at t + 0.504 s falls 0.38 s into the nod.
-    void longPressStopsTheNod()
-    {
-        AvrSimFixture f_;
-        START_AVRSIM(QStringList{"--no-person"});
-        set(f_, "switches=2");
-        set(f_, "hold=500");
-        set(f_, "nod=10");
-        QVERIFY(f_.waitSimulated(0.1));
-        const Servos rest = f_.servos();
-        const int from = f_.eventCount();
-        const double t = ahead(f_, kAhead);
-        QVERIFY(t > 0);
-        control(f_, at(t, "press 2 1500 2"));
-        control(f_, at(t + 0.03, "press 1 70 2"));
-        const double stopAt = t + 0.504;
-        const int notes0 = f_.sim.noteCount();
-        askStop(f_, stopAt);
-        clearPassesAt(f_, stopAt - 0.2);
-        const double pass = longestPassUntil(f_, stopAt + 0.2);
-        QVERIFY(pass >= 0);
-        QVERIFY2(f_.waitEvent("stop", kCycleMs, from) >= 0, qPrintable(inputEvents(f_, from).join(", ")));
-        QVERIFY(f_.settle() >= 0);
-        const Servos held = f_.servos();
-        qInfo("longest main-loop pass around the stop %.4f s", pass);
-        QVERIFY2(pass < kFrame, "a long pass delayed the stop");
-        checkStop(f_, stopAt, notes0);
-        QVERIFY2(maxDifference(held.joints, rest.joints) > 20, qPrintable("stopped where the nod began: " + poseText(held.joints)));
-        QVERIFY(f_.waitSimulated(3.0)); // nothing jumps back, nothing is served
-        QVERIFY2(maxDifference(f_.servos().joints, held.joints) <= kPinTolerance, qPrintable(poseText(f_.servos().joints)));
-        QCOMPARE(inputEvents(f_, from), QStringList({"switch 1 press", "select 1 rice", "switch 2 hold", "stop"}));
-        QCOMPARE(f_.state(), 'I');
-        QCOMPARE(f_.finish(), QString());
-    }
-
-    // Bowl 1 selected and its nod over, switch 2 serves it: the "serving" nod (two of 0.77 s)
-    // runs before the cycle. The STOP byte 0.25 s into it holds the spoon there and drops the serve.
-    void stopByteStopsTheServingNod()
-    {
-        AvrSimFixture f_;
-        START_AVRSIM(QStringList{"--no-person"});
-        set(f_, "switches=2");
-        set(f_, "hold=5000");
-        set(f_, "nod=10");
-        QVERIFY(f_.waitSimulated(0.1));
-        const Servos rest = f_.servos();
-        int from = f_.eventCount();
-        control(f_, "press 2 70 2");
-        QVERIFY(f_.waitEvent("select 1 rice", kReplyMs, from) >= 0);
-        QVERIFY(f_.waitSimulated(1.5)); // the "selected" nod is over
-        QVERIFY(f_.settle() >= 0);
-        QVERIFY2(maxDifference(f_.servos().joints, rest.joints) <= kPinTolerance, "the nod did not come back");
-        from = f_.eventCount();
-        const int notes = f_.sim.noteCount();
-        const double t = ahead(f_, kAhead);
-        QVERIFY(t > 0);
-        control(f_, at(t, "press 2 70 2")); // served at about t + 0.094 s
-        control(f_, at(t + 0.35, "byte 18"));
-        const int notes0 = f_.sim.noteCount();
-        askStop(f_, t + 0.351); // the byte's stop bit, 1.04 ms after it goes onto the wire
-        int index = -1;
-        const QByteArray note = f_.sim.waitForNote("stop t=", kCycleMs, notes, &index);
-        QVERIFY2(!note.isEmpty(), "the harness saw no STOP");
-        QVERIFY2(f_.waitEvent("stop", kReplyMs, from) >= 0, "no stop");
-        QVERIFY(f_.settle() >= 0);
-        const Servos held = f_.servos();
-        QVERIFY2(maxDifference(held.joints, rest.joints) > 20, qPrintable("stopped where the nod began: " + poseText(held.joints)));
-        checkStop(f_, t + 0.351, notes0);
-        // From the STOP's stop bit: the pass that takes it, then at most the frame in flight.
-        qInfo("%s", note.constData());
-        QVERIFY2(cyclesOf(note, "last-pulse-change") <= cyclesOf(note, "taken") + kWithinAFrame, note.constData());
-        QVERIFY(f_.waitSimulated(3.0));
-        QVERIFY2(maxDifference(f_.servos().joints, held.joints) <= kPinTolerance, qPrintable(poseText(f_.servos().joints)));
-        QCOMPARE(inputEvents(f_, from), QStringList({"switch 2 press", "serve 1 rice", "stop"}));
-        QCOMPARE(f_.state(), 'I');
-        QCOMPARE(f_.finish(), QString());
-    }
 };
 
 QTEST_GUILESS_MAIN(TestAvrSimInputsStop)

@@ -1,0 +1,207 @@
+// tst_avrsim_inputs_nod.cpp - a stop in the middle of the nod (docs/inputs.md "The nod") on the
+// real Uno image: a long press, or the STOP byte, holds the spoon where the nod had taken it,
+// within one servo frame, and drops the serve waiting for it. The presses and the STOP byte are
+// put at moments of the chip's time (the harness's "at"), so that the stop falls inside the
+// 1.28 s nod whatever the machine's load; the test checks on the decoded pins that it did.
+#include <QtTest>
+
+#include "avrsim_fixture.h"
+
+using namespace avrsimtest;
+namespace proto = spoonful::proto;
+
+namespace {
+
+constexpr double kFrame = 0.020;
+// A stop is taken within a main-loop pass; the width latched for the next frame may still go
+// out, and a change is dated by its first pulse (up to 2.5 ms wide).
+constexpr double kWithinAFrame = kFrame + 0.005;
+// How far ahead of the chip's clock a test puts its "at" commands: room for the control
+// channel's round trips, each of which can take a tenth of a simulated second on a loaded machine.
+constexpr double kAhead = 1.5;
+
+void set(AvrSimFixture &f, const QByteArray &assign)
+{
+    const spoonful::RobotResult r = f.send("$" + assign);
+    QVERIFY2(r.ok, qPrintable(assign + ": " + r.message()));
+}
+
+void control(AvrSimFixture &f, const QByteArray &command)
+{
+    QCOMPARE(f.sim.control(command), QByteArray("ok"));
+}
+
+double ahead(AvrSimFixture &f, double dt)
+{
+    const double now = f.simulatedTime();
+    return now < 0 ? -1 : QByteArray::number(now + dt, 'f', 3).toDouble();
+}
+
+QByteArray at(double t, const QByteArray &command)
+{
+    return "at " + QByteArray::number(t, 'f', 3) + " " + command;
+}
+
+QStringList inputEvents(const AvrSimFixture &f, int from)
+{
+    static const QRegularExpression kInputs("^(switch|select|offer|serve|scan end|ignored|input error|stop|cycle \\d start)");
+    QStringList out;
+    for (int i = from; i < f.eventCount(); ++i)
+        if (kInputs.match(f.events()[i].text).hasMatch())
+            out << f.events()[i].text;
+    return out;
+}
+
+// "key=+N cycles" (or "key=N") of a harness note or stats line, in seconds (0: none).
+double cyclesOf(const QByteArray &note, const QByteArray &key)
+{
+    const int at = note.indexOf(key + "=");
+    if (at < 0)
+        return 0;
+    QByteArray v = note.mid(at + key.size() + 1).split(' ').value(0);
+    if (v.startsWith('+'))
+        v = v.mid(1);
+    return v.toDouble() / 16e6;
+}
+
+// A stop is seen by the main loop's next pass: a pass that is long then (a cycle's planning
+// between phases, a command's) makes it later by as much. "stats clear" before the stop and
+// "stats" after it, each at a moment of the chip's time, give the longest pass in between.
+void clearPassesAt(AvrSimFixture &f, double t)
+{
+    control(f, at(t, "stats clear"));
+}
+// The decoded pins at simulated moment t, from the harness's note of "at t servos" (asked for
+// with askPins before t). The pins' own record, not the time of their last change: the
+// harness's "last-change=" can move with pulse jitter that it takes back (servo_probe.cpp),
+// while the pins stay within a tenth.
+void askPins(AvrSimFixture &f, double t)
+{
+    control(f, at(t, "servos"));
+}
+Pose pinsAt(AvrSimFixture &f, double t, int notes)
+{
+    Pose p{-1, -1, -1, -1, -1, -1};
+    const QByteArray line = f.sim.waitForNote(at(t, "servos: servos "), kCycleMs, notes);
+    const QList<QByteArray> parts = line.mid(line.indexOf("j=") + 2).split(' ').value(0).split(',');
+    for (int j = 0; j < 6 && parts.size() == 6; ++j)
+        p[j] = qRound(parts[j].toDouble() * 10);
+    return p;
+}
+
+// The stop at stopAt holds the arm within a frame: the pins moved in the 0.1 s before it, and
+// those of kInFlight after it (the frame in flight and the pulse that confirms it) are the ones
+// held 0.5 s later. notes: the note count before askStop().
+void askStop(AvrSimFixture &f, double stopAt)
+{
+    askPins(f, stopAt - 0.1);
+    askPins(f, stopAt + AvrSimFixture::kInFlight);
+    askPins(f, stopAt + 0.5);
+}
+void checkStop(AvrSimFixture &f, double stopAt, int notes)
+{
+    const Pose before = pinsAt(f, stopAt - 0.1, notes);
+    const Pose after = pinsAt(f, stopAt + AvrSimFixture::kInFlight, notes);
+    const Pose later = pinsAt(f, stopAt + 0.5, notes);
+    qInfo("pins 0.1 s before the stop %s, a frame after %s, 0.5 s after %s", qPrintable(poseText(before)),
+          qPrintable(poseText(after)), qPrintable(poseText(later)));
+    QVERIFY2(before[0] >= 0 && after[0] >= 0 && later[0] >= 0, "the harness did not note the pins");
+    QVERIFY2(maxDifference(before, after) > 10, "the arm was not moving up to the stop");
+    QVERIFY2(maxDifference(after, later) <= kPinTolerance, "the arm moved on after the stop's frame");
+}
+double longestPassUntil(AvrSimFixture &f, double t)
+{
+    const int notes = f.sim.noteCount();
+    control(f, at(t, "stats"));
+    const QByteArray line = f.sim.waitForNote(at(t, "stats: stats "), kCycleMs, notes);
+    return line.isEmpty() ? -1 : cyclesOf(line, "loop_max_cycles");
+}
+
+} // namespace
+
+class TestAvrSimInputsNod : public QObject {
+    Q_OBJECT
+
+private slots:
+    // Switch 1 selects bowl 1 (the "selected" nod, 1.28 s, from about t + 0.124 s); switch 2,
+    // down from t, is a long press: the stop at t + 0.504 s falls 0.38 s into the nod.
+    void longPressStopsTheNod()
+    {
+        AvrSimFixture f_;
+        START_AVRSIM(QStringList{"--no-person"});
+        set(f_, "switches=2");
+        set(f_, "hold=500");
+        set(f_, "nod=10");
+        QVERIFY(f_.waitSimulated(0.1));
+        const Servos rest = f_.servos();
+        const int from = f_.eventCount();
+        const double t = ahead(f_, kAhead);
+        QVERIFY(t > 0);
+        control(f_, at(t, "press 2 1500 2"));
+        control(f_, at(t + 0.03, "press 1 70 2"));
+        const double stopAt = t + 0.504;
+        const int notes0 = f_.sim.noteCount();
+        askStop(f_, stopAt);
+        clearPassesAt(f_, stopAt - 0.2);
+        const double pass = longestPassUntil(f_, stopAt + 0.2);
+        QVERIFY(pass >= 0);
+        QVERIFY2(f_.waitEvent("stop", kCycleMs, from) >= 0, qPrintable(inputEvents(f_, from).join(", ")));
+        QVERIFY(f_.settle() >= 0);
+        const Servos held = f_.servos();
+        qInfo("longest main-loop pass around the stop %.4f s", pass);
+        QVERIFY2(pass < kFrame, "a long pass delayed the stop");
+        checkStop(f_, stopAt, notes0);
+        QVERIFY2(maxDifference(held.joints, rest.joints) > 20, qPrintable("stopped where the nod began: " + poseText(held.joints)));
+        QVERIFY(f_.waitSimulated(3.0)); // nothing jumps back, nothing is served
+        QVERIFY2(maxDifference(f_.servos().joints, held.joints) <= kPinTolerance, qPrintable(poseText(f_.servos().joints)));
+        QCOMPARE(inputEvents(f_, from), QStringList({"switch 1 press", "select 1 rice", "switch 2 hold", "stop"}));
+        QCOMPARE(f_.state(), 'I');
+        QCOMPARE(f_.finish(), QString());
+    }
+
+    // Bowl 1 selected and its nod over, switch 2 serves it: the "serving" nod (two of 0.77 s)
+    // runs before the cycle. The STOP byte 0.25 s into it holds the spoon there and drops the serve.
+    void stopByteStopsTheServingNod()
+    {
+        AvrSimFixture f_;
+        START_AVRSIM(QStringList{"--no-person"});
+        set(f_, "switches=2");
+        set(f_, "hold=5000");
+        set(f_, "nod=10");
+        QVERIFY(f_.waitSimulated(0.1));
+        const Servos rest = f_.servos();
+        int from = f_.eventCount();
+        control(f_, "press 2 70 2");
+        QVERIFY(f_.waitEvent("select 1 rice", kReplyMs, from) >= 0);
+        QVERIFY(f_.waitSimulated(1.5)); // the "selected" nod is over
+        QVERIFY(f_.settle() >= 0);
+        QVERIFY2(maxDifference(f_.servos().joints, rest.joints) <= kPinTolerance, "the nod did not come back");
+        from = f_.eventCount();
+        const int notes = f_.sim.noteCount();
+        const double t = ahead(f_, kAhead);
+        QVERIFY(t > 0);
+        control(f_, at(t, "press 2 70 2")); // served at about t + 0.094 s
+        control(f_, at(t + 0.35, "byte 18"));
+        const int notes0 = f_.sim.noteCount();
+        askStop(f_, t + 0.351); // the byte's stop bit, 1.04 ms after it goes onto the wire
+        int index = -1;
+        const QByteArray note = f_.sim.waitForNote("stop t=", kCycleMs, notes, &index);
+        QVERIFY2(!note.isEmpty(), "the harness saw no STOP");
+        QVERIFY2(f_.waitEvent("stop", kReplyMs, from) >= 0, "no stop");
+        QVERIFY(f_.settle() >= 0);
+        const Servos held = f_.servos();
+        QVERIFY2(maxDifference(held.joints, rest.joints) > 20, qPrintable("stopped where the nod began: " + poseText(held.joints)));
+        checkStop(f_, t + 0.351, notes0);
+        // From the STOP's stop bit: the pass that takes it, then at most the frame in flight.
+        qInfo("%s", note.constData());
+        QVERIFY2(cyclesOf(note, "last-pulse-change") <= cyclesOf(note, "taken") + kWithinAFrame, note.constData());
+        QVERIFY(f_.waitSimulated(3.0));
+        QVERIFY2(maxDifference(f_.servos().joints, held.joints) <= kPinTolerance, qPrintable(poseText(f_.servos().joints)));
+        QCOMPARE(inputEvents(f_, from), QStringList({"switch 2 press", "serve 1 rice", "stop"}));
+        QCOMPARE(f_.state(), 'I');
+        QCOMPARE(f_.finish(), QString());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestAvrSimInputsNod)
+#include "tst_avrsim_inputs_nod.moc"
