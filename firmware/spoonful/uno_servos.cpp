@@ -88,11 +88,12 @@ bool servoSet(uint8_t joint, int16_t decidegrees)
     if (joint >= kServoCount || decidegrees < 0 || decidegrees > kServoMaxDecidegrees)
         return false;
     uint16_t ticks = servoTicks(decidegrees);
-    // Make the value exist before interrupts go off: avr-gcc 5.4 has been seen moving such
+    // Make the values exist before interrupts go off: avr-gcc 5.4 has been seen moving such
     // arithmetic into the cli()...sei() section (cli() only orders memory, not registers),
-    // which delayed the timer interrupts and made the pulses jitter.
-    __asm__ __volatile__("" : "+r"(ticks));
-    const uint8_t bit = static_cast<uint8_t>(1u << joint);
+    // which delayed the timer interrupts and made the pulses jitter (the joint's bit, a shift
+    // loop, was still computed inside).
+    uint8_t bit = static_cast<uint8_t>(1u << joint);
+    __asm__ __volatile__("" : "+r"(ticks), "+r"(bit));
     const uint8_t sreg = SREG;
     cli();
     pendingWidth[joint] = ticks;
