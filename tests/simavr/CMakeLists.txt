@@ -5,7 +5,7 @@
 set(_avrsim_tests tst_avrsim_link tst_avrsim_cycle tst_avrsim_faults tst_avrsim_burst
   tst_avrsim_safety_guard tst_avrsim_safety_mouth tst_avrsim_safety_input
   tst_avrsim_lock tst_avrsim_lock_idle tst_avrsim_voice tst_avrsim_inputs tst_avrsim_inputs_stop
-  tst_avrsim_inputs_face tst_avrsim_inputs_nod)
+  tst_avrsim_inputs_face tst_avrsim_inputs_nod tst_avrsim_inputs_scan)
 
 if(NOT SPOONFUL_AVR)
   return()

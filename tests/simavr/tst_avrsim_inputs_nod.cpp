@@ -89,9 +89,11 @@ Pose pinsAt(AvrSimFixture &f, double t, int notes)
     return p;
 }
 
-// The stop at stopAt holds the arm within a frame: the pins moved in the 0.1 s before it, and
-// those of kInFlight after it (the frame in flight and the pulse that confirms it) are the ones
-// held 0.5 s later. notes: the note count before askStop().
+// The stop at stopAt holds the arm: the pins moved in the 0.1 s before it, and those of
+// kInFlight after it (the frame in flight and the pulse that confirms it) are the ones held
+// 0.5 s later, to twice the decoder's dead band (4 us, 0.4 degree: a slow joint's steps below it
+// show late, servo_probe.cpp). At 20 deg/s a frame moves a joint 0.4 degree at most, so this
+// bounds what follows the stop's frame to one frame more. notes: the count before askStop().
 void askStop(AvrSimFixture &f, double stopAt)
 {
     askPins(f, stopAt - 0.1);
@@ -107,7 +109,7 @@ void checkStop(AvrSimFixture &f, double stopAt, int notes)
           qPrintable(poseText(after)), qPrintable(poseText(later)));
     QVERIFY2(before[0] >= 0 && after[0] >= 0 && later[0] >= 0, "the harness did not note the pins");
     QVERIFY2(maxDifference(before, after) > 10, "the arm was not moving up to the stop");
-    QVERIFY2(maxDifference(after, later) <= kPinTolerance, "the arm moved on after the stop's frame");
+    QVERIFY2(maxDifference(after, later) <= 2 * kPinTolerance, "the arm moved on after the stop's frame");
 }
 double longestPassUntil(AvrSimFixture &f, double t)
 {
@@ -153,7 +155,7 @@ private slots:
         checkStop(f_, stopAt, notes0);
         QVERIFY2(maxDifference(held.joints, rest.joints) > 20, qPrintable("stopped where the nod began: " + poseText(held.joints)));
         QVERIFY(f_.waitSimulated(3.0)); // nothing jumps back, nothing is served
-        QVERIFY2(maxDifference(f_.servos().joints, held.joints) <= kPinTolerance, qPrintable(poseText(f_.servos().joints)));
+        QVERIFY2(maxDifference(f_.servos().joints, held.joints) <= 2 * kPinTolerance, qPrintable(poseText(f_.servos().joints)));
         QCOMPARE(inputEvents(f_, from), QStringList({"switch 1 press", "select 1 rice", "switch 2 hold", "stop"}));
         QCOMPARE(f_.state(), 'I');
         QCOMPARE(f_.finish(), QString());
@@ -196,7 +198,7 @@ private slots:
         qInfo("%s", note.constData());
         QVERIFY2(cyclesOf(note, "last-pulse-change") <= cyclesOf(note, "taken") + kWithinAFrame, note.constData());
         QVERIFY(f_.waitSimulated(3.0));
-        QVERIFY2(maxDifference(f_.servos().joints, held.joints) <= kPinTolerance, qPrintable(poseText(f_.servos().joints)));
+        QVERIFY2(maxDifference(f_.servos().joints, held.joints) <= 2 * kPinTolerance, qPrintable(poseText(f_.servos().joints)));
         QCOMPARE(inputEvents(f_, from), QStringList({"switch 2 press", "serve 1 rice", "stop"}));
         QCOMPARE(f_.state(), 'I');
         QCOMPARE(f_.finish(), QString());
