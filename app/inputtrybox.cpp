@@ -54,8 +54,14 @@ void InputTryBox::build()
 
     controls_ = new QWidget(this);
     controls_->setObjectName(QStringLiteral("live.tryControls"));
-    auto *grid = new QGridLayout(controls_);
-    grid->setContentsMargins(0, 0, 0, 0);
+    // A row of its own for each kind, not a grid: a grid's columns add up the widest of each
+    // (the gestures' words under the switches'), which made the arm row too wide for a 1280 x 800
+    // window in French and Spanish with larger text.
+    auto *rows = new QVBoxLayout(controls_);
+    rows->setContentsMargins(0, 0, 0, 0);
+    auto *modeRow = new QHBoxLayout;
+    auto *switchRow = new QHBoxLayout;
+    auto *gestureRow = new QHBoxLayout;
     modeLabel_ = new QLabel(controls_);
     mode_ = new QComboBox(controls_);
     mode_->setObjectName(QStringLiteral("live.tryMode"));
@@ -63,8 +69,8 @@ void InputTryBox::build()
     for (size_t i = 0; i < kModes.size(); ++i)
         mode_->addItem(QString());
     connect(mode_, &QComboBox::activated, this, &InputTryBox::setMode);
-    grid->addWidget(modeLabel_, 0, 0);
-    grid->addWidget(mode_, 0, 1, 1, 3);
+    modeRow->addWidget(modeLabel_);
+    modeRow->addWidget(mode_, 1);
 
     for (int i = 0; i < 2; ++i) {
         auto *b = new QPushButton(controls_);
@@ -73,30 +79,35 @@ void InputTryBox::build()
         connect(b, &QPushButton::pressed, this, [this, i] { switchDown(i + 1); });
         connect(b, &QPushButton::released, this, [this, i] { switchUp(i + 1); });
         switches_[size_t(i)] = b;
-        grid->addWidget(b, 1, i);
+        switchRow->addWidget(b);
     }
     bounce_ = new QCheckBox(controls_);
     bounce_->setObjectName(QStringLiteral("live.tryBounce"));
     bounce_->setChecked(true);
-    grid->addWidget(bounce_, 1, 2, 1, 2);
+    switchRow->addWidget(bounce_);
+    switchRow->addStretch(1);
 
-    auto gestureButton = [this, grid](QPushButton **b, const char *name, int column, const char *word) {
+    auto gestureButton = [this, gestureRow](QPushButton **b, const char *name, const char *word) {
         *b = new QPushButton(controls_);
         (*b)->setObjectName(QLatin1String(name));
         connect(*b, &QPushButton::clicked, this, [this, word] { gesture(word); });
-        grid->addWidget(*b, 2, column);
+        gestureRow->addWidget(*b);
     };
-    gestureButton(&swipeLeft_, "live.trySwipeLeft", 0, "swipe left");
-    gestureButton(&swipeRight_, "live.trySwipeRight", 1, "swipe right");
-    gestureButton(&hover_, "live.tryHover", 2, "hover");
+    gestureButton(&swipeLeft_, "live.trySwipeLeft", "swipe left");
+    gestureButton(&swipeRight_, "live.trySwipeRight", "swipe right");
+    gestureButton(&hover_, "live.tryHover", "hover");
+    gestureRow->addStretch(1);
+    rows->addLayout(modeRow);
+    rows->addLayout(switchRow);
+    rows->addLayout(gestureRow);
 
     hint_ = new QLabel(controls_);
     hint_->setObjectName(QStringLiteral("live.tryHint"));
     hint_->setWordWrap(true);
-    grid->addWidget(hint_, 3, 0, 1, 4);
+    rows->addWidget(hint_);
     message_ = new MessageLabel(controls_);
     message_->setObjectName(QStringLiteral("live.tryMessage"));
-    grid->addWidget(message_, 4, 0, 1, 4);
+    rows->addWidget(message_);
     outer->addWidget(controls_);
 }
 

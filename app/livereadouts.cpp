@@ -166,6 +166,9 @@ JointReadout::JointReadout(QWidget *parent) : QWidget(parent)
         gauges_[j]->setRange(arm::jointMin(uint8_t(j)), arm::jointMax(uint8_t(j)));
         gauges_[j]->setValue(gauges_[j]->minimum());
         gauges_[j]->setTextVisible(false);
+        // A gauge needs no room for the text it does not show (a progress bar's own minimum
+        // does): the arm row then fits 1280 x 800 in French with larger text.
+        gauges_[j]->setMinimumWidth(fontMetrics().averageCharWidth() * 6);
         names_[j]->setBuddy(gauges_[j]);
         jointGrid->addWidget(names_[j], j + 1, 0);
         jointGrid->addWidget(values_[j], j + 1, 1);

@@ -29,15 +29,18 @@ PoseSaveBox::PoseSaveBox(ConsoleModel *model, QWidget *parent) : QGroupBox(paren
     save_->setObjectName(QStringLiteral("teach.save"));
     slotPose_ = new QLabel;
     slotPose_->setObjectName(QStringLiteral("teach.slotPose"));
+    slotPose_->setWordWrap(true); // six angles and the words before them, longer in Spanish and French
     hint_ = new QLabel;
     hint_->setWordWrap(true);
     connect(slot_, &QComboBox::currentIndexChanged, this, &PoseSaveBox::refreshSlotPose);
     connect(save_, &QPushButton::clicked, this, &PoseSaveBox::save);
+    // Save under the pose it saves, not beside it: the three in a row made Teach's middle column
+    // too wide for 1280 x 800 in Spanish with larger text.
     sg->addWidget(slotLabel_, 0, 0);
     sg->addWidget(slot_, 0, 1);
-    sg->addWidget(save_, 0, 2);
-    sg->addWidget(slotPose_, 1, 0, 1, 3);
-    sg->addWidget(hint_, 2, 0, 1, 3);
+    sg->addWidget(save_, 1, 0, 1, 2, Qt::AlignLeft);
+    sg->addWidget(slotPose_, 2, 0, 1, 2);
+    sg->addWidget(hint_, 3, 0, 1, 2);
     sg->setColumnStretch(1, 1);
     retranslate();
 }

@@ -73,6 +73,8 @@ SettingGroupBox::SettingGroupBox(ConsoleModel *model, Group group, QWidget *pare
         Editor e;
         e.setting = s;
         e.label = new QLabel;
+        // A long name wraps rather than widening its column (French and Spanish, larger text).
+        e.label->setWordWrap(true);
         if (choice(s)) {
             auto *c = new QComboBox;
             for (const auto &option : settingChoices(s))

@@ -67,15 +67,17 @@ TryBox::TryBox(ConsoleModel *model, std::function<int()> chosenSlot, QWidget *pa
     connect(pose_, &QPushButton::clicked, this, &TryBox::tryPose);
     connect(cycle_, &QPushButton::clicked, this, &TryBox::tryCycle);
     connect(store_, &QPushButton::clicked, this, &TryBox::keepOnRobot);
+    // Each try under the field it goes by, not beside it: a label, its field and a button in a
+    // row made Teach's columns too wide for 1280 x 800 in Spanish and French with larger text.
     tg->addWidget(speedLabel_, 0, 0);
     tg->addWidget(speed_, 0, 1);
-    tg->addWidget(pose_, 0, 2);
-    tg->addWidget(bowlLabel_, 1, 0);
-    tg->addWidget(bowl_, 1, 1);
-    tg->addWidget(cycle_, 1, 2);
-    tg->addWidget(hint_, 2, 0, 1, 3);
-    tg->addWidget(trySpeed_, 3, 0, 1, 3);
-    tg->addWidget(store_, 4, 0, 1, 3, Qt::AlignLeft);
+    tg->addWidget(pose_, 1, 0, 1, 2, Qt::AlignLeft);
+    tg->addWidget(bowlLabel_, 2, 0);
+    tg->addWidget(bowl_, 2, 1);
+    tg->addWidget(cycle_, 3, 0, 1, 2, Qt::AlignLeft);
+    tg->addWidget(hint_, 4, 0, 1, 2);
+    tg->addWidget(trySpeed_, 5, 0, 1, 2);
+    tg->addWidget(store_, 6, 0, 1, 2, Qt::AlignLeft);
     tg->setColumnStretch(1, 1);
     speed_->setValue(QSettings().value(QStringLiteral("teach/trySpeed"), kDefaultTrySpeed).toInt());
     retranslate();
