@@ -15,7 +15,7 @@
 #   static SRAM: N bytes (of 2048)
 # It fails on a compiler error, or when flash > 25000 or static SRAM > 1400 bytes (the
 # project's budgets: room for growth, and for the stack). The flash budget the project aims for
-# is 24000; the limit stands at 24590, just above the image (24,588 B), while the last of the
+# is 24000; the limit stands at 24620, just above the image (24,614 B), while the last of the
 # switches, gestures and nod (about 3.9 KB once wired in) are won back: nothing may grow
 # meanwhile, and each step that wins bytes lowers it. The sources carry the code generation
 # options that pay (src/codegen.h), since the flags here are the IDE's and stay as they are.
@@ -33,7 +33,7 @@ out=${1:-${TMPDIR:-/tmp}/spoonful-uno}
 core_root=${ARDUINO_AVR:-/usr/share/arduino/hardware/arduino/avr}
 cxxstd=${SPOONFUL_CXXSTD:-gnu++14}
 read -r -a extra_defines <<< "${SPOONFUL_DEFINES:-}"
-flash_limit=24590 # the aim is 24000: see above
+flash_limit=24620 # the aim is 24000: see above
 sram_limit=1400
 
 die() { echo "build.sh: $*" >&2; exit 1; }
@@ -112,15 +112,18 @@ work=$out/sketch/$name
 } > "$work/$name.ino.cpp"
 rm "$work/$name.ino"
 
+# In the IDE's order, which is also the order they are linked in: the .ino first, then the
+# folder's other files, then src/'s. What LTO makes of them depends on it (by 26 B once).
 sketch_objs=()
 while IFS= read -r src; do
     rel=${src#"$work"/}
     obj=$out/obj/$rel.o
     compile "$src" "$obj" -Wall -Wextra "${extra_defines[@]}"
     sketch_objs+=("$obj")
-done < <({ find "$work" -maxdepth 1 -type f \( -name '*.c' -o -name '*.cpp' -o -name '*.S' \)
-           [[ -d $work/src ]] && find "$work/src" -type f \( -name '*.c' -o -name '*.cpp' -o -name '*.S' \)
-         } | sort)
+done < <(echo "$work/$name.ino.cpp"
+         find "$work" -maxdepth 1 -type f \( -name '*.c' -o -name '*.cpp' -o -name '*.S' \) \
+             ! -name "$name.ino.cpp" | sort
+         [[ -d $work/src ]] && find "$work/src" -type f \( -name '*.c' -o -name '*.cpp' -o -name '*.S' \) | sort)
 
 # 3. Link (platform.txt: recipe.c.combine.pattern), hex and eeprom images.
 elf=$out/$name.ino.elf
