@@ -294,9 +294,9 @@ void Robot::stop(uint32_t now)
     report_.event(Event::Stop);
 }
 
-// Inline: with the code generation options of codegen.h, out of line cost the Uno 4 B more
-// flash (without them, 24 B less).
-void Robot::onFrame(uint32_t now)
+// Out of line: inlined into catchUpFrame() it cost 22 B more of the Uno's flash (linked in
+// the IDE's order; in another order it had paid inline by 4 B).
+__attribute__((noinline)) void Robot::onFrame(uint32_t now)
 {
     if (feeding_.state() == proto::State::Starting) {
         uint32_t t = now - startedAt_;
