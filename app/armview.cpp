@@ -129,10 +129,12 @@ QSize ArmView::sizeHint() const
     return QSize(fm.averageCharWidth() * 70, fm.height() * 16);
 }
 
+// Room for the two views' pose names side by side; the arm row fits 1280 x 800 with 125 % text
+// in French (36 characters did not).
 QSize ArmView::minimumSizeHint() const
 {
     const QFontMetrics fm = fontMetrics();
-    return QSize(fm.averageCharWidth() * 36, fm.height() * 10);
+    return QSize(fm.averageCharWidth() * 33, fm.height() * 10);
 }
 
 void ArmView::paintEvent(QPaintEvent *)

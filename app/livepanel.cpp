@@ -56,7 +56,7 @@ LivePanel::LivePanel(Connection *connection, QWidget *parent) : QWidget(parent),
     rows_->addWidget(buildPlotRow());
     rows_->setStretchFactor(0, 3);
     rows_->setStretchFactor(1, 2);
-    buildFooter(outer);
+    buildHistory();
     restoreLayout();
     connect(window_, &QSpinBox::valueChanged, this, &LivePanel::setWindowSeconds);
 

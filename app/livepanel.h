@@ -83,7 +83,7 @@ private:
     void buildGlance(QVBoxLayout *content);
     QSplitter *buildArmRow();
     QSplitter *buildPlotRow();
-    void buildFooter(QVBoxLayout *outer);
+    void buildHistory();
     void restoreLayout();
     void watchRobot();
     void onStatus();

@@ -111,20 +111,22 @@ QSplitter *LivePanel::buildPlotRow()
     return plotSplit_;
 }
 
-// The history length is a preference: settable with or without a robot.
-void LivePanel::buildFooter(QVBoxLayout *outer)
+// The history length is a preference: settable with or without a robot. In the cycle readout's
+// free corner, at the right: on a line of its own under the view it made Live too tall for
+// 1280 x 800 in Spanish with larger text while a spoonful went.
+void LivePanel::buildHistory()
 {
-    auto *footer = new QHBoxLayout;
-    windowLabel_ = liveDisplay(this, "liveWindowLabel");
+    auto *line = new QHBoxLayout;
+    windowLabel_ = liveDisplay(cycle_, "liveWindowLabel");
     windowLabel_->setWordWrap(false);
-    window_ = new QSpinBox(this);
+    window_ = new QSpinBox(cycle_);
     window_->setObjectName(QStringLiteral("liveWindow"));
     window_->setRange(live::kMinWindow, live::kMaxWindow);
     windowLabel_->setBuddy(window_);
-    footer->addStretch(1);
-    footer->addWidget(windowLabel_);
-    footer->addWidget(window_);
-    outer->addLayout(footer);
+    line->addStretch(1);
+    line->addWidget(windowLabel_);
+    line->addWidget(window_);
+    cycle_->addToCorner(line);
 }
 
 void LivePanel::restoreLayout()

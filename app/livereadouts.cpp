@@ -60,6 +60,11 @@ CycleReadout::CycleReadout(QWidget *parent) : QWidget(parent)
     retranslate();
 }
 
+void CycleReadout::addToCorner(QLayout *item)
+{
+    static_cast<QGridLayout *>(layout())->addLayout(item, 2, 1, 1, 2);
+}
+
 void CycleReadout::showSample(const proto::Telemetry *sample, const QString &food, bool cycleSeen)
 {
     haveSample_ = sample != nullptr;

@@ -29,6 +29,9 @@ public:
     // sample: nullptr before the first one. food: the current bowl's name, if known.
     // cycleSeen: a spoonful was seen since the robot connected.
     void showSample(const spoonful::proto::Telemetry *sample, const QString &food, bool cycleSeen);
+    // Something of the view's own in the free corner under the robot's health (the plots'
+    // history): there it costs the view no height.
+    void addToCorner(QLayout *item);
 
 protected:
     void changeEvent(QEvent *event) override;
