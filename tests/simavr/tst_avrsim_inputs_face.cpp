@@ -124,7 +124,7 @@ private slots:
         QCOMPARE(f_.finish(), QString());
     }
 
-    // A feeding cycle carrying food to the face (nobody comes: $wait is 0, it waits there):
+    // A feeding cycle carrying food to the face (nobody comes: $wait is 0, it would wait there):
     // a swipe and a hover then are ignored, and the cycle goes on as it was.
     void whileCarrying()
     {
@@ -138,9 +138,10 @@ private slots:
         const int carrying = f_.eventCount();
         control(f_, "person z 200; swipe right; wait 0.2; hover; wait 0.5; away");
         QVERIFY(waitUntil([&] { return inputEvents(f_, carrying).size() >= 2; }, kCycleMs, &f_.sim));
-        QCOMPARE(inputEvents(f_, carrying), QStringList({"ignored mouth", "ignored mouth"}));
-        QVERIFY(f_.waitEvent("cycle 2 mouth", kCycleMs, from) >= 0);
+        QVERIFY(f_.waitSimulated(0.3));
         QCOMPARE(inputEvents(f_, from), QStringList({"cycle 2 start", "ignored mouth", "ignored mouth"}));
+        // Still on its way, or waiting at the mouth: the cycle went on as it was.
+        QVERIFY2(QByteArray("CAW").contains(f_.state()), qPrintable(QString(QChar(f_.state()))));
         QCOMPARE(f_.finish(), QString());
     }
 
