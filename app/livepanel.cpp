@@ -146,7 +146,12 @@ void LivePanel::onStatus()
         offline_.invalidate();
     }
     ready_ = ready;
-    content_->setEnabled(ready);
+    // The readings grey out without a robot; the plots' history, a preference in the cycle
+    // readout's corner, stays settable.
+    for (QWidget *w : {static_cast<QWidget *>(stateBadge_), static_cast<QWidget *>(stateWords_),
+                       static_cast<QWidget *>(steps_), static_cast<QWidget *>(rows_)})
+        w->setEnabled(ready);
+    cycle_->setReadingsEnabled(ready);
     if (ready)
         onRobotState();
     refreshBanner();

@@ -65,6 +65,12 @@ void CycleReadout::addToCorner(QLayout *item)
     static_cast<QGridLayout *>(layout())->addLayout(item, 2, 1, 1, 2);
 }
 
+void CycleReadout::setReadingsEnabled(bool enabled)
+{
+    for (QLabel *l : {caption_, state_, bowl_, presence_, zxHealth_, unsaved_, storeFault_})
+        l->setEnabled(enabled);
+}
+
 void CycleReadout::showSample(const proto::Telemetry *sample, const QString &food, bool cycleSeen)
 {
     haveSample_ = sample != nullptr;

@@ -32,6 +32,8 @@ public:
     // Something of the view's own in the free corner under the robot's health (the plots'
     // history): there it costs the view no height.
     void addToCorner(QLayout *item);
+    // Greys the readings (not what addToCorner put there).
+    void setReadingsEnabled(bool enabled);
 
 protected:
     void changeEvent(QEvent *event) override;

@@ -126,8 +126,9 @@ private slots:
         QVERIFY(banner && content);
         QVERIFY(!banner->isHidden());
         QCOMPARE(banner->text(), QStringLiteral("No robot connected"));
-        QVERIFY(!content->isEnabled());
+        QVERIFY(!find<QLabel>(panel, "liveState")->isEnabled());
         QVERIFY(!find<QProgressBar>(panel, "liveJointGauge0")->isEnabled());
+        QVERIFY(find<QSpinBox>(panel, "liveWindow")->isEnabled()); // a preference, robot or not
         QVERIFY(!panel.armView()->hasPose());
         QVERIFY(std::isnan(panel.armView()->tipPosition().x()));
         const QImage image = panel.grab().toImage();
@@ -174,7 +175,7 @@ private slots:
         connection.connectTo(std::make_unique<SimLink>(options));
         QTRY_VERIFY_WITH_TIMEOUT(client->status() == RobotClient::Status::Ready, 20000);
         QVERIFY(banner->isHidden());
-        QVERIFY(content->isEnabled());
+        QVERIFY(stateLabel->isEnabled() && gauges[0]->isEnabled());
         QTRY_COMPARE_WITH_TIMEOUT(stateLabel->text(), LivePanel::stateText(proto::State::Idle), 20000);
 
         // The threshold line sits at the robot's presence setting, and follows it.
@@ -331,7 +332,7 @@ private slots:
         connection.disconnectFromRobot();
         QTRY_VERIFY(!banner->isHidden());
         QCOMPARE(banner->text(), QStringLiteral("No robot connected"));
-        QVERIFY(!content->isEnabled());
+        QVERIFY(!stateLabel->isEnabled());
         QVERIFY(!gauges[0]->isEnabled());
         QVERIFY(std::isnan(distancePlot->points(0).back().y()));
         for (int axis = 0; axis < 3; ++axis)
@@ -341,7 +342,7 @@ private slots:
         // And back on a new link: live again.
         connection.connectTo(std::make_unique<SimLink>(options));
         QTRY_VERIFY_WITH_TIMEOUT(client->status() == RobotClient::Status::Ready, 20000);
-        QVERIFY(content->isEnabled());
+        QVERIFY(stateLabel->isEnabled() && gauges[0]->isEnabled());
         QVERIFY(banner->isHidden());
         QCOMPARE(bowlLabel->text(), QStringLiteral("No spoonful yet")); // a fresh robot
     }
