@@ -139,7 +139,11 @@ void LivePanel::restoreLayout()
     spoonPlot_->setWindow(seconds);
     rows_->restoreState(prefs.value(QStringLiteral("live/rows")).toByteArray());
     // "live/armRow": the row with the input events (the two-widget row was "live/armSplit").
-    armSplit_->restoreState(prefs.value(QStringLiteral("live/armRow")).toByteArray());
+    // Without sizes kept, the drawing, the joints and the input events at about 4 : 2 : 5: by
+    // their size hints alone the joints, short of room, got their minimum (gauges a few pixels
+    // wide) while the drawing kept its preferred width.
+    if (!armSplit_->restoreState(prefs.value(QStringLiteral("live/armRow")).toByteArray()))
+        armSplit_->setSizes({400, 200, 500});
     // "live/plotRow": the row with the Rehearse box (the two-plot row was "live/plotSplit").
     plotSplit_->restoreState(prefs.value(QStringLiteral("live/plotRow")).toByteArray());
 }
