@@ -45,6 +45,9 @@ FirstRunChecklist::FirstRunChecklist(Connection *connection, QWidget *parent)
 {
     setObjectName(QStringLiteral("firstRunChecklist"));
     auto *layout = new QVBoxLayout(this);
+    // The steps close together, a list: with the style's spacing its eight steps, wrapped in
+    // Spanish and French, made Connect too tall for 1280 x 800 at 125 % text.
+    layout->setSpacing(fontMetrics().lineSpacing() / 6);
     for (int i = 0; i < kSteps; ++i) {
         auto *label = new QLabel(this);
         label->setObjectName(QStringLiteral("firstRunStep%1").arg(i));

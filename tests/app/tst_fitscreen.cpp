@@ -310,12 +310,10 @@ private slots:
             }
         }
         w_->resize(before);
-        // Known and not yet mended: at 125 % Connect is 2 px too tall at its width in Spanish
-        // (the first-run checklist's steps wrap beside the ways to a robot), and in French also
-        // 42 px too wide (the checklist's title, which cannot wrap).
-        if ((language == QLatin1String("es") && percent == 125 && !fromTheKeyboard) ||
-            (language == QLatin1String("fr") && percent == 125))
-            QEXPECT_FAIL("", "Connect at 125 % in Spanish and French: the first-run checklist", Continue);
+        // Known and not yet mended: at 125 % in French, Connect is 42 px too wide (the first-run
+        // checklist's title, which a group box cannot wrap).
+        if (language == QLatin1String("fr") && percent == 125)
+            QEXPECT_FAIL("", "Connect at 125 % in French: the first-run checklist's title", Continue);
         QVERIFY2(connectTooTall.isEmpty(), qPrintable(connectTooTall.join(", ")));
         QVERIFY2(tooBig.isEmpty(), qPrintable(tooBig.join(", ")));
         QVERIFY2(scrollsInside.isEmpty(), qPrintable(scrollsInside.join(", ")));
