@@ -2686,7 +2686,7 @@
     <message>
         <location filename="../app/firstrunchecklist.cpp" line="125" />
         <source>First steps with a new robot (%1 of %2 done)</source>
-        <translation>Premiers pas avec un nouveau robot (terminé : %1 sur %2)</translation>
+        <translation>Premiers pas avec un robot neuf (%1 sur %2 faits)</translation>
     </message>
     <message>
         <location filename="../app/firstrunchecklist.cpp" line="141" />

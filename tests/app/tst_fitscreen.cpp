@@ -310,10 +310,6 @@ private slots:
             }
         }
         w_->resize(before);
-        // Known and not yet mended: at 125 % in French, Connect is 42 px too wide (the first-run
-        // checklist's title, which a group box cannot wrap).
-        if (language == QLatin1String("fr") && percent == 125)
-            QEXPECT_FAIL("", "Connect at 125 % in French: the first-run checklist's title", Continue);
         QVERIFY2(connectTooTall.isEmpty(), qPrintable(connectTooTall.join(", ")));
         QVERIFY2(tooBig.isEmpty(), qPrintable(tooBig.join(", ")));
         QVERIFY2(scrollsInside.isEmpty(), qPrintable(scrollsInside.join(", ")));
