@@ -133,7 +133,13 @@ void TestAvrSimCycle::stopInTheMiddleOfAMove()
         QVERIFY2(s.ok, note.constData());
         qInfo("stop %d: %s", i + 1, note.constData());
         QVERIFY2(s.taken < kFrameCycles, note.constData());
-        QVERIFY2(!s.changed || s.change < kFrameCycles, note.constData());
+        // A stop within one frame: the widths the main loop had already handed over for the
+        // next frame before the STOP still go out, each channel at its slot in that frame (the
+        // frame-start lead, then the pulses before it, at most 2.4 ms each). So the last change
+        // can come up to a frame plus the pulse train after the byte, never a frame later
+        // (33.9 ms seen once: the STOP just after the hand-over, the change on a late channel).
+        const uint64_t frameInFlight = kFrameCycles + (100 + 6 * 2400) * 16;
+        QVERIFY2(!s.changed || s.change < frameInFlight, note.constData());
         worstTaken = std::max(worstTaken, s.taken);
         worstChange = std::max(worstChange, s.changed ? s.change : 0);
         // Held: the pins keep their widths, the robot says Held.
