@@ -6,7 +6,7 @@
 #include <QDoubleSpinBox>
 #include <QLocale>
 #include <QEvent>
-#include <QFormLayout>
+#include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSpinBox>
@@ -60,10 +60,23 @@ SettingGroupBox::SettingGroupBox(ConsoleModel *model, Group group, QWidget *pare
     : QGroupBox(parent), model_(model), group_(group)
 {
     setObjectName(QStringLiteral("settings.group.%1").arg(int(group) + 1));
-    auto *form = new QFormLayout(this);
-    // A row too wide for its column (a long choice, larger text) puts its field under its
-    // label instead of widening the settings' columns.
-    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    // A grid rather than a QFormLayout: a form gives a word-wrapped label the height of one
+    // line (its field's), so a name wrapped onto two lines was cut in half (French and Spanish,
+    // larger text); a grid gives each row the height its label needs at the width it has.
+    auto *form = new QGridLayout(this);
+    // Room shared between names and fields, so that a long name wraps onto two lines, not three.
+    form->setColumnStretch(0, 1);
+    form->setColumnStretch(1, 1);
+    int rows = 0;
+    auto addRow = [form, &rows](QWidget *label, QWidget *field) {
+        if (field) {
+            form->addWidget(label, rows, 0);
+            form->addWidget(field, rows, 1);
+        } else {
+            form->addWidget(label, rows, 0, 1, 2); // a line of its own across both columns
+        }
+        ++rows;
+    };
     for (int i = 0; i < proto::kNumericSettings; ++i) {
         const Setting s = Setting(i);
         if (groupOf(s) != group)
@@ -101,7 +114,7 @@ SettingGroupBox::SettingGroupBox(ConsoleModel *model, Group group, QWidget *pare
         }
         e.widget->setObjectName(QStringLiteral("settings.value.") + protocolName(s));
         e.label->setBuddy(e.widget);
-        form->addRow(e.label, e.widget);
+        addRow(e.label, e.widget);
         editors_ << e;
     }
     // The bowls' food names, with the table and the bowls: saved in the profile when all four
@@ -109,8 +122,8 @@ SettingGroupBox::SettingGroupBox(ConsoleModel *model, Group group, QWidget *pare
     if (group == Group::BowlsAndTable) {
         foods_ = new FoodNameFields(QStringLiteral("settings"), FoodNameFields::Wording::Profile, this);
         for (int b = 0; b < proto::kMaxBowls; ++b)
-            form->addRow(foods_->label(b), foods_->field(b));
-        form->addRow(foods_->hint());
+            addRow(foods_->label(b), foods_->field(b));
+        addRow(foods_->hint(), nullptr);
         connect(foods_, &FoodNameFields::finished, this, &SettingGroupBox::foodsChanged);
     }
     retranslate();
