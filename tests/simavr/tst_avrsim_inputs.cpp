@@ -9,37 +9,17 @@
 #include <QtTest>
 
 #include "avrsim_fixture.h"
+#include "avrsim_inputs.h"
 
 using namespace avrsimtest;
+using namespace avrsimtest::inputs;
 
 namespace {
-
-void set(AvrSimFixture &f, const QByteArray &assign)
-{
-    const spoonful::RobotResult r = f.send("$" + assign);
-    QVERIFY2(r.ok, qPrintable(assign + ": " + r.message()));
-}
 
 // After a setting is assigned the firmware has one main-loop pass of about 15 ms, 0.45-0.8 s
 // later with nothing on the line (measured with "stats"); a contact's 1 ms bounces during it
 // are not seen, and so not counted. Presses whose bounces are counted wait for it to pass.
 constexpr double kAfterSettings = 1.0;
-
-void control(AvrSimFixture &f, const QByteArray &command)
-{
-    QCOMPARE(f.sim.control(command), QByteArray("ok"));
-}
-
-// The inputs' events (and the cycle's start) from index `from` on.
-QStringList inputEvents(const AvrSimFixture &f, int from)
-{
-    static const QRegularExpression kInputs("^(switch|bounce|select|offer|serve|scan end|ignored|input error|stop|cycle \\d start)");
-    QStringList out;
-    for (int i = from; i < f.eventCount(); ++i)
-        if (kInputs.match(f.events()[i].text).hasMatch())
-            out << f.events()[i].text;
-    return out;
-}
 
 } // namespace
 
@@ -64,7 +44,7 @@ private slots:
         QVERIFY(f_.waitEvent("gesture left", kReplyMs, from) >= 0);
         QVERIFY(f_.waitSimulated(3.0));
         QVERIFY(f_.waitEvent("gesture right", 1, from) >= 0);
-        QCOMPARE(inputEvents(f_, from), QStringList());
+        QCOMPARE(inputEvents(f_, from, true), QStringList());
         QCOMPARE(f_.state(), 'I');
         QVERIFY2(f_.servos().lastChange < t0, "a pin moved");
         QCOMPARE(f_.finish(), QString());
@@ -82,21 +62,21 @@ private slots:
         int from = f_.eventCount();
         control(f_, "press 2 150 2"); // nothing selected: shows what it would serve
         QVERIFY(f_.waitEvent("select 1 rice", kReplyMs, from) >= 0);
-        QCOMPARE(inputEvents(f_, from).join(", "), QString("bounce 2 4, bounce 2 4, switch 2 press, select 1 rice"));
+        QCOMPARE(inputEvents(f_, from, true).join(", "), QString("bounce 2 4, bounce 2 4, switch 2 press, select 1 rice"));
         from = f_.eventCount();
         for (const char *next : {"select 2 soup", "select 3 yogurt", "select 1 rice", "select 2 soup"}) {
             const int before = f_.eventCount();
             control(f_, "press 1 150 2");
             QVERIFY2(f_.waitEvent(next, kReplyMs, before) >= 0, next); // round after the last bowl
         }
-        QCOMPARE(inputEvents(f_, from).filter(QRegularExpression("^select")),
+        QCOMPARE(inputEvents(f_, from, true).filter(QRegularExpression("^select")),
                  QStringList({"select 2 soup", "select 3 yogurt", "select 1 rice", "select 2 soup"}));
-        QCOMPARE(inputEvents(f_, from).filter("switch 1 press").size(), 4);
-        QCOMPARE(inputEvents(f_, from).filter("bounce 1 4").size(), 8);
+        QCOMPARE(inputEvents(f_, from, true).filter("switch 1 press").size(), 4);
+        QCOMPARE(inputEvents(f_, from, true).filter("bounce 1 4").size(), 8);
         from = f_.eventCount();
         control(f_, "press 2 150 2");
         QVERIFY2(f_.waitEvent("cycle 2 start", kCycleMs, from) >= 0, "the cycle did not start");
-        QCOMPARE(inputEvents(f_, from).filter(QRegularExpression("^(switch|serve|cycle)")),
+        QCOMPARE(inputEvents(f_, from, true).filter(QRegularExpression("^(switch|serve|cycle)")),
                  QStringList({"switch 2 press", "serve 2 soup", "cycle 2 start"}));
         QVERIFY(f_.waitState('S', kReplyMs));
         // Busy: a short press orders nothing and changes nothing.
@@ -106,7 +86,7 @@ private slots:
         const int second = f_.eventCount();
         control(f_, "press 2 100 0");
         QVERIFY(f_.waitEvent("ignored busy", kReplyMs, second) >= 0);
-        QCOMPARE(inputEvents(f_, from).filter(QRegularExpression("^(select|serve|stop|offer)")), QStringList());
+        QCOMPARE(inputEvents(f_, from, true).filter(QRegularExpression("^(select|serve|stop|offer)")), QStringList());
         QVERIFY2(f_.state() == 'S' || f_.state() == 'C', qPrintable(QString(QChar(f_.state()))));
         QCOMPARE(f_.finish(), QString());
     }
@@ -123,8 +103,8 @@ private slots:
         // A hand beyond $presence (80): in range of the sensor, not at the spoon.
         control(f_, "person z 120; swipe right; wait 0.3; swipe right; wait 0.3; swipe left; wait 0.3; "
                     "swipe left; wait 0.3; swipe up; wait 0.3; hover");
-        QVERIFY2(f_.waitEvent("cycle 3 start", kCycleMs, from) >= 0, qPrintable(inputEvents(f_, from).join(", ")));
-        QCOMPARE(inputEvents(f_, from), QStringList({"select 1 rice", "select 2 soup", "select 1 rice", "select 3 yogurt",
+        QVERIFY2(f_.waitEvent("cycle 3 start", kCycleMs, from) >= 0, qPrintable(inputEvents(f_, from, true).join(", ")));
+        QCOMPARE(inputEvents(f_, from, true), QStringList({"select 1 rice", "select 2 soup", "select 1 rice", "select 3 yogurt",
                                                      "serve 3 yogurt", "cycle 3 start"}));
         QVERIFY(f_.waitEvent("gesture up", 1, from) >= 0);
         QCOMPARE(f_.finish(), QString());
@@ -142,7 +122,7 @@ private slots:
         control(f_, "person z 120; hover; wait 2; swipe right; wait 0.3; hover; wait 0.6; away");
         QVERIFY(f_.waitEvent("select 1 rice", kReplyMs, from) >= 0);
         QVERIFY(f_.waitSimulated(4.0));
-        QCOMPARE(inputEvents(f_, from), QStringList({"select 1 rice"}));
+        QCOMPARE(inputEvents(f_, from, true), QStringList({"select 1 rice"}));
         QCOMPARE(f_.state(), 'I');
         QCOMPARE(f_.finish(), QString());
     }

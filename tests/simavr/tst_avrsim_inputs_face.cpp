@@ -9,43 +9,13 @@
 
 #include "armgeometry.h"
 #include "avrsim_fixture.h"
+#include "avrsim_inputs.h"
 
 using namespace avrsimtest;
+using namespace avrsimtest::inputs;
 namespace proto = spoonful::proto;
 
 namespace {
-
-void set(AvrSimFixture &f, const QByteArray &assign)
-{
-    const spoonful::RobotResult r = f.send("$" + assign);
-    QVERIFY2(r.ok, qPrintable(assign + ": " + r.message()));
-}
-
-void control(AvrSimFixture &f, const QByteArray &command)
-{
-    QCOMPARE(f.sim.control(command), QByteArray("ok"));
-}
-
-double ahead(AvrSimFixture &f, double dt)
-{
-    const double now = f.simulatedTime();
-    return now < 0 ? -1 : QByteArray::number(now + dt, 'f', 3).toDouble();
-}
-
-QByteArray at(double t, const QByteArray &command)
-{
-    return "at " + QByteArray::number(t, 'f', 3) + " " + command;
-}
-
-QStringList inputEvents(const AvrSimFixture &f, int from)
-{
-    static const QRegularExpression kInputs("^(switch|select|offer|serve|scan end|ignored|input error|stop|cycle \\d start)");
-    QStringList out;
-    for (int i = from; i < f.eventCount(); ++i)
-        if (kInputs.match(f.events()[i].text).hasMatch())
-            out << f.events()[i].text;
-    return out;
-}
 
 // Inches from the spoon tip of pose a to that of pose b.
 double tipDistance(const Pose &a, const Pose &b)

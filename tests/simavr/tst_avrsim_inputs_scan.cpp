@@ -6,46 +6,10 @@
 #include <QtTest>
 
 #include "avrsim_fixture.h"
+#include "avrsim_inputs.h"
 
 using namespace avrsimtest;
-
-namespace {
-
-void set(AvrSimFixture &f, const QByteArray &assign)
-{
-    const spoonful::RobotResult r = f.send("$" + assign);
-    QVERIFY2(r.ok, qPrintable(assign + ": " + r.message()));
-}
-
-void control(AvrSimFixture &f, const QByteArray &command)
-{
-    QCOMPARE(f.sim.control(command), QByteArray("ok"));
-}
-
-// A moment dt simulated seconds ahead, as "at" takes it (-1 if the harness does not answer).
-double ahead(AvrSimFixture &f, double dt)
-{
-    const double now = f.simulatedTime();
-    return now < 0 ? -1 : QByteArray::number(now + dt, 'f', 3).toDouble();
-}
-
-QByteArray at(double t, const QByteArray &command)
-{
-    return "at " + QByteArray::number(t, 'f', 3) + " " + command;
-}
-
-// The inputs' events (and the cycle's start) from index `from` on.
-QStringList inputEvents(const AvrSimFixture &f, int from)
-{
-    static const QRegularExpression kInputs("^(switch|bounce|select|offer|serve|scan end|ignored|input error|stop|cycle \\d start)");
-    QStringList out;
-    for (int i = from; i < f.eventCount(); ++i)
-        if (kInputs.match(f.events()[i].text).hasMatch())
-            out << f.events()[i].text;
-    return out;
-}
-
-} // namespace
+using namespace avrsimtest::inputs;
 
 class TestAvrSimInputsScan : public QObject {
     Q_OBJECT
@@ -64,21 +28,21 @@ private slots:
         int from = f_.eventCount();
         control(f_, "press 2 150 2"); // switch 2 is not in use with one switch
         QVERIFY(f_.waitSimulated(0.5));
-        QCOMPARE(inputEvents(f_, from), QStringList());
+        QCOMPARE(inputEvents(f_, from, true), QStringList());
         // Offers from about t+0.12 (the release settled): bowl 1, bowl 2 from t+0.92, bowl 3
         // from t+1.72. The second press is down from t+1.5 to t+1.9, across bowl 3's moment.
         const double t = ahead(f_, 1.5);
         QVERIFY(t > 0);
         control(f_, at(t, "press 1 100 2"));
         control(f_, at(t + 1.5, "press 1 400 2"));
-        QVERIFY2(f_.waitEvent("cycle 2 start", kCycleMs, from) >= 0, qPrintable(inputEvents(f_, from).join(", ")));
-        QCOMPARE(inputEvents(f_, from).filter(QRegularExpression("^(switch|offer|serve|cycle|scan)")),
+        QVERIFY2(f_.waitEvent("cycle 2 start", kCycleMs, from) >= 0, qPrintable(inputEvents(f_, from, true).join(", ")));
+        QCOMPARE(inputEvents(f_, from, true).filter(QRegularExpression("^(switch|offer|serve|cycle|scan)")),
                  QStringList({"switch 1 press", "offer 1 rice", "offer 2 soup", "switch 1 press", "serve 2 soup",
                               "cycle 2 start"}));
         // The scan sleeps after a serve: nothing more is offered.
         from = f_.eventCount();
         QVERIFY(f_.waitSimulated(3.0));
-        QCOMPARE(inputEvents(f_, from).filter(QRegularExpression("^(offer|serve|select)")), QStringList());
+        QCOMPARE(inputEvents(f_, from, true).filter(QRegularExpression("^(offer|serve|select)")), QStringList());
         QCOMPARE(f_.finish(), QString());
     }
 
@@ -98,7 +62,7 @@ private slots:
         control(f_, "press 1 100 2");
         QVERIFY(f_.waitEvent("scan end", kCycleMs, from) >= 0);
         const double ended = f_.simulatedTime();
-        QCOMPARE(inputEvents(f_, from).filter(QRegularExpression("^(offer|scan|serve|select)")),
+        QCOMPARE(inputEvents(f_, from, true).filter(QRegularExpression("^(offer|scan|serve|select)")),
                  QStringList({"offer 1 rice", "offer 2 soup", "offer 1 rice", "offer 2 soup", "offer 1 rice",
                               "offer 2 soup", "scan end"}));
         QVERIFY2(ended >= t0 + 3.0, qPrintable(QString("six offers of 0.5 s ended %1 s after the press").arg(ended - t0)));
