@@ -14,6 +14,7 @@
 #include <QTabWidget>
 
 #include "connection.h"
+#include "consolewindow.h"
 #include "connectpanel.h"
 #include "language.h"
 #include "mainwindow.h"
@@ -60,22 +61,8 @@ class TestFitScreen : public QObject {
     RobotClient *client() { return w_->connection()->client(); }
     proto::State state() { return client()->hasTelemetry() ? client()->telemetry().state : proto::State::Starting; }
 
-    void openWindow()
-    {
-        w_ = std::make_unique<MainWindow>();
-        SimLink::Options o;
-        o.speed = 8;
-        w_->connectPanel()->setSimulatorOptions(o);
-        w_->connectPanel()->connectAtStartup(); // what main() does without options
-        w_->show();
-        w_->activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(w_.get()));
-    }
-    bool waitReadyIdle()
-    {
-        return QTest::qWaitFor([&] { return client()->status() == RobotClient::Status::Ready && state() == proto::State::Idle; },
-                               20000);
-    }
+    void openWindow() { QVERIFY(testing::openConsoleWindow(w_)); }
+    bool waitReadyIdle() { return testing::consoleReadyAndIdle(*w_); }
 
 private slots:
     void initTestCase()

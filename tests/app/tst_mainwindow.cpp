@@ -22,6 +22,7 @@
 #include <QTabWidget>
 
 #include "connection.h"
+#include "consolewindow.h"
 #include "connectpanel.h"
 #include "language.h"
 #include "mainwindow.h"
@@ -51,22 +52,8 @@ class TestMainWindow : public QObject {
     }
     QAction *action(const char *name) { return find<QAction>(name); }
 
-    void openWindow()
-    {
-        w_ = std::make_unique<MainWindow>();
-        SimLink::Options o;
-        o.speed = 8;
-        w_->connectPanel()->setSimulatorOptions(o);
-        w_->connectPanel()->connectAtStartup(); // what main() does without options
-        w_->show();
-        w_->activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(w_.get()));
-    }
-    bool waitReadyIdle()
-    {
-        return QTest::qWaitFor([&] { return client()->status() == RobotClient::Status::Ready && state() == proto::State::Idle; },
-                               20000);
-    }
+    void openWindow() { QVERIFY(testing::openConsoleWindow(w_)); }
+    bool waitReadyIdle() { return testing::consoleReadyAndIdle(*w_); }
     // Starts a spoonful from bowl 1 and waits until the arm is on its way.
     bool feedUnderWay()
     {
