@@ -181,17 +181,23 @@ void TestSimProtocol::handshakeAndEveryCommand()
         QCOMPARE(back, dip);
     }
 
-    // $J and $JP: a short jog arrives and the arm is idle again.
-    auto jogDone = [&](int mark) {
-        return c.waitFor([&] { return stateRuns(c.telemetry(mark)).contains("JI"); }, kReplyMs);
+    // $J and $JP: a short jog arrives and the arm is idle again. Judged by the telemetry's
+    // last line (idle, at the target), not by a line in state J: a 5 degree jog may begin and
+    // end between two lines, or its one J line may be the one skipped while a reply fills
+    // the serial buffer.
+    auto jogDone = [&](int mark, const Pose &want) {
+        return c.waitFor([&] {
+            const QVector<const Item *> t = c.telemetry(mark);
+            return !t.isEmpty() && t.back()->state() == 'I' && jointsOf(t.back()) == want;
+        }, kReplyMs);
     };
     {
         const int mark = c.size();
         const Reply r = c.command("$J 1 5");
         QVERIFY2(r.ok, r.text().constData());
-        QVERIFY(jogDone(mark));
         Pose want = rest;
         want[0] += 50;
+        QVERIFY2(jogDone(mark, want), qPrintable(poseText(f_.idleJoints())));
         QCOMPARE(f_.idleJoints(), want);
     }
     Pose jogged = rest;
@@ -200,7 +206,7 @@ void TestSimProtocol::handshakeAndEveryCommand()
         const int mark = c.size();
         const Reply r = c.command("$JP " + poseText(jogged).toLatin1());
         QVERIFY2(r.ok, r.text().constData());
-        QVERIFY(jogDone(mark));
+        QVERIFY2(jogDone(mark, jogged), qPrintable(poseText(f_.idleJoints())));
         QCOMPARE(f_.idleJoints(), jogged);
     }
     // $P slot here: the slot takes the present pose.
