@@ -47,7 +47,7 @@
 //   ambiguous: the robot asks rather than guesses.
 //
 // Memory and time: no heap, no tables in SRAM (SF_FLASH). The folded phrase (63 bytes), 12
-// word starts and three 17-byte rows of the alignment are the stack; each food is only
+// word starts and three rows of the alignment (18 cells each) are the stack; each food is only
 // searched for a better score than the foods before it, and an alignment stops as soon as a
 // whole row is over the bound. Figures for the Uno: docs/figures.md.
 #include "codegen.h" // first: see codegen.h
@@ -164,50 +164,64 @@ uint8_t fold(const char *text, uint8_t length, char *out)
 // when a whole row is over within (no later row's minimum is below it).
 uint8_t align(const char *t, uint8_t len, const char *b, uint8_t nb, uint8_t within, uint8_t cut)
 {
-    uint8_t rows[3][kMaxName + 1];
-    uint8_t *older = rows[0], *prev = rows[1], *row = rows[2]; // rows i - 2, i - 1, i
+    // The cells of one column of the three rows side by side: [0] row i, [1] row i - 1, [2]
+    // row i - 2. Each row shifts the older ones along as it is computed, so every cell a step
+    // reads is at a fixed distance from one pointer (cheap on the AVR). Column -1 is room
+    // for that pointer; column j is cells[j + 1].
+    uint8_t cells[kMaxName + 2][3];
     for (uint8_t j = 0; j <= nb; ++j)
-        prev[j] = j;
+        cells[j + 1][0] = j;
     uint8_t best = static_cast<uint8_t>(within + 1);
     bool first = true;
     char last = 0; // t[i - 2]; 0 matches nothing, as no folded text holds a NUL
     for (uint8_t i = 1; i <= len; ++i) {
         const char a = t[i - 1];
-        row[0] = i;
+        uint8_t *c = cells[1];
+        c[2] = c[1];
+        c[1] = c[0];
+        c[0] = i;
+        c = cells[0];
         uint8_t rowMin = i;
         char bLast = 0; // b[j - 2]
-        for (uint8_t j = 1; j <= nb; ++j) {
-            const char bj = b[j - 1];
+        const char *bp = b;
+        for (uint8_t j = nb; j != 0; --j) {
+            const char bj = *bp++;
+            // c is column j - 2 (already shifted), c + 3 column j - 1, c + 6 column j.
+            const uint8_t up = c[6];
             // Neighbouring cells differ by at most one, so a matching character simply
             // carries the diagonal; otherwise the cheapest neighbour plus one edit.
-            uint8_t v = prev[j - 1];
+            uint8_t v = c[4];
             if (a != bj) {
-                if (prev[j] < v)
-                    v = prev[j];
-                if (row[j - 1] < v)
-                    v = row[j - 1];
-                if (a == bLast && last == bj && older[j - 2] < v)
-                    v = older[j - 2]; // the swap of two neighbours
+                if (up < v)
+                    v = up;
+                if (c[3] < v)
+                    v = c[3];
+                if (a == bLast && last == bj && c[2] < v)
+                    v = c[2]; // the swap of two neighbours
                 ++v;
             }
-            row[j] = v;
+            c[8] = c[7];
+            c[7] = up;
+            c[6] = v;
             if (v < rowMin)
                 rowMin = v;
             bLast = bj;
+            c += 3;
         }
+        const uint8_t *end = cells[nb + 1]; // column nb: rows i, i - 1, i - 2
         if (i == len || t[i] == ' ') { // a word ends here
-            uint8_t d = row[nb];
+            uint8_t d = end[0];
             if (cut != kNoCut) {
-                const char end = b[nb - 1];
-                if ((a == 's' || a == 'x') && end != a && last > ' ') {
-                    if (prev[nb] < d)
-                        d = prev[nb];
-                    if (a == 's' && last == 'e' && end != 'e' && i >= 3 && t[i - 3] != ' '
-                        && older[nb] < d)
-                        d = older[nb];
+                const char e = b[nb - 1];
+                if ((a == 's' || a == 'x') && e != a && last > ' ') {
+                    if (end[1] < d)
+                        d = end[1];
+                    if (a == 's' && last == 'e' && e != 'e' && i >= 3 && t[i - 3] != ' '
+                        && end[2] < d)
+                        d = end[2];
                 }
-                if (first && i >= 4 && i < nb && row[i] <= 1 && t[0] == b[0] && t[1] == b[1]
-                    && t[2] == b[2] && cut < d)
+                if (first && i >= 4 && i < nb && cells[i + 1][0] <= 1 && t[0] == b[0]
+                    && t[1] == b[1] && t[2] == b[2] && cut < d)
                     d = cut;
                 first = false;
             }
@@ -216,12 +230,8 @@ uint8_t align(const char *t, uint8_t len, const char *b, uint8_t nb, uint8_t wit
         }
         // Done when no cell of this row is within, nor the last one's end: a plural's
         // candidate is read up to two rows later.
-        if (rowMin > within && prev[nb] > within)
+        if (rowMin > within && end[1] > within)
             break;
-        uint8_t *spare = older;
-        older = prev;
-        prev = row;
-        row = spare;
         last = a;
     }
     return best;
