@@ -169,14 +169,15 @@ uint8_t align(const char *t, uint8_t len, const char *b, uint8_t nb, uint8_t wit
     // reads is at a fixed distance from one pointer (cheap on the AVR). Column -1 is room
     // for that pointer; column j is cells[j + 1].
     uint8_t cells[kMaxName + 2][3];
-    for (uint8_t j = 0; j <= nb; ++j)
-        cells[j + 1][0] = j;
+    uint8_t *c = cells[1];
+    for (uint8_t j = 0; j <= nb; ++j, c += 3)
+        *c = j;
     uint8_t best = static_cast<uint8_t>(within + 1);
     bool first = true;
     char last = 0; // t[i - 2]; 0 matches nothing, as no folded text holds a NUL
     for (uint8_t i = 1; i <= len; ++i) {
         const char a = t[i - 1];
-        uint8_t *c = cells[1];
+        c = cells[1];
         c[2] = c[1];
         c[1] = c[0];
         c[0] = i;
@@ -184,6 +185,8 @@ uint8_t align(const char *t, uint8_t len, const char *b, uint8_t nb, uint8_t wit
         uint8_t rowMin = i;
         char bLast = 0; // b[j - 2]
         const char *bp = b;
+        const uint8_t square = static_cast<uint8_t>(nb + 1 - i); // j at column i
+        uint8_t corner = 0xFF;                                   // row i, column i
         for (uint8_t j = nb; j != 0; --j) {
             const char bj = *bp++;
             // c is column j - 2 (already shifted), c + 3 column j - 1, c + 6 column j.
@@ -203,16 +206,18 @@ uint8_t align(const char *t, uint8_t len, const char *b, uint8_t nb, uint8_t wit
             c[8] = c[7];
             c[7] = up;
             c[6] = v;
+            if (j == square)
+                corner = v;
             if (v < rowMin)
                 rowMin = v;
             bLast = bj;
             c += 3;
         }
-        const uint8_t *end = cells[nb + 1]; // column nb: rows i, i - 1, i - 2
+        const uint8_t *end = c + 3; // column nb: rows i, i - 1, i - 2
         if (i == len || t[i] == ' ') { // a word ends here
             uint8_t d = end[0];
             if (cut != kNoCut) {
-                const char e = b[nb - 1];
+                const char e = bLast; // b[nb - 1], after the loop
                 if ((a == 's' || a == 'x') && e != a && last > ' ') {
                     if (end[1] < d)
                         d = end[1];
@@ -220,9 +225,13 @@ uint8_t align(const char *t, uint8_t len, const char *b, uint8_t nb, uint8_t wit
                         && end[2] < d)
                         d = end[2];
                 }
-                if (first && i >= 4 && i < nb && cells[i + 1][0] <= 1 && t[0] == b[0]
-                    && t[1] == b[1] && t[2] == b[2] && cut < d)
-                    d = cut;
+                if (first && i >= 4 && i < nb && corner <= 1) {
+                    uint8_t same = 0; // letters the word and the name start with
+                    while (same < 3 && t[same] == b[same])
+                        ++same;
+                    if (same == 3 && cut < d)
+                        d = cut;
+                }
                 first = false;
             }
             if (d < best)
