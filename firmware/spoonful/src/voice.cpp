@@ -251,18 +251,22 @@ uint8_t classify(const char *word, uint8_t n)
 {
     char entry[kMaxTableWord];
     const char *p = kWords;
-    for (uint8_t tag = sf_flash_byte(p++); tag != 0;) {
-        uint8_t len = 0;
+    uint8_t tag = sf_flash_byte(p++);
+    do {
+        char *e = entry;
         uint8_t c;
         while ((c = sf_flash_byte(p++)) >= 'a')
-            entry[len++] = static_cast<char>(c);
-        const uint8_t edits = tag >> 3;
+            *e++ = static_cast<char>(c);
+        const uint8_t len = static_cast<uint8_t>(e - entry);
+        const uint8_t edits = tag >= kFuzzy; // 0 or 1
         const uint8_t kind = tag & 7;
-        if (n <= len + edits && len <= n + edits && (kind != kStopWord || edits == 0 || n == len)
+        // The lengths may differ by the edits allowed, but not for a stop word.
+        const uint8_t slack = kind == kStopWord ? 0 : edits;
+        if (static_cast<uint8_t>(n - len + slack) <= static_cast<uint8_t>(slack + slack)
             && align(word, n, entry, len, edits, kNoCut) <= edits)
             return kind;
         tag = c;
-    }
+    } while (tag != 0);
     return kPlain;
 }
 
