@@ -66,6 +66,7 @@ constexpr uint8_t kMaxWords = 12;                 // words matched against foods
 constexpr uint8_t kMaxName = proto::kFoodNameMax; // longest food name, folded
 constexpr uint8_t kNoScore = 0xFF;
 constexpr uint8_t kNoCut = 0xFF; // align(): a table word, no plurals, no cut-short words
+constexpr uint8_t kCutDone = 0x40; // align(): past the first word (above any distance)
 
 // What decode() returns besides a folded character ('O' is "oe").
 constexpr uint8_t kSeparator = 0;
@@ -173,7 +174,6 @@ uint8_t align(const char *t, uint8_t len, const char *b, uint8_t nb, uint8_t wit
     for (uint8_t j = 0; j <= nb; ++j, c += 3)
         *c = j;
     uint8_t best = static_cast<uint8_t>(within + 1);
-    bool first = true;
     char last = 0; // t[i - 2]; 0 matches nothing, as no folded text holds a NUL
     for (uint8_t i = 1; i <= len; ++i) {
         const char a = t[i - 1];
@@ -225,14 +225,14 @@ uint8_t align(const char *t, uint8_t len, const char *b, uint8_t nb, uint8_t wit
                         && end[2] < d)
                         d = end[2];
                 }
-                if (first && i >= 4 && i < nb && corner <= 1) {
+                if (cut < d && i >= 4 && i < nb && corner <= 1) {
                     uint8_t same = 0; // letters the word and the name start with
                     while (same < 3 && t[same] == b[same])
                         ++same;
-                    if (same == 3 && cut < d)
+                    if (same == 3)
                         d = cut;
                 }
-                first = false;
+                cut |= kCutDone; // only the first word may be cut short
             }
             if (d < best)
                 best = d;
@@ -314,17 +314,21 @@ Kind read(Heard &h, const char *phrase, uint8_t length, bool &resume)
     const uint8_t folded = fold(phrase, length, h.text);
     h.n = folded & ~kDamaged;
     uint8_t all = 0, alone = 0;
-    for (uint8_t s = 0; s < h.n; ++all) {
-        uint8_t e = s;
-        while (e < h.n && h.text[e] != ' ')
+    const char *const end = h.text + h.n;
+    for (const char *w = h.text; w < end; ++all) {
+        const char *e = w;
+        while (e < end && *e != ' ')
             ++e;
-        const uint8_t kind = classify(h.text + s, static_cast<uint8_t>(e - s));
+        const uint8_t kind = classify(w, static_cast<uint8_t>(e - w));
         if (kind == kStopWord)
             return Kind::Stop;
-        alone = static_cast<uint8_t>(alone + (kind == kAloneStop));
-        resume = resume || kind == kResumeWord;
-        negated = negated || kind == kNegation;
-        s = static_cast<uint8_t>(e + 1);
+        if (kind == kAloneStop)
+            ++alone;
+        if (kind == kResumeWord)
+            resume = true;
+        if (kind == kNegation)
+            negated = true;
+        w = e + 1;
     }
     return all > 0 && alone == all ? Kind::Stop
          : folded & kDamaged       ? Kind::Damaged
