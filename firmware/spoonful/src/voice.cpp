@@ -96,27 +96,28 @@ const char kWords[] SF_FLASH =
     "\4no\4not\4t\4dont\4without\4never\4sin\4ni\4nunca\4ne\4pas\4sans\4plus\4non\4jamais";
 constexpr uint8_t kMaxTableWord = 8;
 
-// The character at text[i], folded, and i moved past it: a lower-case letter or a digit,
-// 'O' for "oe", kSeparator, or kInvalid. i < length on entry.
-uint8_t decode(const char *text, uint8_t length, uint8_t &i)
+// The character at p, folded, and p moved past it: a lower-case letter or a digit, 'O' for
+// "oe", kSeparator, or kInvalid. p < end on entry.
+uint8_t decode(const char *&p, const char *end)
 {
-    const uint8_t b = static_cast<uint8_t>(text[i++]);
+    const uint8_t b = static_cast<uint8_t>(*p++);
     if (b < 0x80) {
-        if (b >= 'A' && b <= 'Z')
-            return static_cast<uint8_t>(b | 0x20);
-        return (b >= 'a' && b <= 'z') || (b >= '0' && b <= '9') ? b : kSeparator;
+        const uint8_t lower = static_cast<uint8_t>(b | 0x20); // only letters have case
+        if (lower >= 'a' && lower <= 'z')
+            return lower;
+        return b >= '0' && b <= '9' ? b : kSeparator;
     }
     // A lead byte and its continuation bytes: C2..DF one more, E0..EF two, F0..F4 three. (The
     // overlong three- and four-byte forms and encoded surrogates pass: they are well-formed
     // sequences no recogniser sends either, and read as separators.)
     uint8_t more = b >= 0xF0 ? 3 : b >= 0xE0 ? 2 : 1;
-    if (b < 0xC2 || b > 0xF4 || i + more > length)
+    if (b < 0xC2 || b > 0xF4 || end - p < more)
         return kInvalid;
-    const uint8_t t = static_cast<uint8_t>(text[i]);
+    const uint8_t t = static_cast<uint8_t>(*p);
     do {
-        if ((text[i] & 0xC0) != 0x80)
+        if ((*p & 0xC0) != 0x80)
             return kInvalid;
-        ++i;
+        ++p;
     } while (--more > 0);
     if (b == 0xC3)
         return t == 0xBF ? 'y' : sf_flash_byte(&kLatin1[t & 0x1F]);
@@ -140,22 +141,27 @@ uint8_t put(char *out, uint8_t n, uint8_t c)
 constexpr uint8_t kDamaged = 0x80;
 uint8_t fold(const char *text, uint8_t length, char *out)
 {
-    uint8_t n = 0, damaged = 0;
+    char *o = out;
+    uint8_t damaged = 0;
     bool gap = false;
-    for (uint8_t i = 0; i < length;) {
-        uint8_t c = decode(text, length, i);
+    for (const char *p = text, *const end = text + length; p < end;) {
+        uint8_t c = decode(p, end);
         if (c == kInvalid)
             damaged = kDamaged;
         if (c <= kInvalid) {
-            gap = n > 0;
+            gap = o != out;
             continue;
         }
         if (gap)
-            out[n++] = ' ';
+            *o++ = ' ';
         gap = false;
-        n = put(out, n, c);
+        if (c == 'O') {
+            *o++ = 'o';
+            c = 'e';
+        }
+        *o++ = static_cast<char>(c);
     }
-    return static_cast<uint8_t>(n | damaged);
+    return static_cast<uint8_t>((o - out) | damaged);
 }
 
 // The fewest edits from the folded name b (nb characters, kMaxName at most) to the folded
@@ -283,9 +289,9 @@ bool isStopWord(const char *word, uint8_t n) { return classify(word, n) == kStop
 uint8_t foodName(const char *text, uint8_t length, char *out, uint8_t cap)
 {
     uint8_t n = 0;
-    for (uint8_t i = 0; i < length;) {
-        const char raw = text[i];
-        uint8_t c = decode(text, length, i);
+    for (const char *p = text, *const end = text + length; p < end;) {
+        const char raw = *p;
+        uint8_t c = decode(p, end);
         if (raw == ' ' || raw == '-')
             c = static_cast<uint8_t>(raw);
         else if (c <= '9') // a separator, a digit, or not UTF-8
