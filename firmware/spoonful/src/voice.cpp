@@ -80,20 +80,22 @@ const char kLatin1[32] SF_FLASH = {
     'd', 'n', 'o', 'o', 'o', 'o', 'o', 0,   'o', 'u', 'u', 'u', 'u', 'y', 0,   's',
 };
 
-// The words with a meaning of their own, each after a tag byte: its class, plus kFuzzy when
-// one edit is allowed (for a stop word only at the same length: "stob", not "stops" or
-// "top"). Folded as the phrase is: "arrête" is "arrete", "detén" "deten", "continúa" is one
-// edit from "continue". The tags are octal escapes, which no letter can extend.
-enum : uint8_t { kPlain = 0, kStopWord, kAloneStop, kResumeWord, kNegation, kFuzzy = 8 };
+// The words with a meaning of their own, in groups after a tag byte: their class, plus kFuzzy
+// when one edit is allowed (for a stop word only at the same length: "stob", not "stops" or
+// "top"). Each word starts with a capital, so one tag serves a whole group. Folded as the
+// phrase is: "arrête" is "arrete", "detén" "deten", "continúa" is one edit from "continue".
+// The tags are octal escapes, which no letter can extend. No word is near one of another
+// class, so the order of the groups decides nothing.
+enum : uint8_t { kPlain = 0, kStopWord, kAloneStop, kResumeWord, kNegation, kFuzzy = 8, kLonger = 16 };
 const char kWords[] SF_FLASH =
     // Stop anywhere: English, Spanish ("basta", "detente", "detén"), French ("arrête", "arrêtez").
-    "\11stop\1halt\1stopp\1basta\1detente\1deten\11arrete\1arretez\1halte"
+    "\11StopArrete\1HaltStoppBastaDetenteDetenArretezHalte"
     // Stop when they are the whole phrase.
-    "\2wait\2para\2alto\2espera\2attends"
+    "\2WaitParaAltoEsperaAttends"
     // Resume: "continue" covers Spanish "continúa" and French "continuez"; "reprends".
-    "\13resume\13continue\3sigue\13reprends"
+    "\33ResumeContinueReprends\3Sigue"
     // Negation.
-    "\4no\4not\4t\4dont\4without\4never\4sin\4ni\4nunca\4ne\4pas\4sans\4plus\4non\4jamais";
+    "\4NoNotTDontWithoutNeverSinNiNuncaNePasSansPlusNonJamais";
 constexpr uint8_t kMaxTableWord = 8;
 
 // The character at p, folded, and p moved past it: a lower-case letter or a digit, 'O' for
@@ -257,22 +259,24 @@ uint8_t classify(const char *word, uint8_t n)
 {
     char entry[kMaxTableWord];
     const char *p = kWords;
-    uint8_t tag = sf_flash_byte(p++);
-    do {
+    uint8_t c = sf_flash_byte(p++);
+    uint8_t edits = 0, kind = 0, slack = 0;
+    while (c != 0) {
+        if (c < 'A') { // a group's tag
+            edits = (c & kFuzzy) ? 1 : 0;
+            kind = c & 7;
+            slack = c >= kLonger ? 1 : 0;
+            c = sf_flash_byte(p++);
+        }
         char *e = entry;
-        uint8_t c;
-        while ((c = sf_flash_byte(p++)) >= 'a')
-            *e++ = static_cast<char>(c);
+        do
+            *e++ = static_cast<char>(c | 0x20);
+        while ((c = sf_flash_byte(p++)) >= 'a');
         const uint8_t len = static_cast<uint8_t>(e - entry);
-        const uint8_t edits = tag >= kFuzzy; // 0 or 1
-        const uint8_t kind = tag & 7;
-        // The lengths may differ by the edits allowed, but not for a stop word.
-        const uint8_t slack = kind == kStopWord ? 0 : edits;
         if (static_cast<uint8_t>(n - len + slack) <= static_cast<uint8_t>(slack + slack)
             && align(word, n, entry, len, edits, kNoCut) <= edits)
             return kind;
-        tag = c;
-    } while (tag != 0);
+    }
     return kPlain;
 }
 
