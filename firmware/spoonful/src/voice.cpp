@@ -82,20 +82,25 @@ const char kLatin1[32] SF_FLASH = {
 
 // The words with a meaning of their own, in groups after a tag byte: their class, plus kFuzzy
 // when one edit is allowed (for a stop word only at the same length: "stob", not "stops" or
-// "top"). Each word starts with a capital, so one tag serves a whole group. Folded as the
-// phrase is: "arrête" is "arrete", "detén" "deten", "continúa" is one edit from "continue".
-// The tags are octal escapes, which no letter can extend. No word is near one of another
-// class, so the order of the groups decides nothing.
-enum : uint8_t { kPlain = 0, kStopWord, kAloneStop, kResumeWord, kNegation, kFuzzy = 8, kLonger = 16 };
+// "top"), plus kLonger when the word heard may also be one letter longer or shorter. Each class
+// is a bit of its own, so that read() gathers the classes of a phrase's words in one byte;
+// kPlain (none of them) is only returned. Each word starts with a capital, so one tag serves
+// a whole group. Folded as the phrase is: "arrête" is "arrete", "detén" "deten", "continúa" is
+// one edit from "continue". The tags are octal escapes below 'A', which no letter can extend.
+// No word is near one of another class, so the order of the groups decides nothing.
+enum : uint8_t {
+    kStopWord = 1, kAloneStop = 2, kResumeWord = 4, kNegation = 8, kClass = 15, kPlain = 64,
+    kFuzzy = 16, kLonger = 32
+};
 const char kWords[] SF_FLASH =
     // Stop anywhere: English, Spanish ("basta", "detente", "detén"), French ("arrête", "arrêtez").
-    "\11StopArrete\1HaltStoppBastaDetenteDetenArretezHalte"
+    "\21StopArrete\1HaltStoppBastaDetenteDetenArretezHalte"
     // Stop when they are the whole phrase.
     "\2WaitParaAltoEsperaAttends"
     // Resume: "continue" covers Spanish "continúa" and French "continuez"; "reprends".
-    "\33ResumeContinueReprends\3Sigue"
+    "\64ResumeContinueReprends\4Sigue"
     // Negation.
-    "\4NoNotTDontWithoutNeverSinNiNuncaNePasSansPlusNonJamais";
+    "\10NoNotTDontWithoutNeverSinNiNuncaNePasSansPlusNonJamais";
 constexpr uint8_t kMaxTableWord = 8;
 
 // The character at p, folded, and p moved past it: a lower-case letter or a digit, 'O' for
@@ -264,7 +269,7 @@ uint8_t classify(const char *word, uint8_t n)
     while (c != 0) {
         if (c < 'A') { // a group's tag
             edits = (c & kFuzzy) ? 1 : 0;
-            kind = c & 7;
+            kind = c & kClass;
             slack = c >= kLonger ? 1 : 0;
             c = sf_flash_byte(p++);
         }
@@ -320,31 +325,26 @@ struct Heard {
 // phrase to match against the foods (resume: it holds a resume word).
 Kind read(Heard &h, const char *phrase, uint8_t length, bool &resume)
 {
-    bool negated = false;
     const uint8_t folded = fold(phrase, length, h.text);
     h.n = folded & ~kDamaged;
-    uint8_t all = 0, alone = 0;
+    uint8_t heard = 0; // the classes of the words, kPlain included: 0 for no word at all
     const char *const end = h.text + h.n;
-    for (const char *w = h.text; w < end; ++all) {
+    for (const char *w = h.text; w < end;) {
         const char *e = w;
         while (e < end && *e != ' ')
             ++e;
         const uint8_t kind = classify(w, static_cast<uint8_t>(e - w));
         if (kind == kStopWord)
             return Kind::Stop;
-        if (kind == kAloneStop)
-            ++alone;
-        if (kind == kResumeWord)
-            resume = true;
-        if (kind == kNegation)
-            negated = true;
+        heard |= kind;
         w = e + 1;
     }
-    return all > 0 && alone == all ? Kind::Stop
-         : folded & kDamaged       ? Kind::Damaged
-         : all == 0                ? Kind::Empty
-         : negated                 ? Kind::Negated
-                                   : Kind::None;
+    resume = heard & kResumeWord;
+    return heard == kAloneStop ? Kind::Stop // every word one of those
+         : folded & kDamaged   ? Kind::Damaged
+         : heard == 0          ? Kind::Empty
+         : heard & kNegation   ? Kind::Negated
+                               : Kind::None;
 }
 
 // The edits between the food name and the closest run of the phrase's words, if it is within
