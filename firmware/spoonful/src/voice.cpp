@@ -363,9 +363,10 @@ __attribute__((noinline)) uint8_t score(const Heard &h, const char *food, uint8_
         nb = kMaxName; // a longer name is compared as far as a stored one goes
     if (nb > 0 && name[nb - 1] == ' ')
         --nb;
-    uint8_t letters = nb;
+    uint8_t letters = 0;
     for (uint8_t j = 0; j < nb; ++j)
-        letters = static_cast<uint8_t>(letters - (name[j] == ' '));
+        if (name[j] != ' ')
+            ++letters;
     const uint8_t bound = boundFor(letters);
     const uint8_t most = limit < bound ? limit : bound;
     uint8_t best = static_cast<uint8_t>(most + 1);
