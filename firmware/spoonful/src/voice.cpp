@@ -47,7 +47,7 @@
 //   ambiguous: the robot asks rather than guesses.
 //
 // Memory and time: no heap, no tables in SRAM (SF_FLASH). The folded phrase (63 bytes), 12
-// word starts and three 17-byte rows of the alignment are the stack; each food is only
+// word starts and three rows of the alignment (18 cells each) are the stack; each food is only
 // searched for a better score than the foods before it, and an alignment stops as soon as a
 // whole row is over the bound. Figures for the Uno: docs/figures.md.
 #include "codegen.h" // first: see codegen.h
@@ -66,6 +66,7 @@ constexpr uint8_t kMaxWords = 12;                 // words matched against foods
 constexpr uint8_t kMaxName = proto::kFoodNameMax; // longest food name, folded
 constexpr uint8_t kNoScore = 0xFF;
 constexpr uint8_t kNoCut = 0xFF; // align(): a table word, no plurals, no cut-short words
+constexpr uint8_t kCutDone = 0x40; // align(): past the first word (above any distance)
 
 // What decode() returns besides a folded character ('O' is "oe").
 constexpr uint8_t kSeparator = 0;
@@ -79,43 +80,51 @@ const char kLatin1[32] SF_FLASH = {
     'd', 'n', 'o', 'o', 'o', 'o', 'o', 0,   'o', 'u', 'u', 'u', 'u', 'y', 0,   's',
 };
 
-// The words with a meaning of their own, each after a tag byte: its class, plus kFuzzy when
-// one edit is allowed (for a stop word only at the same length: "stob", not "stops" or
-// "top"). Folded as the phrase is: "arrête" is "arrete", "detén" "deten", "continúa" is one
-// edit from "continue". The tags are octal escapes, which no letter can extend.
-enum : uint8_t { kPlain = 0, kStopWord, kAloneStop, kResumeWord, kNegation, kFuzzy = 8 };
+// The words with a meaning of their own, in groups after a tag byte: their class, plus kFuzzy
+// when one edit is allowed (for a stop word only at the same length: "stob", not "stops" or
+// "top"), plus kLonger when the word heard may also be one letter longer or shorter. Each class
+// is a bit of its own, so that read() gathers the classes of a phrase's words in one byte;
+// kPlain (none of them) is only returned. Each word starts with a capital, so one tag serves
+// a whole group. Folded as the phrase is: "arrête" is "arrete", "detén" "deten", "continúa" is
+// one edit from "continue". The tags are octal escapes below 'A', which no letter can extend.
+// No word is near one of another class, so the order of the groups decides nothing.
+enum : uint8_t {
+    kStopWord = 1, kAloneStop = 2, kResumeWord = 4, kNegation = 8, kClass = 15, kPlain = 64,
+    kFuzzy = 16, kLonger = 32
+};
 const char kWords[] SF_FLASH =
     // Stop anywhere: English, Spanish ("basta", "detente", "detén"), French ("arrête", "arrêtez").
-    "\11stop\1halt\1stopp\1basta\1detente\1deten\11arrete\1arretez\1halte"
+    "\21StopArrete\1HaltStoppBastaDetenteDetenArretezHalte"
     // Stop when they are the whole phrase.
-    "\2wait\2para\2alto\2espera\2attends"
+    "\2WaitParaAltoEsperaAttends"
     // Resume: "continue" covers Spanish "continúa" and French "continuez"; "reprends".
-    "\13resume\13continue\3sigue\13reprends"
+    "\64ResumeContinueReprends\4Sigue"
     // Negation.
-    "\4no\4not\4t\4dont\4without\4never\4sin\4ni\4nunca\4ne\4pas\4sans\4plus\4non\4jamais";
+    "\10NoNotTDontWithoutNeverSinNiNuncaNePasSansPlusNonJamais";
 constexpr uint8_t kMaxTableWord = 8;
 
-// The character at text[i], folded, and i moved past it: a lower-case letter or a digit,
-// 'O' for "oe", kSeparator, or kInvalid. i < length on entry.
-uint8_t decode(const char *text, uint8_t length, uint8_t &i)
+// The character at p, folded, and p moved past it: a lower-case letter or a digit, 'O' for
+// "oe", kSeparator, or kInvalid. p < end on entry.
+uint8_t decode(const char *&p, const char *end)
 {
-    const uint8_t b = static_cast<uint8_t>(text[i++]);
+    const uint8_t b = static_cast<uint8_t>(*p++);
     if (b < 0x80) {
-        if (b >= 'A' && b <= 'Z')
-            return static_cast<uint8_t>(b | 0x20);
-        return (b >= 'a' && b <= 'z') || (b >= '0' && b <= '9') ? b : kSeparator;
+        const uint8_t lower = static_cast<uint8_t>(b | 0x20); // only letters have case
+        if (lower >= 'a' && lower <= 'z')
+            return lower;
+        return b >= '0' && b <= '9' ? b : kSeparator;
     }
     // A lead byte and its continuation bytes: C2..DF one more, E0..EF two, F0..F4 three. (The
     // overlong three- and four-byte forms and encoded surrogates pass: they are well-formed
     // sequences no recogniser sends either, and read as separators.)
     uint8_t more = b >= 0xF0 ? 3 : b >= 0xE0 ? 2 : 1;
-    if (b < 0xC2 || b > 0xF4 || i + more > length)
+    if (b < 0xC2 || b > 0xF4 || end - p < more)
         return kInvalid;
-    const uint8_t t = static_cast<uint8_t>(text[i]);
+    const uint8_t t = static_cast<uint8_t>(*p);
     do {
-        if ((text[i] & 0xC0) != 0x80)
+        if ((*p & 0xC0) != 0x80)
             return kInvalid;
-        ++i;
+        ++p;
     } while (--more > 0);
     if (b == 0xC3)
         return t == 0xBF ? 'y' : sf_flash_byte(&kLatin1[t & 0x1F]);
@@ -139,22 +148,27 @@ uint8_t put(char *out, uint8_t n, uint8_t c)
 constexpr uint8_t kDamaged = 0x80;
 uint8_t fold(const char *text, uint8_t length, char *out)
 {
-    uint8_t n = 0, damaged = 0;
+    char *o = out;
+    uint8_t damaged = 0;
     bool gap = false;
-    for (uint8_t i = 0; i < length;) {
-        uint8_t c = decode(text, length, i);
+    for (const char *p = text, *const end = text + length; p < end;) {
+        uint8_t c = decode(p, end);
         if (c == kInvalid)
             damaged = kDamaged;
         if (c <= kInvalid) {
-            gap = n > 0;
+            gap = o != out;
             continue;
         }
         if (gap)
-            out[n++] = ' ';
+            *o++ = ' ';
         gap = false;
-        n = put(out, n, c);
+        if (c == 'O') {
+            *o++ = 'o';
+            c = 'e';
+        }
+        *o++ = static_cast<char>(c);
     }
-    return static_cast<uint8_t>(n | damaged);
+    return static_cast<uint8_t>((o - out) | damaged);
 }
 
 // The fewest edits from the folded name b (nb characters, kMaxName at most) to the folded
@@ -164,64 +178,82 @@ uint8_t fold(const char *text, uint8_t length, char *out)
 // when a whole row is over within (no later row's minimum is below it).
 uint8_t align(const char *t, uint8_t len, const char *b, uint8_t nb, uint8_t within, uint8_t cut)
 {
-    uint8_t rows[3][kMaxName + 1];
-    uint8_t *older = rows[0], *prev = rows[1], *row = rows[2]; // rows i - 2, i - 1, i
-    for (uint8_t j = 0; j <= nb; ++j)
-        prev[j] = j;
+    // The cells of one column of the three rows side by side: [0] row i, [1] row i - 1, [2]
+    // row i - 2. Each row shifts the older ones along as it is computed, so every cell a step
+    // reads is at a fixed distance from one pointer (cheap on the AVR). Column -1 is room
+    // for that pointer; column j is cells[j + 1].
+    uint8_t cells[kMaxName + 2][3];
+    uint8_t *c = cells[1];
+    for (uint8_t j = 0; j <= nb; ++j, c += 3)
+        *c = j;
     uint8_t best = static_cast<uint8_t>(within + 1);
-    bool first = true;
     char last = 0; // t[i - 2]; 0 matches nothing, as no folded text holds a NUL
     for (uint8_t i = 1; i <= len; ++i) {
         const char a = t[i - 1];
-        row[0] = i;
+        c = cells[1];
+        c[2] = c[1];
+        c[1] = c[0];
+        c[0] = i;
+        c = cells[0];
         uint8_t rowMin = i;
         char bLast = 0; // b[j - 2]
-        for (uint8_t j = 1; j <= nb; ++j) {
-            const char bj = b[j - 1];
+        const char *bp = b;
+        const uint8_t square = static_cast<uint8_t>(nb + 1 - i); // j at column i
+        uint8_t corner = 0xFF;                                   // row i, column i
+        for (uint8_t j = nb; j != 0; --j) {
+            const char bj = *bp++;
+            // c is column j - 2 (already shifted), c + 3 column j - 1, c + 6 column j.
+            const uint8_t up = c[6];
             // Neighbouring cells differ by at most one, so a matching character simply
             // carries the diagonal; otherwise the cheapest neighbour plus one edit.
-            uint8_t v = prev[j - 1];
+            uint8_t v = c[4];
             if (a != bj) {
-                if (prev[j] < v)
-                    v = prev[j];
-                if (row[j - 1] < v)
-                    v = row[j - 1];
-                if (a == bLast && last == bj && older[j - 2] < v)
-                    v = older[j - 2]; // the swap of two neighbours
+                if (up < v)
+                    v = up;
+                if (c[3] < v)
+                    v = c[3];
+                if (a == bLast && last == bj && c[2] < v)
+                    v = c[2]; // the swap of two neighbours
                 ++v;
             }
-            row[j] = v;
+            c[8] = c[7];
+            c[7] = up;
+            c[6] = v;
+            if (j == square)
+                corner = v;
             if (v < rowMin)
                 rowMin = v;
             bLast = bj;
+            c += 3;
         }
+        const uint8_t *end = c + 3; // column nb: rows i, i - 1, i - 2
         if (i == len || t[i] == ' ') { // a word ends here
-            uint8_t d = row[nb];
+            uint8_t d = end[0];
             if (cut != kNoCut) {
-                const char end = b[nb - 1];
-                if ((a == 's' || a == 'x') && end != a && last > ' ') {
-                    if (prev[nb] < d)
-                        d = prev[nb];
-                    if (a == 's' && last == 'e' && end != 'e' && i >= 3 && t[i - 3] != ' '
-                        && older[nb] < d)
-                        d = older[nb];
+                const char e = bLast; // b[nb - 1], after the loop
+                if ((a == 's' || a == 'x') && e != a && last > ' ') {
+                    if (end[1] < d)
+                        d = end[1];
+                    if (a == 's' && last == 'e' && e != 'e' && i >= 3 && t[i - 3] != ' '
+                        && end[2] < d)
+                        d = end[2];
                 }
-                if (first && i >= 4 && i < nb && row[i] <= 1 && t[0] == b[0] && t[1] == b[1]
-                    && t[2] == b[2] && cut < d)
-                    d = cut;
-                first = false;
+                if (cut < d && i >= 4 && i < nb && corner <= 1) {
+                    uint8_t same = 0; // letters the word and the name start with
+                    while (same < 3 && t[same] == b[same])
+                        ++same;
+                    if (same == 3)
+                        d = cut;
+                }
+                cut |= kCutDone; // only the first word may be cut short
             }
             if (d < best)
                 best = d;
         }
         // Done when no cell of this row is within, nor the last one's end: a plural's
         // candidate is read up to two rows later.
-        if (rowMin > within && prev[nb] > within)
+        if (rowMin > within && end[1] > within)
             break;
-        uint8_t *spare = older;
-        older = prev;
-        prev = row;
-        row = spare;
         last = a;
     }
     return best;
@@ -232,17 +264,23 @@ uint8_t classify(const char *word, uint8_t n)
 {
     char entry[kMaxTableWord];
     const char *p = kWords;
-    for (uint8_t tag = sf_flash_byte(p++); tag != 0;) {
-        uint8_t len = 0;
-        uint8_t c;
-        while ((c = sf_flash_byte(p++)) >= 'a')
-            entry[len++] = static_cast<char>(c);
-        const uint8_t edits = tag >> 3;
-        const uint8_t kind = tag & 7;
-        if (n <= len + edits && len <= n + edits && (kind != kStopWord || edits == 0 || n == len)
+    uint8_t c = sf_flash_byte(p++);
+    uint8_t edits = 0, kind = 0, slack = 0;
+    while (c != 0) {
+        if (c < 'A') { // a group's tag
+            edits = (c & kFuzzy) ? 1 : 0;
+            kind = c & kClass;
+            slack = c >= kLonger ? 1 : 0;
+            c = sf_flash_byte(p++);
+        }
+        char *e = entry;
+        do
+            *e++ = static_cast<char>(c | 0x20);
+        while ((c = sf_flash_byte(p++)) >= 'a');
+        const uint8_t len = static_cast<uint8_t>(e - entry);
+        if (static_cast<uint8_t>(n - len + slack) <= static_cast<uint8_t>(slack + slack)
             && align(word, n, entry, len, edits, kNoCut) <= edits)
             return kind;
-        tag = c;
     }
     return kPlain;
 }
@@ -260,9 +298,9 @@ bool isStopWord(const char *word, uint8_t n) { return classify(word, n) == kStop
 uint8_t foodName(const char *text, uint8_t length, char *out, uint8_t cap)
 {
     uint8_t n = 0;
-    for (uint8_t i = 0; i < length;) {
-        const char raw = text[i];
-        uint8_t c = decode(text, length, i);
+    for (const char *p = text, *const end = text + length; p < end;) {
+        const char raw = *p;
+        uint8_t c = decode(p, end);
         if (raw == ' ' || raw == '-')
             c = static_cast<uint8_t>(raw);
         else if (c <= '9') // a separator, a digit, or not UTF-8
@@ -287,27 +325,26 @@ struct Heard {
 // phrase to match against the foods (resume: it holds a resume word).
 Kind read(Heard &h, const char *phrase, uint8_t length, bool &resume)
 {
-    bool negated = false;
     const uint8_t folded = fold(phrase, length, h.text);
     h.n = folded & ~kDamaged;
-    uint8_t all = 0, alone = 0;
-    for (uint8_t s = 0; s < h.n; ++all) {
-        uint8_t e = s;
-        while (e < h.n && h.text[e] != ' ')
+    uint8_t heard = 0; // the classes of the words, kPlain included: 0 for no word at all
+    const char *const end = h.text + h.n;
+    for (const char *w = h.text; w < end;) {
+        const char *e = w;
+        while (e < end && *e != ' ')
             ++e;
-        const uint8_t kind = classify(h.text + s, static_cast<uint8_t>(e - s));
+        const uint8_t kind = classify(w, static_cast<uint8_t>(e - w));
         if (kind == kStopWord)
             return Kind::Stop;
-        alone = static_cast<uint8_t>(alone + (kind == kAloneStop));
-        resume = resume || kind == kResumeWord;
-        negated = negated || kind == kNegation;
-        s = static_cast<uint8_t>(e + 1);
+        heard |= kind;
+        w = e + 1;
     }
-    return all > 0 && alone == all ? Kind::Stop
-         : folded & kDamaged       ? Kind::Damaged
-         : all == 0                ? Kind::Empty
-         : negated                 ? Kind::Negated
-                                   : Kind::None;
+    resume = heard & kResumeWord;
+    return heard == kAloneStop ? Kind::Stop // every word one of those
+         : folded & kDamaged   ? Kind::Damaged
+         : heard == 0          ? Kind::Empty
+         : heard & kNegation   ? Kind::Negated
+                               : Kind::None;
 }
 
 // The edits between the food name and the closest run of the phrase's words, if it is within
@@ -326,9 +363,10 @@ __attribute__((noinline)) uint8_t score(const Heard &h, const char *food, uint8_
         nb = kMaxName; // a longer name is compared as far as a stored one goes
     if (nb > 0 && name[nb - 1] == ' ')
         --nb;
-    uint8_t letters = nb;
+    uint8_t letters = 0;
     for (uint8_t j = 0; j < nb; ++j)
-        letters = static_cast<uint8_t>(letters - (name[j] == ' '));
+        if (name[j] != ' ')
+            ++letters;
     const uint8_t bound = boundFor(letters);
     const uint8_t most = limit < bound ? limit : bound;
     uint8_t best = static_cast<uint8_t>(most + 1);
