@@ -52,8 +52,14 @@ __attribute__((noinline)) int32_t distance2(const Settings &s, const int16_t *po
 {
     const ArmHeights a = armHeights(s, pose);
     const int16_t c = scaledSin(m.tipReach, static_cast<int16_t>(pose[proto::Base] - mouthBase + 900));
-    const int32_t dz = static_cast<int32_t>(a.tip) - m.tip;
-    return static_cast<int32_t>(a.tipReach) * (static_cast<int32_t>(a.tipReach) - 2 * static_cast<int32_t>(c)) + dz * dz;
+    // Each product of two 16-bit factors, the Uno's cheapest multiplication; the sum in
+    // unsigned 32 bits, which wraps the way the result's bits need (the result itself fits).
+    const int16_t r = a.tipReach;
+    const uint16_t zm = static_cast<uint16_t>(m.tip), za = static_cast<uint16_t>(a.tip);
+    const uint16_t dz = static_cast<uint16_t>(a.tip < m.tip ? zm - za : za - zm); // |a.tip - m.tip|
+    const uint32_t rr = static_cast<uint32_t>(static_cast<int32_t>(r) * r);
+    const uint32_t rc = static_cast<uint32_t>(static_cast<int32_t>(r) * c);
+    return static_cast<int32_t>(rr - 2 * rc + static_cast<uint32_t>(dz) * dz);
 }
 
 } // namespace
