@@ -196,15 +196,17 @@ bool Robot::nod(NodKind kind, uint8_t bowl0, uint32_t now)
     const Settings &s = store_.settings();
     const int16_t *at = motion_.output();
     const uint8_t size = static_cast<uint8_t>(s.value(proto::Setting::Nod));
+    // Set first, though the nod may not start: they count only once nodKind_ is set (it is 0
+    // here), and the Uno then keeps fewer values across the checks.
+    nodSize_ = size;
+    nodAt_ = static_cast<uint16_t>(now);
+    nodFrom_[0] = at[proto::Base];
+    nodFrom_[1] = at[proto::WristPitch];
     // Never at the face, and only from stillness (no nod on top of a move).
     if (feeding_.state() != proto::State::Idle || motion_.moving() || nearMouth(s, at) ||
         !nodDirections(s, at, bowl0, kind, size, nodBase_, nodWrist_))
         return false;
     nodKind_ = static_cast<uint8_t>(static_cast<uint8_t>(kind) + 1);
-    nodSize_ = size;
-    nodAt_ = static_cast<uint16_t>(now);
-    nodFrom_[0] = at[proto::Base];
-    nodFrom_[1] = at[proto::WristPitch];
     return true;
 }
 
