@@ -19,16 +19,12 @@ const uint8_t kHump[17] SF_FLASH = {0, 2, 10, 21, 37, 57, 79, 103, 127, 152, 176
 
 // Per kind: ms per 1/32 of a hump, humps, and the base's and the wrist's share in halves of
 // the size. Selected: one 1.28 s nod, the base the whole size, the wrist half of it (peak
-// speed about 12 deg/s at 5 degrees). Serving: two 0.77 s nods, the wrist leading.
-struct Shape {
-    uint8_t stepMs, humps, baseShare, wristShare;
-};
-const Shape kShapes[2] SF_FLASH = {{40, 1, 2, 1}, {24, 2, 1, 2}};
-
-uint8_t shapeByte(NodKind kind, uint8_t field)
-{
-    return sf_flash_byte(reinterpret_cast<const uint8_t *>(&kShapes[static_cast<uint8_t>(kind)]) + field);
-}
+// speed about 12 deg/s at 5 degrees). Serving: two 0.77 s nods, the wrist leading. Worked
+// out from the kind (0 or 1) rather than read from a table: less of the Uno's flash.
+uint8_t stepMs(NodKind kind) { return static_cast<uint8_t>(40 - 16 * static_cast<uint8_t>(kind)); } // 40, 24
+uint8_t humps(NodKind kind) { return static_cast<uint8_t>(1 + static_cast<uint8_t>(kind)); }
+uint8_t baseShare(NodKind kind) { return static_cast<uint8_t>(2 - static_cast<uint8_t>(kind)); }
+uint8_t wristShare(NodKind kind) { return humps(kind); } // 1 and 2, as the humps
 
 __attribute__((noinline)) uint8_t hump(uint8_t i) { return sf_flash_byte(&kHump[i <= 16 ? i : 32 - i]); }
 
@@ -66,7 +62,7 @@ __attribute__((noinline)) int32_t distance2(const Settings &s, const int16_t *po
 
 uint16_t nodLength(NodKind kind)
 {
-    return static_cast<uint16_t>(shapeByte(kind, 0) * 32u * shapeByte(kind, 1));
+    return static_cast<uint16_t>(stepMs(kind) * 32u * humps(kind));
 }
 
 bool nodOffset(NodKind kind, uint16_t elapsedMs, uint8_t sizeDeg, int8_t baseSign, int8_t wristSign,
@@ -77,13 +73,13 @@ bool nodOffset(NodKind kind, uint16_t elapsedMs, uint8_t sizeDeg, int8_t baseSig
         return false;
     if (sizeDeg > kNodMaxDegrees)
         sizeDeg = kNodMaxDegrees;
-    const uint8_t step = shapeByte(kind, 0);
+    const uint8_t step = stepMs(kind);
     const uint16_t x = static_cast<uint16_t>(elapsedMs % (step * 32u)); // into this hump
     const uint8_t i = static_cast<uint8_t>(x / step), frac = static_cast<uint8_t>(x % step);
     const int16_t a = hump(i), b = hump(static_cast<uint8_t>(i + 1));
     const uint8_t v = static_cast<uint8_t>(a + (b - a) * frac / step);
-    out.base = amplitude(sizeDeg, shapeByte(kind, 2), v, baseSign);
-    out.wrist = amplitude(sizeDeg, shapeByte(kind, 3), v, wristSign);
+    out.base = amplitude(sizeDeg, baseShare(kind), v, baseSign);
+    out.wrist = amplitude(sizeDeg, wristShare(kind), v, wristSign);
     return true;
 }
 
@@ -110,7 +106,7 @@ bool nodDirections(const Settings &s, const int16_t pose[proto::kJoints], uint8_
     // whole nod checked at sixteen points of its way out (the way back retraces them): within
     // the limits, above the table and no nearer the mouth. Between two of them the joints move
     // at most 0.6 degree, too little for the tip to dip nearer in between.
-    const uint8_t baseShare = shapeByte(kind, 2), wristShare = shapeByte(kind, 3);
+    const uint8_t bShare = baseShare(kind), wShare = wristShare(kind);
     for (uint8_t t = 0; t < 5 && sizeDeg > 0; ++t) {
         const int8_t bs = t == 2 || t == 3 ? 0 : toward;
         const int8_t ws = t == 4 ? 0 : t & 1 ? static_cast<int8_t>(-down) : down;
@@ -119,9 +115,9 @@ bool nodDirections(const Settings &s, const int16_t pose[proto::kJoints], uint8_
         bool safe = true;
         for (uint8_t k = 1; k <= 16 && safe; ++k) {
             const uint8_t v = k == 16 ? 255 : static_cast<uint8_t>(k * 16);
-            p[proto::Base] = static_cast<int16_t>(pose[proto::Base] + amplitude(sizeDeg, baseShare, v, bs));
+            p[proto::Base] = static_cast<int16_t>(pose[proto::Base] + amplitude(sizeDeg, bShare, v, bs));
             p[proto::WristPitch] =
-                static_cast<int16_t>(pose[proto::WristPitch] + amplitude(sizeDeg, wristShare, v, ws));
+                static_cast<int16_t>(pose[proto::WristPitch] + amplitude(sizeDeg, wShare, v, ws));
             safe = validPose(p) && aboveTable(s, p) && distance2(s, p, mouth, mouthBase) >= here;
         }
         if (safe) {
