@@ -45,6 +45,13 @@ public:
                 uint8_t passBelow = 0);
     // Tracking move (jogging) towards target at degPerS.
     void track(const int16_t target[proto::kJoints], uint16_t degPerS);
+    // The same towards the present output with the base and the wrist pitch at these (a nod).
+    void trackBaseWrist(int16_t base, int16_t wristPitch, uint16_t degPerS)
+    {
+        track(out_, degPerS);
+        to_[proto::Base] = base;
+        to_[proto::WristPitch] = wristPitch;
+    }
     // Stop: the next frame repeats the one on the wire now, and nothing moves after it.
     // Also takes back a step that a safety check refused.
     void hold();

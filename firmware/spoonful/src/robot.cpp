@@ -233,11 +233,8 @@ __attribute__((noinline)) void Robot::nodFrame(uint32_t now)
             return;
         }
     }
-    int16_t to[proto::kJoints];
-    memcpy(to, motion_.output(), sizeof to);
-    to[proto::Base] = static_cast<int16_t>(nodFrom_[0] + o.base);
-    to[proto::WristPitch] = static_cast<int16_t>(nodFrom_[1] + o.wrist);
-    motion_.track(to, kNodTrackDegPerS);
+    motion_.trackBaseWrist(static_cast<int16_t>(nodFrom_[0] + o.base), static_cast<int16_t>(nodFrom_[1] + o.wrist),
+                           kNodTrackDegPerS);
 }
 
 // Out of line: inlined into the loop it cost 6 B more of the Uno's flash.
