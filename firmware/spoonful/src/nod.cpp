@@ -69,13 +69,15 @@ bool nodOffset(NodKind kind, uint16_t elapsedMs, uint8_t sizeDeg, int8_t baseSig
                NodOffset &out)
 {
     out.base = out.wrist = 0;
-    if (sizeDeg == 0 || elapsedMs >= nodLength(kind))
+    // One division: the 1/32 humps since the start (past nodLength() once over 32 per hump),
+    // this hump's the last five bits of it.
+    const uint8_t step = stepMs(kind);
+    const uint16_t steps = static_cast<uint16_t>(elapsedMs / step);
+    if (sizeDeg == 0 || steps >= 32u * humps(kind))
         return false;
     if (sizeDeg > kNodMaxDegrees)
         sizeDeg = kNodMaxDegrees;
-    const uint8_t step = stepMs(kind);
-    const uint16_t x = static_cast<uint16_t>(elapsedMs % (step * 32u)); // into this hump
-    const uint8_t i = static_cast<uint8_t>(x / step), frac = static_cast<uint8_t>(x % step);
+    const uint8_t i = static_cast<uint8_t>(steps & 31), frac = static_cast<uint8_t>(elapsedMs % step);
     const int16_t a = hump(i), b = hump(static_cast<uint8_t>(i + 1));
     const uint8_t v = static_cast<uint8_t>(a + (b - a) * frac / step);
     out.base = amplitude(sizeDeg, baseShare(kind), v, baseSign);
