@@ -32,12 +32,14 @@ int16_t sinTenths(int16_t a)
     }
     if (a > 900) // sin(a) = sin(180 - a)
         a = static_cast<int16_t>(1800 - a);
-    uint8_t whole = static_cast<uint8_t>(a / 10);
-    uint8_t frac = static_cast<uint8_t>(a - whole * 10);
+    // 0 <= a <= 900 here: unsigned, the quotient and the remainder of one division.
+    const uint16_t ua = static_cast<uint16_t>(a);
+    uint8_t whole = static_cast<uint8_t>(ua / 10);
+    uint8_t frac = static_cast<uint8_t>(ua % 10);
     int16_t v = sinTable(whole);
     if (frac != 0) {
-        int16_t step = static_cast<int16_t>(sinTable(static_cast<uint8_t>(whole + 1)) - v); // <= 286
-        v = static_cast<int16_t>(v + step * frac / 10);
+        uint16_t step = static_cast<uint16_t>(sinTable(static_cast<uint8_t>(whole + 1)) - v); // <= 286
+        v = static_cast<int16_t>(v + static_cast<uint16_t>(step * frac) / 10u);
     }
     return negative ? static_cast<int16_t>(-v) : v;
 }
