@@ -87,8 +87,9 @@ bool aboveTable(const Settings &s, const int16_t pose[proto::kJoints])
 }
 
 namespace {
-// Point k of kPathSamples along the straight joint-space path from a to b.
-void pathPoint(const int16_t *a, const int16_t *b, uint8_t k, int16_t *p)
+// Point k of kPathSamples along the straight joint-space path from a to b. Out of line: the
+// path's loop then counts k in 8 bits (2 B less of the Uno's flash).
+__attribute__((noinline)) void pathPoint(const int16_t *a, const int16_t *b, uint8_t k, int16_t *p)
 {
     for (uint8_t j = 0; j < proto::kJoints; ++j)
         p[j] = partWay(a[j], b[j], k, kPathSamples);
