@@ -109,9 +109,10 @@ bool nodDirections(const Settings &s, const int16_t pose[proto::kJoints], uint8_
     // the limits, above the table and no nearer the mouth. Between two of them the joints move
     // at most 0.6 degree, too little for the tip to dip nearer in between.
     const uint8_t bShare = baseShare(kind), wShare = wristShare(kind);
+    int8_t ws = static_cast<int8_t>(-down); // turned over before each try
     for (uint8_t t = 0; t < 5 && sizeDeg > 0; ++t) {
         const int8_t bs = t == 2 || t == 3 ? 0 : toward;
-        const int8_t ws = t == 4 ? 0 : t & 1 ? static_cast<int8_t>(-down) : down;
+        ws = t == 4 ? 0 : static_cast<int8_t>(-ws);
         int16_t p[proto::kJoints];
         memcpy(p, pose, sizeof p);
         bool safe = true;
