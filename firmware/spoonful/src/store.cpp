@@ -41,19 +41,16 @@ constexpr uint16_t kPayloadBytes = kPoseBytes + kValueBytes + kMaxBowls * kFoodB
 constexpr uint16_t kTotalBytes = kHeaderBytes + kPayloadBytes;
 static_assert(kFoodBytes == 17 && kPayloadBytes == 332, "layout v3: docs/eeprom.md");
 
-// The poses and then the values lie back to back in Settings (int16_t arrays: no padding), and
-// so in the image: one run of words, read and written with one index (50 B less of the Uno's
-// flash than picking the array for each word).
+// Settings holds the payload of layout v3 byte for byte: the poses, the values (int16_t arrays,
+// no padding, little-endian on the AVR and the host alike) and then the names, so the image is
+// read and written through the struct's own bytes (less of the Uno's flash than word by word).
 static_assert(offsetof(Settings, values) == offsetof(Settings, poses) + sizeof(Settings::poses),
               "the values follow the poses");
-const int16_t *words(const Settings &s)
-{
-    return reinterpret_cast<const int16_t *>(reinterpret_cast<const unsigned char *>(&s) + offsetof(Settings, poses));
-}
-int16_t *words(Settings &s) { return const_cast<int16_t *>(words(static_cast<const Settings &>(s))); }
-
-uint8_t lowByte(int16_t v) { return static_cast<uint8_t>(static_cast<uint16_t>(v) & 0xFF); }
-uint8_t highByte(int16_t v) { return static_cast<uint8_t>(static_cast<uint16_t>(v) >> 8); }
+static_assert(offsetof(Settings, poses) == 0 && offsetof(Settings, foods) == kPoseBytes + kValueBytes &&
+                  sizeof(Settings) == kPayloadBytes,
+              "Settings is the payload of layout v3");
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the image's words are little-endian");
+const uint8_t *bytes(const Settings &s) { return reinterpret_cast<const uint8_t *>(&s); }
 
 // CRC-16/CCITT-FALSE: polynomial 0x1021, initial 0xFFFF, no reflection, no final xor.
 // Bitwise rather than a 512-byte table: flash matters more than the microseconds here.
@@ -70,18 +67,14 @@ __attribute__((noinline)) uint16_t crcUpdate(uint16_t crc, uint8_t byte)
 // zeros after it, so the image does not depend on stale bytes behind a shorter name.
 uint8_t payloadByte(const Settings &s, uint16_t i)
 {
-    if (i < kPoseBytes + kValueBytes) {
-        // The poses, slot by slot, then the values.
-        const int16_t v = words(s)[i / 2];
-        return (i & 1) ? highByte(v) : lowByte(v);
+    constexpr uint16_t kFoodStart = kPoseBytes + kValueBytes;
+    if (i >= kFoodStart) {
+        const uint16_t at = static_cast<uint16_t>((i - kFoodStart) % kFoodBytes);
+        for (uint16_t c = static_cast<uint16_t>(i - at); c < i; ++c)
+            if (bytes(s)[c] == 0)
+                return 0;
     }
-    i = static_cast<uint16_t>(i - kPoseBytes - kValueBytes);
-    const char *name = s.foods[i / kFoodBytes];
-    uint16_t at = i % kFoodBytes;
-    for (uint16_t c = 0; c < at; ++c)
-        if (name[c] == 0)
-            return 0;
-    return static_cast<uint8_t>(name[at]);
+    return bytes(s)[i];
 }
 
 uint16_t payloadCrc(const Settings &s)
@@ -129,11 +122,12 @@ void update(Board &hal, uint16_t address, uint8_t value)
     hal.watchdogKick();
 }
 
-int16_t readWord(Board &hal, uint16_t address)
+// n bytes of the EEPROM from address on.
+void readBytes(Board &hal, void *to, uint16_t address, uint16_t n)
 {
-    uint16_t lo = hal.storeRead(address);
-    uint16_t hi = hal.storeRead(static_cast<uint16_t>(address + 1));
-    return static_cast<int16_t>(lo | (hi << 8));
+    uint8_t *p = static_cast<uint8_t *>(to);
+    while (n-- > 0)
+        *p++ = hal.storeRead(address++);
 }
 
 // What an image of an older layout holds: fewer values, shorter names; the poses sit where they
@@ -148,11 +142,10 @@ StoreStatus checkImage(Board &hal, Layout &l)
     if (hal.storeSize() < kTotalBytes)
         return StoreStatus::BadHeader; // this board cannot hold layout v2 at all
     uint8_t h[kHeaderBytes];
+    readBytes(hal, h, 0, kHeaderBytes);
     uint8_t all = 0xFF; // every header byte ANDed: 0xFF only if all are (a blank EEPROM)
-    for (uint8_t i = 0; i < kHeaderBytes; ++i) {
-        h[i] = hal.storeRead(i);
+    for (uint8_t i = 0; i < kHeaderBytes; ++i)
         all &= h[i];
-    }
     if (all == 0xFF)
         return StoreStatus::Blank;
     const uint8_t v = h[2];
@@ -178,13 +171,11 @@ StoreStatus checkImage(Board &hal, Layout &l)
 void readPayload(Board &hal, Settings &s, const Layout &l)
 {
     loadDefaultValues(s.values); // for the values an older layout did not have
-    uint16_t a = kHeaderBytes;
-    for (uint8_t i = 0; i < kPoseBytes / 2 + l.values; ++i, a = static_cast<uint16_t>(a + 2)) {
-        words(s)[i] = readWord(hal, a);
-    }
-    for (uint8_t b = 0; b < kMaxBowls; ++b)
-        for (uint8_t c = 0; c < kFoodBytes; ++c)
-            s.foods[b][c] = c < l.nameBytes ? static_cast<char>(hal.storeRead(a++)) : 0;
+    memset(s.foods, 0, sizeof s.foods); // and the name bytes
+    uint16_t n = static_cast<uint16_t>(kPoseBytes + 2 * l.values);
+    readBytes(hal, &s, kHeaderBytes, n);
+    for (uint8_t b = 0; b < kMaxBowls; ++b, n = static_cast<uint16_t>(n + l.nameBytes))
+        readBytes(hal, s.foods[b], static_cast<uint16_t>(kHeaderBytes + n), l.nameBytes);
 }
 
 } // namespace
@@ -242,8 +233,7 @@ void storeReadValues(Board &hal, int16_t values[kNumericSettings])
     // An image of an older layout holds the first kValuesV2; the rest take their defaults.
     const uint8_t n = hal.storeRead(kAddrVersion) == kLayoutVersion ? kNumericSettings : kValuesV2;
     loadDefaultValues(values);
-    for (uint8_t i = 0; i < n; ++i)
-        values[i] = readWord(hal, static_cast<uint16_t>(kHeaderBytes + kPoseBytes + 2 * i));
+    readBytes(hal, values, kHeaderBytes + kPoseBytes, static_cast<uint16_t>(2 * n));
 }
 
 uint16_t storeBytes() { return kTotalBytes; }
