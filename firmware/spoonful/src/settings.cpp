@@ -148,13 +148,14 @@ NameProblem foodNameProblem(const Settings &s, uint8_t bowl0, const char *name, 
         return NameProblem::CommandWord;
     if (heard == voice::Kind::Negated)
         return NameProblem::Negation;
-    for (uint8_t b = 0; b < kMaxBowls; ++b) {
+    const char *other = s.foods[0];
+    for (uint8_t b = 0; b < kMaxBowls; ++b, other += sizeof s.foods[0]) {
         if (b == bowl0)
             continue;
         uint8_t i = 0;
-        while (i < length && s.foods[b][i] == name[i])
+        while (i < length && other[i] == name[i])
             ++i;
-        if (i == length && s.foods[b][i] == 0)
+        if (i == length && other[i] == 0)
             return NameProblem::Duplicate;
     }
     return NameProblem::None;
@@ -168,11 +169,12 @@ bool validSettings(const Settings &s)
     for (uint8_t i = 0; i < proto::kNumericSettings; ++i)
         if (!validValue(static_cast<Setting>(i), s.values[i]))
             return false;
-    for (uint8_t b = 0; b < kMaxBowls; ++b) {
+    const char *name = s.foods[0];
+    for (uint8_t b = 0; b < kMaxBowls; ++b, name += sizeof s.foods[0]) {
         uint8_t length = 0;
-        while (length <= proto::kFoodNameMax && s.foods[b][length] != 0)
+        while (length <= proto::kFoodNameMax && name[length] != 0)
             ++length;
-        if (length > proto::kFoodNameMax || foodNameProblem(s, b, s.foods[b], length) != NameProblem::None)
+        if (length > proto::kFoodNameMax || foodNameProblem(s, b, name, length) != NameProblem::None)
             return false; // no NUL inside the array, or a name that voice could not order
     }
     return true;
