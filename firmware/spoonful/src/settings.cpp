@@ -84,9 +84,11 @@ void loadDefaults(Settings &s)
     loadDefaultValues(s.values);
 
     // Whole arrays, so the bytes after the NUL are zero and the stored image is canonical.
-    for (uint8_t b = 0; b < kMaxBowls; ++b)
+    char *name = s.foods[0];
+    const char *food = kDefaultFoods[0];
+    for (uint8_t b = 0; b < kMaxBowls; ++b, food += sizeof kDefaultFoods[0])
         for (uint8_t c = 0; c <= proto::kFoodNameMax; ++c)
-            s.foods[b][c] = c < 7 ? static_cast<char>(sf_flash_byte(&kDefaultFoods[b][c])) : 0;
+            *name++ = c < sizeof kDefaultFoods[0] ? static_cast<char>(sf_flash_byte(food + c)) : 0;
 }
 
 void loadDefaultValues(int16_t values[proto::kNumericSettings])
