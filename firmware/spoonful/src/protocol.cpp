@@ -48,9 +48,9 @@ const SettingRange kSettingRows[] SF_FLASH = {
 };
 static_assert(sizeof(kSettingRows) / sizeof(kSettingRows[0]) == kNumericSettings, "one row per numeric setting");
 
-const char kPhaseNames[kPhases][9] SF_FLASH = {"approach", "dip", "scoop", "lift"};
-const char kSlotRestName[] SF_FLASH = "rest";
-const char kSlotMouthName[] SF_FLASH = "mouth";
+// The slots' words: rest and mouth, then the phases that follow "bN." in BowlPhase order.
+const char kSlotWords[] SF_FLASH = "rest\0mouth\0approach\0dip\0scoop\0lift";
+constexpr uint8_t kFirstPhaseWord = 2;
 
 // The events' words in Event order, NUL-separated.
 const char kEventWords[] SF_FLASH = "boot\0ready\0store\0zx\0voice food\0voice stop\0voice resume\0"
@@ -138,6 +138,19 @@ const char *listEntry(const char *list, uint8_t i)
         }
     return list;
 }
+
+namespace {
+
+// The index of text among the first count entries of a NUL-separated list in flash, or -1.
+int8_t findEntry(const char *list, uint8_t count, const char *text, uint8_t length)
+{
+    for (uint8_t i = 0; i < count; ++i, list = listEntry(list, 1))
+        if (equalsFlash(text, length, list))
+            return static_cast<int8_t>(i);
+    return -1;
+}
+
+} // namespace
 
 const char *eventWord(Event e) { return listEntry(kEventWords, static_cast<uint8_t>(e)); }
 
@@ -232,29 +245,20 @@ bool isState(uint8_t c)
 
 int8_t parseSlot(const char *text, uint8_t length)
 {
-    if (equalsFlash(text, length, kSlotRestName))
-        return kSlotRest;
-    if (equalsFlash(text, length, kSlotMouthName))
-        return kSlotMouth;
     // bN.phase
-    if (length < 4 || lower(text[0]) != 'b' || text[2] != '.')
-        return -1;
-    if (text[1] < '1' || text[1] > '0' + kMaxBowls)
-        return -1;
-    uint8_t bowl0 = static_cast<uint8_t>(text[1] - '1');
-    for (uint8_t p = 0; p < kPhases; ++p)
-        if (equalsFlash(text + 3, static_cast<uint8_t>(length - 3), kPhaseNames[p]))
-            return static_cast<int8_t>(bowlSlot(bowl0, p));
-    return -1;
+    if (length >= 4 && lower(text[0]) == 'b' && text[2] == '.' && text[1] >= '1' && text[1] <= '0' + kMaxBowls) {
+        const int8_t p = findEntry(listEntry(kSlotWords, kFirstPhaseWord), kPhases, text + 3,
+                                   static_cast<uint8_t>(length - 3));
+        return p < 0 ? p : static_cast<int8_t>(bowlSlot(static_cast<uint8_t>(text[1] - '1'), static_cast<uint8_t>(p)));
+    }
+    return findEntry(kSlotWords, kFirstPhaseWord, text, length); // rest, mouth
 }
 
 // Out of line: inlined into "$P"'s reply it cost the Uno 8 B more flash.
 __attribute__((noinline)) uint8_t slotName(uint8_t slot, char *out)
 {
-    if (slot == kSlotRest)
-        return copyFlash(kSlotRestName, out);
-    if (slot == kSlotMouth)
-        return copyFlash(kSlotMouthName, out);
+    if (slot < kFirstPhaseWord)
+        return copyFlash(listEntry(kSlotWords, slot), out);
     if (slot >= kSlots) {
         out[0] = 0;
         return 0;
@@ -263,7 +267,7 @@ __attribute__((noinline)) uint8_t slotName(uint8_t slot, char *out)
     out[0] = 'b';
     out[1] = static_cast<char>('1' + i / kPhases);
     out[2] = '.';
-    return static_cast<uint8_t>(3 + copyFlash(kPhaseNames[i % kPhases], out + 3));
+    return static_cast<uint8_t>(3 + copyFlash(listEntry(kSlotWords, static_cast<uint8_t>(kFirstPhaseWord + i % kPhases)), out + 3));
 }
 
 SettingRange settingRange(Setting s)
@@ -278,14 +282,7 @@ SettingRange settingRange(Setting s)
     return r;
 }
 
-int8_t parseSettingName(const char *text, uint8_t length)
-{
-    const char *name = kSettingNames;
-    for (uint8_t i = 0; i < kSettings; ++i, name = listEntry(name, 1))
-        if (equalsFlash(text, length, name))
-            return static_cast<int8_t>(i);
-    return -1;
-}
+int8_t parseSettingName(const char *text, uint8_t length) { return findEntry(kSettingNames, kSettings, text, length); }
 
 uint8_t settingName(Setting s, char *out)
 {
