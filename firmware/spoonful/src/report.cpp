@@ -60,25 +60,25 @@ void Report::addDigits(uint16_t u)
     addChar(static_cast<char>('0' + u % 10));
 }
 
-void Report::addInt(int16_t v)
+// A negative number's '-'; returns the magnitude. Out of line: one body for addInt and addDeci
+// (12 B less of the Uno's flash than LTO's two copies).
+__attribute__((noinline)) uint16_t Report::addSign(int16_t v)
 {
     uint16_t u = static_cast<uint16_t>(v);
     if (v < 0) {
         addChar('-');
         u = static_cast<uint16_t>(-u);
     }
-    addDigits(u);
+    return u;
 }
+
+void Report::addInt(int16_t v) { addDigits(addSign(v)); }
 
 void Report::addDeci(int16_t tenths)
 {
     // As proto::formatDeci writes it ("-12.5", "90.0"), on top of addDigits: one number
     // printer in the Uno's flash instead of two.
-    uint16_t u = static_cast<uint16_t>(tenths);
-    if (tenths < 0) {
-        addChar('-');
-        u = static_cast<uint16_t>(-u);
-    }
+    const uint16_t u = addSign(tenths);
     addDigits(u / 10);
     addChar('.');
     addChar(static_cast<char>('0' + u % 10));

@@ -52,6 +52,7 @@ public:
 private:
     bool writeLine(uint16_t reserve);
     void addDigits(uint16_t u);
+    uint16_t addSign(int16_t v);
     void formatEvent(const Settings &s, Event e, uint8_t a, uint8_t b);
 
     Board *hal_ = nullptr;
