@@ -55,13 +55,15 @@ private:
     uint16_t addSign(int16_t v);
     void formatEvent(const Settings &s, Event e, uint8_t a, uint8_t b);
 
+    // The counters ahead of the buffers, where the AVR reaches them from the object's address
+    // in one instruction.
     Board *hal_ = nullptr;
-    char buf_[proto::kReplyMax] = {};
     uint8_t len_ = 0;
+    uint8_t head_ = 0, count_ = 0, lost_ = 0;
+    char buf_[proto::kReplyMax] = {};
     struct Queued { Event e; uint8_t a, b; };
     static constexpr uint8_t kQueue = 8;
     Queued queue_[kQueue] = {};
-    uint8_t head_ = 0, count_ = 0, lost_ = 0;
 };
 
 } // namespace spoonful
