@@ -57,9 +57,11 @@ public:
     }
 
 private:
-    Settings settings_ = {};
+    // The flags ahead of the settings: the AVR reaches them from the object's address in one
+    // instruction.
     StoreStatus status_ = StoreStatus::Ok;
     bool unsaved_ = false;
+    Settings settings_ = {};
 };
 
 } // namespace spoonful
