@@ -228,12 +228,21 @@ StoreStatus storeCheck(Board &hal)
     return checkImage(hal, l);
 }
 
+namespace {
+
+// Over the defaults: an image of an older layout holds the first kValuesV2 only.
+void readValues(Board &hal, int16_t values[kNumericSettings])
+{
+    const uint8_t n = hal.storeRead(kAddrVersion) == kLayoutVersion ? kNumericSettings : kValuesV2;
+    readBytes(hal, values, kHeaderBytes + kPoseBytes, static_cast<uint16_t>(2 * n));
+}
+
+} // namespace
+
 void storeReadValues(Board &hal, int16_t values[kNumericSettings])
 {
-    // An image of an older layout holds the first kValuesV2; the rest take their defaults.
-    const uint8_t n = hal.storeRead(kAddrVersion) == kLayoutVersion ? kNumericSettings : kValuesV2;
     loadDefaultValues(values);
-    readBytes(hal, values, kHeaderBytes + kPoseBytes, static_cast<uint16_t>(2 * n));
+    readValues(hal, values);
 }
 
 uint16_t storeBytes() { return kTotalBytes; }
@@ -274,10 +283,9 @@ bool SettingsStore::keepsAbove(Board &hal, bool fromStore, const int16_t *arm)
     int16_t *values = settings_.values;
     int16_t kept[kNumericSettings];
     memcpy(kept, values, sizeof kept);
+    loadDefaultValues(values);
     if (fromStore)
-        storeReadValues(hal, values);
-    else
-        loadDefaultValues(values);
+        readValues(hal, values);
     bool above = aboveTable(settings_, arm);
     memcpy(values, kept, sizeof kept);
     return above;
