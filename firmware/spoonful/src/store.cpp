@@ -131,9 +131,11 @@ void readBytes(Board &hal, void *to, uint16_t address, uint16_t n)
 }
 
 // What an image of an older layout holds: fewer values, shorter names; the poses sit where they
-// always did.
+// always did. With the header it was read from (in the caller's frame: checkImage() then needs
+// none of its own).
 struct Layout {
     uint8_t values, nameBytes;
+    uint8_t header[kHeaderBytes];
 };
 
 // The image's header and CRC, and its layout.
@@ -141,7 +143,7 @@ StoreStatus checkImage(Board &hal, Layout &l)
 {
     if (hal.storeSize() < kTotalBytes)
         return StoreStatus::BadHeader; // this board cannot hold layout v2 at all
-    uint8_t h[kHeaderBytes];
+    uint8_t *h = l.header;
     readBytes(hal, h, 0, kHeaderBytes);
     uint8_t all = 0xFF; // every header byte ANDed: 0xFF only if all are (a blank EEPROM)
     for (uint8_t i = 0; i < kHeaderBytes; ++i)
