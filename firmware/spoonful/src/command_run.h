@@ -21,9 +21,12 @@ private:
     proto::Error run(const Parsed &p);
     proto::Error setting(const Parsed &p); // commands_settings.cpp
     proto::Error pose(const Parsed &p);    // commands_settings.cpp
-    proto::Error jog(const Parsed &p);
+    // Static, so that no pointer to a run leaves the dispatch: LTO then keeps its robot as the
+    // constant address it is, where the calls it leaves out of line would have it read from the
+    // stack.
+    static proto::Error jog(Robot &r, uint32_t now, const Parsed &p);
     proto::Error unlock(const Parsed &p);
-    proto::Error resume();
+    static proto::Error resume(Robot &r, uint32_t now);
     bool needsCode(const Parsed &p, char c) const;
     proto::Error version();
     proto::Error status();

@@ -63,7 +63,7 @@ void CommandRun::voice(const LineInput::Line &line)
     if (m.kind == voice::Kind::Stop)
         r_.stop(now_);
     else if (m.kind == voice::Kind::Resume)
-        e = resume();
+        e = resume(r_, now_);
     else if (m.kind == voice::Kind::Food)
         e = r_.feeding().feed(m.food, now_);
     r_.report().reply(e);
@@ -92,7 +92,7 @@ Error CommandRun::run(const Parsed &p)
     if (n.n > 2 || p.assign)
         return setting(p);
     if (n.n == 2) // the only two-letter command
-        return c == cmd(proto::kCmdJog) && lower(n.p[1]) == cmd(proto::kCmdJogPoseSecond) ? jog(p)
+        return c == cmd(proto::kCmdJog) && lower(n.p[1]) == cmd(proto::kCmdJogPoseSecond) ? jog(r_, now_, p)
                                                                                    : Error::UnknownCommand;
     // One switch on the letter, and one check for the commands that take no arguments: the
     // cheapest dispatch in the Uno's flash.
@@ -110,11 +110,11 @@ Error CommandRun::run(const Parsed &p)
     case cmd(proto::kCmdVersion): return version();
     case cmd(proto::kCmdStatus): return status();
     case cmd(proto::kCmdPose): return pose(p);
-    case cmd(proto::kCmdJog): return jog(p);
+    case cmd(proto::kCmdJog): return jog(r_, now_, p);
     case cmd(proto::kCmdStop):
         r_.stop(now_);
         return Error::None;
-    case cmd(proto::kCmdResume): return resume();
+    case cmd(proto::kCmdResume): return resume(r_, now_);
     case cmd(proto::kCmdHome): return f.home(now_);
     case cmd(proto::kCmdUnlock): return unlock(p);
     case cmd(proto::kCmdTelemetry): {
@@ -175,11 +175,11 @@ Error CommandRun::notEditable() const
 }
 
 // "$R" and a resume word alike.
-Error CommandRun::resume()
+Error CommandRun::resume(Robot &r, uint32_t now)
 {
-    Error e = r_.feeding().resume(now_);
+    Error e = r.feeding().resume(now);
     if (e == Error::None)
-        r_.report().event(Event::Resume);
+        r.report().event(Event::Resume);
     return e;
 }
 
@@ -252,11 +252,11 @@ Error CommandRun::status()
     return Error::None;
 }
 
-Error CommandRun::jog(const Parsed &p)
+Error CommandRun::jog(Robot &r, uint32_t now, const Parsed &p)
 {
     int16_t target[proto::kJoints];
-    FeedingCycle &f = r_.feeding();
-    const int16_t *base = f.state() == proto::State::Jogging ? f.jogTarget() : r_.motion().output();
+    FeedingCycle &f = r.feeding();
+    const int16_t *base = f.state() == proto::State::Jogging ? f.jogTarget() : r.motion().output();
     memcpy(target, base, sizeof target);
     if (p.name.n == 2) { // $JP a1..a6
         if (p.count != proto::kJoints || !parsePose(p.args, target))
@@ -273,7 +273,7 @@ Error CommandRun::jog(const Parsed &p)
     }
     if (!validPose(target))
         return Error::OutOfRange;
-    return f.jog(target, now_);
+    return f.jog(target, now);
 }
 
 } // namespace spoonful
