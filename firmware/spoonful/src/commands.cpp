@@ -91,9 +91,8 @@ Error CommandRun::run(const Parsed &p)
         return Error::Locked;
     if (n.n > 2 || p.assign)
         return setting(p);
-    if (n.n == 2) // the only two-letter command
-        return c == cmd(proto::kCmdJog) && lower(n.p[1]) == cmd(proto::kCmdJogPoseSecond) ? jog(r_, now_, p)
-                                                                                   : Error::UnknownCommand;
+    if (n.n == 2 && !(c == cmd(proto::kCmdJog) && lower(n.p[1]) == cmd(proto::kCmdJogPoseSecond)))
+        return Error::UnknownCommand; // "$JP" is the only two-letter command: the switch's jog
     // One switch on the letter, and one check for the commands that take no arguments: the
     // cheapest dispatch in the Uno's flash.
     switch (c) {
