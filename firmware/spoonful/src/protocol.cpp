@@ -254,8 +254,7 @@ int8_t parseSlot(const char *text, uint8_t length)
     return findEntry(kSlotWords, kFirstPhaseWord, text, length); // rest, mouth
 }
 
-// Out of line: inlined into "$P"'s reply it cost the Uno 8 B more flash.
-__attribute__((noinline)) uint8_t slotName(uint8_t slot, char *out)
+uint8_t slotName(uint8_t slot, char *out)
 {
     if (slot < kFirstPhaseWord)
         return copyFlash(listEntry(kSlotWords, slot), out);

@@ -270,8 +270,7 @@ bool SettingsStore::save(Board &hal)
     return true;
 }
 
-// Out of line: inlined into "$L" it cost the Uno 8 B more flash.
-__attribute__((noinline)) StoreStatus SettingsStore::load(Board &hal)
+StoreStatus SettingsStore::load(Board &hal)
 {
     status_ = storeLoad(hal, settings_);
     unsaved_ = false;
