@@ -29,9 +29,8 @@ Error CommandRun::setting(const Parsed &p)
     if (!p.assign) {
         if (p.count != 0)
             return Error::Malformed;
-        char name[proto::kSettingNameSize + 1];
         out.start(proto::kCommandStart);
-        out.addRam(name, proto::settingName(which, name));
+        out.add(proto::settingWord(which));
         out.addChar(proto::kAssign);
         if (food)
             out.addRam(s.foods[bowl], proto::kFoodNameMax);

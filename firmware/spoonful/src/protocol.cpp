@@ -283,10 +283,9 @@ SettingRange settingRange(Setting s)
 
 int8_t parseSettingName(const char *text, uint8_t length) { return findEntry(kSettingNames, kSettings, text, length); }
 
-uint8_t settingName(Setting s, char *out)
-{
-    return copyFlash(listEntry(kSettingNames, static_cast<uint8_t>(s)), out);
-}
+const char *settingWord(Setting s) { return listEntry(kSettingNames, static_cast<uint8_t>(s)); }
+
+uint8_t settingName(Setting s, char *out) { return copyFlash(settingWord(s), out); }
 
 } // namespace proto
 } // namespace spoonful

@@ -230,6 +230,7 @@ SettingRange settingRange(Setting s);                  // numeric settings only
 int8_t parseSettingName(const char *text, uint8_t length); // -1 if unknown
 constexpr uint8_t kSettingNameSize = 9; // the longest setting name ("presence") with its NUL
 uint8_t settingName(Setting s, char *out);             // NUL-terminated, kSettingNameSize bytes
+const char *settingWord(Setting s);                    // the same name, in flash on the AVR
 
 // Events: pushed lines "[word args]", one per Event, in this order. What follows the word is
 // the event's EventArgs; a and b are the arguments Report::event() was given.
