@@ -281,6 +281,14 @@ SettingRange settingRange(Setting s)
     return r;
 }
 
+int16_t settingDefault(Setting s) { return static_cast<int16_t>(sf_flash_word(&kSettingRows[static_cast<uint8_t>(s)].def)); }
+
+bool settingAccepts(Setting s, int16_t v)
+{
+    const SettingRange *row = &kSettingRows[static_cast<uint8_t>(s)];
+    return v >= static_cast<int16_t>(sf_flash_word(&row->min)) && v <= static_cast<int16_t>(sf_flash_word(&row->max));
+}
+
 int8_t parseSettingName(const char *text, uint8_t length) { return findEntry(kSettingNames, kSettings, text, length); }
 
 const char *settingWord(Setting s) { return listEntry(kSettingNames, static_cast<uint8_t>(s)); }

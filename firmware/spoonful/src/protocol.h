@@ -227,6 +227,8 @@ struct SettingRange {
     int16_t min, max, def;
 };
 SettingRange settingRange(Setting s);                  // numeric settings only
+int16_t settingDefault(Setting s);                     // its def alone (one read of the Uno's flash)
+bool settingAccepts(Setting s, int16_t v);             // min <= v <= max, without reading def
 int8_t parseSettingName(const char *text, uint8_t length); // -1 if unknown
 constexpr uint8_t kSettingNameSize = 9; // the longest setting name ("presence") with its NUL
 uint8_t settingName(Setting s, char *out);             // NUL-terminated, kSettingNameSize bytes

@@ -94,7 +94,7 @@ void loadDefaults(Settings &s)
 void loadDefaultValues(int16_t values[proto::kNumericSettings])
 {
     for (uint8_t i = 0; i < proto::kNumericSettings; ++i)
-        values[i] = proto::settingRange(static_cast<Setting>(i)).def;
+        values[i] = proto::settingDefault(static_cast<Setting>(i));
 }
 
 bool validPose(const int16_t pose[proto::kJoints])
@@ -111,8 +111,7 @@ bool validValue(Setting s, int16_t value)
         return false; // food names are text, and anything past them is no setting
     if (isDirection(s))
         return value == -1 || value == 1; // 0 would flatten a joint to one angle
-    proto::SettingRange r = proto::settingRange(s);
-    return value >= r.min && value <= r.max;
+    return proto::settingAccepts(s, value);
 }
 
 bool validValue(Setting s, int32_t value)
