@@ -86,12 +86,16 @@ Error CommandRun::pose(const Parsed &p)
     SettingsStore &store = r_.store();
     Settings &s = store.edit();
     if (p.count == 1) {
-        char name[proto::kSlotNameSize];
         Report &out = r_.report();
         out.start(proto::kCommandStart);
         out.addChar(proto::kCmdPose);
         out.addChar(' ');
-        out.addRam(name, proto::slotName(static_cast<uint8_t>(slot), name));
+        if (slot >= proto::bowlSlot(0, 0)) { // "bN." and the phase, as proto::slotName() has it
+            out.addChar('b');
+            out.addChar(static_cast<char>('1' + (slot - proto::bowlSlot(0, 0)) / proto::kPhases));
+            out.addChar('.');
+        }
+        out.add(proto::slotWord(static_cast<uint8_t>(slot)));
         for (uint8_t j = 0; j < proto::kJoints; ++j) {
             out.addChar(' ');
             out.addDeci(s.pose(static_cast<uint8_t>(slot))[j]);

@@ -254,19 +254,26 @@ int8_t parseSlot(const char *text, uint8_t length)
     return findEntry(kSlotWords, kFirstPhaseWord, text, length); // rest, mouth
 }
 
+const char *slotWord(uint8_t slot)
+{
+    if (slot >= kFirstPhaseWord)
+        slot = static_cast<uint8_t>(kFirstPhaseWord + (slot - 2) % kPhases);
+    return listEntry(kSlotWords, slot);
+}
+
 uint8_t slotName(uint8_t slot, char *out)
 {
-    if (slot < kFirstPhaseWord)
-        return copyFlash(listEntry(kSlotWords, slot), out);
     if (slot >= kSlots) {
         out[0] = 0;
         return 0;
     }
-    uint8_t i = static_cast<uint8_t>(slot - 2);
-    out[0] = 'b';
-    out[1] = static_cast<char>('1' + i / kPhases);
-    out[2] = '.';
-    return static_cast<uint8_t>(3 + copyFlash(listEntry(kSlotWords, static_cast<uint8_t>(kFirstPhaseWord + i % kPhases)), out + 3));
+    uint8_t n = 0;
+    if (slot >= kFirstPhaseWord) {
+        out[n++] = 'b';
+        out[n++] = static_cast<char>('1' + (slot - 2) / kPhases);
+        out[n++] = '.';
+    }
+    return static_cast<uint8_t>(n + copyFlash(slotWord(slot), out + n));
 }
 
 SettingRange settingRange(Setting s)

@@ -177,6 +177,8 @@ int8_t parseSlot(const char *text, uint8_t length);
 constexpr uint8_t kSlotNameSize = 12;
 // Writes the slot's name (NUL-terminated) into out (kSlotNameSize bytes); returns its length.
 uint8_t slotName(uint8_t slot, char *out);
+// The word of a slot's name in flash: "rest", "mouth", or the phase after "bN." ("approach").
+const char *slotWord(uint8_t slot);
 
 // Telemetry, pushed kTelemetryDefaultHz times a second after "$T 20":
 //   '<' state flags j1 j2 j3 j4 j5 j6 z '\n'   (18 bytes)
