@@ -2,8 +2,9 @@
 // order, read-back check.
 //
 // docs/eeprom.md describes the layout and why the writes come in the order they do. The image is
-// produced and parsed byte by byte, field by field: no buffer (the Uno's SRAM is 2 KB) and no
-// dependence on how a compiler pads the Settings struct (the host and the AVR differ).
+// produced and parsed byte by byte, with no buffer (the Uno's SRAM is 2 KB): the payload of
+// layout v3 is the Settings struct's own bytes, which the static_asserts below hold to it on
+// every compiler (no padding, little-endian words).
 #include "codegen.h" // first: see codegen.h
 #include "store.h"
 #include "kinematics.h"
