@@ -177,6 +177,8 @@ int8_t parseSlot(const char *text, uint8_t length);
 constexpr uint8_t kSlotNameSize = 12;
 // Writes the slot's name (NUL-terminated) into out (kSlotNameSize bytes); returns its length.
 uint8_t slotName(uint8_t slot, char *out);
+// The word of a slot's name in flash: "rest", "mouth", or the phase after "bN." ("approach").
+const char *slotWord(uint8_t slot);
 
 // Telemetry, pushed kTelemetryDefaultHz times a second after "$T 20":
 //   '<' state flags j1 j2 j3 j4 j5 j6 z '\n'   (18 bytes)
@@ -227,9 +229,12 @@ struct SettingRange {
     int16_t min, max, def;
 };
 SettingRange settingRange(Setting s);                  // numeric settings only
+int16_t settingDefault(Setting s);                     // its def alone (one read of the Uno's flash)
+bool settingAccepts(Setting s, int16_t v);             // min <= v <= max, without reading def
 int8_t parseSettingName(const char *text, uint8_t length); // -1 if unknown
 constexpr uint8_t kSettingNameSize = 9; // the longest setting name ("presence") with its NUL
 uint8_t settingName(Setting s, char *out);             // NUL-terminated, kSettingNameSize bytes
+const char *settingWord(Setting s);                    // the same name, in flash on the AVR
 
 // Events: pushed lines "[word args]", one per Event, in this order. What follows the word is
 // the event's EventArgs; a and b are the arguments Report::event() was given.

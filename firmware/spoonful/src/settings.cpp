@@ -84,15 +84,17 @@ void loadDefaults(Settings &s)
     loadDefaultValues(s.values);
 
     // Whole arrays, so the bytes after the NUL are zero and the stored image is canonical.
-    for (uint8_t b = 0; b < kMaxBowls; ++b)
+    char *name = s.foods[0];
+    const char *food = kDefaultFoods[0];
+    for (uint8_t b = 0; b < kMaxBowls; ++b, food += sizeof kDefaultFoods[0])
         for (uint8_t c = 0; c <= proto::kFoodNameMax; ++c)
-            s.foods[b][c] = c < 7 ? static_cast<char>(sf_flash_byte(&kDefaultFoods[b][c])) : 0;
+            *name++ = c < sizeof kDefaultFoods[0] ? static_cast<char>(sf_flash_byte(food + c)) : 0;
 }
 
 void loadDefaultValues(int16_t values[proto::kNumericSettings])
 {
     for (uint8_t i = 0; i < proto::kNumericSettings; ++i)
-        values[i] = proto::settingRange(static_cast<Setting>(i)).def;
+        values[i] = proto::settingDefault(static_cast<Setting>(i));
 }
 
 bool validPose(const int16_t pose[proto::kJoints])
@@ -109,8 +111,7 @@ bool validValue(Setting s, int16_t value)
         return false; // food names are text, and anything past them is no setting
     if (isDirection(s))
         return value == -1 || value == 1; // 0 would flatten a joint to one angle
-    proto::SettingRange r = proto::settingRange(s);
-    return value >= r.min && value <= r.max;
+    return proto::settingAccepts(s, value);
 }
 
 bool validValue(Setting s, int32_t value)
@@ -148,13 +149,14 @@ NameProblem foodNameProblem(const Settings &s, uint8_t bowl0, const char *name, 
         return NameProblem::CommandWord;
     if (heard == voice::Kind::Negated)
         return NameProblem::Negation;
-    for (uint8_t b = 0; b < kMaxBowls; ++b) {
+    const char *other = s.foods[0];
+    for (uint8_t b = 0; b < kMaxBowls; ++b, other += sizeof s.foods[0]) {
         if (b == bowl0)
             continue;
         uint8_t i = 0;
-        while (i < length && s.foods[b][i] == name[i])
+        while (i < length && other[i] == name[i])
             ++i;
-        if (i == length && s.foods[b][i] == 0)
+        if (i == length && other[i] == 0)
             return NameProblem::Duplicate;
     }
     return NameProblem::None;
@@ -168,11 +170,12 @@ bool validSettings(const Settings &s)
     for (uint8_t i = 0; i < proto::kNumericSettings; ++i)
         if (!validValue(static_cast<Setting>(i), s.values[i]))
             return false;
-    for (uint8_t b = 0; b < kMaxBowls; ++b) {
+    const char *name = s.foods[0];
+    for (uint8_t b = 0; b < kMaxBowls; ++b, name += sizeof s.foods[0]) {
         uint8_t length = 0;
-        while (length <= proto::kFoodNameMax && s.foods[b][length] != 0)
+        while (length <= proto::kFoodNameMax && name[length] != 0)
             ++length;
-        if (length > proto::kFoodNameMax || foodNameProblem(s, b, s.foods[b], length) != NameProblem::None)
+        if (length > proto::kFoodNameMax || foodNameProblem(s, b, name, length) != NameProblem::None)
             return false; // no NUL inside the array, or a name that voice could not order
     }
     return true;
