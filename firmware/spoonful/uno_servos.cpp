@@ -29,35 +29,40 @@ constexpr uint8_t kMaskD = servoMaskD();
 
 constexpr uint8_t bitB(uint8_t j) { return onPortB(kServoPin[j]) ? portBit(kServoPin[j]) : 0; }
 constexpr uint8_t bitD(uint8_t j) { return onPortD(kServoPin[j]) ? portBit(kServoPin[j]) : 0; }
-const uint8_t kBitB[kServoCount] PROGMEM = {bitB(0), bitB(1), bitB(2), bitB(3), bitB(4), bitB(5)};
-const uint8_t kBitD[kServoCount] PROGMEM = {bitD(0), bitD(1), bitD(2), bitD(3), bitD(4), bitD(5)};
+// The port bits each channel raises, B then D; the last row, for a silent channel or none, none.
+const uint8_t kBits[kServoCount + 1][2] PROGMEM = {{bitB(0), bitD(0)}, {bitB(1), bitD(1)},
+    {bitB(2), bitD(2)}, {bitB(3), bitD(3)}, {bitB(4), bitD(4)}, {bitB(5), bitD(5)}, {0, 0}};
 
 // Written by the main loop with interrupts off, read by the frame-start interrupt.
 volatile uint16_t pendingWidth[kServoCount];
 volatile uint8_t pendingActive; // bit j: joint j has been set
-volatile uint16_t frames;
-volatile uint32_t frameMs; // the time at the start of this frame: the robot's clock (servoMillis)
+// Frames started since servosBegin(), 20 ms each: the robot's clock (servoMillis), and in its
+// low half (the AVR is little-endian) the frame count servoFrames() reports.
+union FrameCount {
+    uint32_t all;
+    uint16_t low;
+};
+volatile FrameCount frames;
 
 // Interrupt-only state.
 uint16_t width[kServoCount];
 uint8_t activeLeft; // the active bits of the channels not yet prepared, next one in bit 0
-uint8_t slot;
-uint16_t edge;        // compare value of the next edge
-uint8_t nextB, nextD; // port bits to raise at the next edge
+// The slot of the next edge and the port bits to raise there sit in the chip's general-purpose
+// I/O registers, which the interrupts reach with one-word in and out instructions rather than
+// the two-word lds and sts of RAM. Nothing else in the firmware uses them.
+volatile uint8_t &slot = GPIOR0;
+volatile uint8_t &nextB = GPIOR1;
+volatile uint8_t &nextD = GPIOR2;
 
 // The port bits for the rise at slot s (none past the last channel or for a silent one).
 // Inlined, so that the interrupts call nothing and save only the registers they use.
 inline __attribute__((always_inline)) void prepare(uint8_t s)
 {
     const uint8_t left = activeLeft;
-    if (s < kServoCount && (left & 1)) {
-        nextB = pgm_read_byte(&kBitB[s]);
-        nextD = pgm_read_byte(&kBitD[s]);
-    } else {
-        nextB = 0;
-        nextD = 0;
-    }
-    activeLeft = static_cast<uint8_t>(left >> 1);
+    const uint8_t *bits = kBits[(left & 1) ? s : kServoCount];
+    nextB = pgm_read_byte(bits);
+    nextD = pgm_read_byte(bits + 1);
+    activeLeft = static_cast<uint8_t>(left / 2u);
 }
 
 } // namespace
@@ -106,7 +111,7 @@ uint16_t servoFrames()
 {
     const uint8_t sreg = SREG;
     cli();
-    const uint16_t n = frames;
+    const uint16_t n = frames.low;
     SREG = sreg;
     return n;
 }
@@ -117,11 +122,13 @@ uint32_t servoMillis()
 {
     const uint8_t sreg = SREG;
     cli();
-    uint32_t ms = frameMs;
+    uint32_t f = frames.all;
     uint16_t t = TCNT1;
     if ((TIFR1 & _BV(OCF1A)) && t < kFrameTicks / 2)
         t = static_cast<uint16_t>(t + kFrameTicks); // below 60000: 16 bits
     SREG = sreg;
+    __asm__ __volatile__("" : "+r"(f)); // the multiplication after interrupts are back on
+    uint32_t ms = f * 20;
     // At most 29 subtractions: fewer bytes than a call of the division, and no registers to save.
     for (; t >= 2000; t = static_cast<uint16_t>(t - 2000))
         ++ms;
@@ -152,12 +159,13 @@ ISR(TIMER1_COMPA_vect)
     uint8_t *to = reinterpret_cast<uint8_t *>(width);
     for (uint8_t n = sizeof width; n != 0; --n)
         *to++ = *from++;
-    activeLeft = pendingActive;
-    frames = static_cast<uint16_t>(frames + 1);
-    frameMs = frameMs + 20;
+    // prepare(0) with the first channel's bits as the constants they are.
+    const uint8_t active = pendingActive;
+    activeLeft = static_cast<uint8_t>(active / 2u);
+    nextB = (active & 1) ? bitB(0) : 0;
+    nextD = (active & 1) ? bitD(0) : 0;
+    frames.all = frames.all + 1;
     slot = 0;
-    prepare(0);
-    edge = kLeadTicks;
     OCR1B = kLeadTicks;
 }
 
@@ -168,13 +176,14 @@ ISR(TIMER1_COMPB_vect)
     PORTD = static_cast<uint8_t>((PORTD & ~kMaskD) | nextD);
     const uint8_t s = slot;
     if (s < kServoCount) {
-        edge = static_cast<uint16_t>(edge + width[s]);
-        OCR1B = edge;
+        // The compare value of this edge is the one OCR1B holds (reading it back uses no
+        // temporary register: datasheet, 16-bit registers).
+        OCR1B = static_cast<uint16_t>(OCR1B + width[s]);
         slot = static_cast<uint8_t>(s + 1);
         prepare(static_cast<uint8_t>(s + 1));
-    } else {
-        OCR1B = kIdle; // all low until the next frame
     }
+    // After the last fall OCR1B keeps its value, which the count has passed: the timer meets
+    // it again only after the next frame's start, which sets the first edge of that frame.
 }
 
 } // namespace uno
