@@ -54,35 +54,37 @@ ISR(USART_RX_vect)
     // The status belongs to the byte in UDR0 and must be read before it.
     const uint8_t status = UCSR0A;
     const uint8_t b = UDR0;
-    uint8_t lost = (status & _BV(DOR0)) ? 1 : 0; // one or more bytes were lost before this one
+    uint8_t lost = 0;
+    if (status & _BV(DOR0)) {
+        // One or more bytes were lost before this one, and they may have been ordinary bytes
+        // (a lost real-time byte cannot be told apart: treating it as ordinary only refuses one
+        // more line).
+        lost = 1;
+        rxLossPending = true;
+    }
+    uint8_t head = rxHead;
     if (spoonful::proto::isRealtime(b)) {
-        if (status & _BV(DOR0))
-            rxLossPending = true; // what was lost may have been ordinary bytes
-        const uint8_t head = rxHead;
         if (b == spoonful::proto::kRtReset && static_cast<uint8_t>(head - rxTail) < kRxSize) {
             // Its place in the stream, so that what came before it is dropped with it. With
             // no room, everything in the ring came before it: the drain takes it all.
             rxRing[head & (kRxSize - 1)] = kResetMark;
             rxHead = static_cast<uint8_t>(head + 1);
         }
+        const uint8_t rt = rtHead;
         if (rtStopHeld) {
             ++lost; // nothing may overtake the held STOP
-        } else if (static_cast<uint8_t>(rtHead - rtTail) < kRtSize) {
-            const uint8_t head = rtHead;
-            rtQueue[head & (kRtSize - 1)] = b;
-            rtHead = static_cast<uint8_t>(head + 1);
+        } else if (static_cast<uint8_t>(rt - rtTail) < kRtSize) {
+            rtQueue[rt & (kRtSize - 1)] = b;
+            rtHead = static_cast<uint8_t>(rt + 1);
         } else if (b == spoonful::proto::kRtStop) {
             rtStopHeld = true; // kept, not lost
         } else {
             ++lost;
         }
     } else {
-        // A hardware overrun lost ordinary bytes just before this one (a lost real-time byte
-        // cannot be told apart: treating it as ordinary only refuses one more line).
-        bool markFirst = rxLossPending || (status & _BV(DOR0));
-        uint8_t head = rxHead;
-        const uint8_t free = static_cast<uint8_t>(kRxSize - static_cast<uint8_t>(head - rxTail));
-        if (free >= (markFirst ? 2 : 1)) {
+        // The loss is marked in the ring ahead of the next ordinary byte that fits.
+        const bool markFirst = rxLossPending;
+        if (static_cast<uint8_t>(head - rxTail + markFirst) < kRxSize) { // room for both
             if (markFirst) {
                 rxRing[head & (kRxSize - 1)] = kLostMark;
                 head = static_cast<uint8_t>(head + 1);
@@ -92,11 +94,10 @@ ISR(USART_RX_vect)
             rxLossPending = false;
         } else {
             ++lost;
-            rxLossPending = true; // the mark goes in ahead of the next byte that fits
+            rxLossPending = true;
         }
     }
-    if (lost)
-        overruns = static_cast<uint16_t>(overruns + lost);
+    overruns = static_cast<uint16_t>(overruns + lost);
 }
 
 ISR(USART_UDRE_vect)
