@@ -46,9 +46,9 @@ void powerSet(uint8_t newLevel)
 {
     if (newLevel == level)
         return;
-    // The division (some 200 cycles) is done before interrupts go off, and the barrier keeps
-    // avr-gcc from moving it after cli() (see servoSet): inside, it held back the first servo
-    // edge of every frame of the ramp by up to 15 us, a twitch of 1.5 degrees.
+    // The high time is worked out before interrupts go off, and the barrier keeps avr-gcc from
+    // moving it after cli() (see servoSet): inside, the division it once was held back the
+    // first servo edge of every frame of the ramp by up to 15 us, a twitch of 1.5 degrees.
     uint8_t high = powerHighTicks(newLevel);
     __asm__ __volatile__("" : "+r"(high));
     const uint8_t sreg = SREG;

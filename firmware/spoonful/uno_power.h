@@ -22,13 +22,30 @@ uint8_t powerLevel();
 constexpr uint8_t kPowerPeriodTicks = 250;
 constexpr uint8_t kPowerMinHigh = 4;
 constexpr uint8_t kPowerMaxHigh = kPowerPeriodTicks - 5;
-constexpr uint8_t powerHighTicks(uint8_t level)
+// The nearest tick to level * 250 / 255, clamped to those bounds.
+constexpr uint8_t powerHighTicksExact(uint8_t level)
 {
     return static_cast<uint8_t>(
         (static_cast<uint16_t>(level) * kPowerPeriodTicks + 127) / 255 < kPowerMinHigh ? kPowerMinHigh
         : (static_cast<uint16_t>(level) * kPowerPeriodTicks + 127) / 255 > kPowerMaxHigh ? kPowerMaxHigh
         : (static_cast<uint16_t>(level) * kPowerPeriodTicks + 127) / 255);
 }
+constexpr uint8_t powerClamp(uint8_t ticks)
+{
+    return ticks < kPowerMinHigh ? kPowerMinHigh : ticks > kPowerMaxHigh ? kPowerMaxHigh : ticks;
+}
+// The same by a multiplication and the high byte, without the division (some 200 cycles and
+// 20 B of flash): equal for every level between 0 and 255, which are not PWM (checked below).
+constexpr uint8_t powerHighTicks(uint8_t level)
+{
+    return powerClamp(static_cast<uint8_t>((static_cast<uint16_t>(level) * 251u + 125u) >> 8));
+}
+constexpr bool powerTicksAgree(uint8_t level = 1)
+{
+    return level == 255 || (powerHighTicks(level) == powerHighTicksExact(level)
+                            && powerTicksAgree(static_cast<uint8_t>(level + 1)));
+}
+static_assert(powerTicksAgree(), "the high time is the nearest tick to level/255 of the period");
 static_assert(powerHighTicks(1) == kPowerMinHigh && powerHighTicks(128) == 125
                   && powerHighTicks(254) == kPowerMaxHigh,
               "duty about level/255");
