@@ -147,7 +147,8 @@ uint8_t uartRealtime()
 
 uint16_t uartTxFree()
 {
-    return static_cast<uint16_t>(kTxSize - static_cast<uint8_t>(txHead - txTail));
+    // In 8 bits: the ring holds at most kTxSize (128) bytes.
+    return static_cast<uint8_t>(kTxSize - static_cast<uint8_t>(txHead - txTail));
 }
 
 void uartWrite(const uint8_t *data, uint8_t length)
