@@ -73,10 +73,13 @@ __attribute__((noinline)) void servosBegin()
     PORTD &= static_cast<uint8_t>(~kMaskD);
     DDRB |= kMaskB; // driven low rather than floating, so a powered servo sees no noise
     DDRD |= kMaskD;
-    for (uint8_t j = 0; j < kServoCount; ++j)
-        pendingWidth[j] = servoTicks(900);
-    pendingActive = 0;
-    activeLeft = 0;
+    // Silent channels keep their slots at 90 degrees' width. pendingActive and activeLeft are
+    // zero from start-up (.bss): no channel pulses until its first servoSet().
+    volatile uint16_t *w = pendingWidth;
+    uint8_t n = kServoCount;
+    __asm__("" : "+r"(n)); // a loop, not six copies of its body (14 B less)
+    for (; n != 0; --n)
+        *w++ = servoTicks(900);
     TIMSK1 = 0;
     TCCR1B = 0;                     // stop while configuring (the core set up 8-bit PWM)
     TCCR1A = 0;                     // no hardware output on OC1A/OC1B (D9/D10): we drive them
