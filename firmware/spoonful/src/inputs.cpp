@@ -60,8 +60,9 @@ void Inputs::poll(const InputSettings &s, const InputPass &p)
 void Inputs::switchPass(const InputSettings &s, const InputPass &p, uint16_t now)
 {
     const uint8_t n = s.switches < 2 ? s.switches : 2;
-    for (uint8_t i = 0; i < n; ++i) {
-        Contact::Sample r = contact_[i].sample(((p.closed >> i) & 1) != 0, now, s.debounceMs, s.holdMs);
+    uint8_t closed = p.closed; // switch i's contact in bit 0 on pass i
+    for (uint8_t i = 0; i < n; ++i, closed = static_cast<uint8_t>(closed / 2u)) {
+        Contact::Sample r = contact_[i].sample((closed & 1) != 0, now, s.debounceMs, s.holdMs);
         if (r.bounces)
             push(InputKind::Bounce, i, r.bounces);
         switch (r.change) {
