@@ -64,7 +64,7 @@ void powerSet(uint8_t newLevel)
         if (level == 0 || level == 255) {
             // Start a fresh period now, in its high phase.
             OCR2A = kPowerPeriodTicks - 1;
-            OCR2B = highTicks;
+            OCR2B = high;
             TCNT2 = 0;
             TCCR2A = _BV(WGM21); // mode 2: CTC, TOP = OCR2A
             TIFR2 = _BV(OCF2A) | _BV(OCF2B) | _BV(TOV2);
