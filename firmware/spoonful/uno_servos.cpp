@@ -47,12 +47,12 @@ volatile FrameCount frames;
 // Interrupt-only state.
 uint16_t width[kServoCount];
 uint8_t activeLeft; // the active bits of the channels not yet prepared, next one in bit 0
-// The slot of the next edge and the port bits to raise there sit in the chip's general-purpose
-// I/O registers, which the interrupts reach with one-word in and out instructions rather than
-// the two-word lds and sts of RAM. Nothing else in the firmware uses them.
-volatile uint8_t &slot = GPIOR0;
-volatile uint8_t &nextB = GPIOR1;
-volatile uint8_t &nextD = GPIOR2;
+// The slot of the next edge and the port B bits to raise there sit in two of the chip's
+// general-purpose I/O registers, which the interrupts reach with one-word in and out
+// instructions rather than the two-word lds and sts of RAM (GPIOR0 is the UART driver's).
+volatile uint8_t &slot = GPIOR1;
+volatile uint8_t &nextB = GPIOR2;
+uint8_t nextD; // port D bits to raise at the next edge
 
 // The port bits for the rise at slot s (none past the last channel or for a silent one).
 // Inlined, so that the interrupts call nothing and save only the registers they use.

@@ -27,11 +27,18 @@ volatile uint8_t rxRing[kRxSize];
 volatile uint8_t rxHead, rxTail;   // head: the interrupt, tail: the main loop
 volatile uint8_t rtQueue[kRtSize];
 volatile uint8_t rtHead, rtTail;
-volatile bool rtStopHeld;          // a STOP found the queue full; delivered after it drains
 volatile uint8_t txRing[kTxSize];
 volatile uint8_t txHead, txTail;   // head: the main loop, tail: the interrupt
 volatile uint16_t overruns;        // written by the interrupt only
-volatile bool rxLossPending;       // ordinary bytes were lost; the mark is not in the ring yet
+// Two flags in bits of GPIOR0, a general-purpose I/O register whose bits the AVR sets, clears
+// and tests with single instructions (sbi, cbi, sbis, sbic): shorter than bytes of RAM, and the
+// main loop clearing one cannot undo the interrupt's change of the other. Nothing else uses it.
+constexpr uint8_t kLossPending = _BV(0); // ordinary bytes were lost; the mark is not in the ring yet
+constexpr uint8_t kStopHeld = _BV(1);    // a STOP found the queue full; delivered after it drains
+volatile uint8_t &flags = GPIOR0;
+inline bool flag(uint8_t f) { return (flags & f) != 0; }
+inline void setFlag(uint8_t f) { flags |= f; }
+inline void clearFlag(uint8_t f) { flags &= static_cast<uint8_t>(~f); }
 
 // In-ring marks for "bytes were lost here" and "a RESET came here": real-time codes never
 // enter the ring as data.
@@ -60,7 +67,7 @@ ISR(USART_RX_vect)
         // (a lost real-time byte cannot be told apart: treating it as ordinary only refuses one
         // more line).
         lost = 1;
-        rxLossPending = true;
+        setFlag(kLossPending);
     }
     uint8_t head = rxHead;
     if (spoonful::proto::isRealtime(b)) {
@@ -71,19 +78,19 @@ ISR(USART_RX_vect)
             rxHead = static_cast<uint8_t>(head + 1);
         }
         const uint8_t rt = rtHead;
-        if (rtStopHeld) {
+        if (flag(kStopHeld)) {
             ++lost; // nothing may overtake the held STOP
         } else if (static_cast<uint8_t>(rt - rtTail) < kRtSize) {
             rtQueue[rt & (kRtSize - 1)] = b;
             rtHead = static_cast<uint8_t>(rt + 1);
         } else if (b == spoonful::proto::kRtStop) {
-            rtStopHeld = true; // kept, not lost
+            setFlag(kStopHeld); // kept, not lost
         } else {
             ++lost;
         }
     } else {
         // The loss is marked in the ring ahead of the next ordinary byte that fits.
-        const bool markFirst = rxLossPending;
+        const bool markFirst = flag(kLossPending);
         if (static_cast<uint8_t>(head - rxTail + markFirst) < kRxSize) { // room for both
             if (markFirst) {
                 rxRing[head & (kRxSize - 1)] = kLostMark;
@@ -91,10 +98,10 @@ ISR(USART_RX_vect)
             }
             rxRing[head & (kRxSize - 1)] = b;
             rxHead = static_cast<uint8_t>(head + 1);
-            rxLossPending = false;
+            clearFlag(kLossPending);
         } else {
             ++lost;
-            rxLossPending = true;
+            setFlag(kLossPending);
         }
     }
     overruns = static_cast<uint16_t>(overruns + lost);
@@ -119,8 +126,8 @@ int16_t uartRead()
         // now, before a pause could end the damaged line as if it were whole.
         const uint8_t sreg = SREG;
         cli();
-        const bool pending = rxLossPending;
-        rxLossPending = false;
+        const bool pending = flag(kLossPending);
+        clearFlag(kLossPending);
         SREG = sreg;
         return pending ? spoonful::Hal::kLostBytes : -1;
     }
@@ -137,9 +144,9 @@ uint8_t uartRealtime()
         rtTail = static_cast<uint8_t>(tail + 1);
         return b;
     }
-    if (rtStopHeld) {
+    if (flag(kStopHeld)) {
         // The queue is empty, so everything that arrived before the STOP has been delivered.
-        rtStopHeld = false;
+        clearFlag(kStopHeld);
         return spoonful::proto::kRtStop;
     }
     return 0;
