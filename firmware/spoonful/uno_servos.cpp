@@ -138,15 +138,13 @@ uint32_t servoMillis()
     return ms;
 }
 
+// Called by the watchdog interrupt, with interrupts off: nothing can come between the writes.
 void servosHalt()
 {
-    const uint8_t sreg = SREG;
-    cli();
     TIMSK1 = 0;
     TCCR1B = 0;
     PORTB &= static_cast<uint8_t>(~kMaskB);
     PORTD &= static_cast<uint8_t>(~kMaskD);
-    SREG = sreg;
 }
 
 // Frame start: TCNT1 has just wrapped to 0.

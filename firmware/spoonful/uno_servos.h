@@ -21,7 +21,7 @@ uint16_t servoFrames();                              // frames started since ser
 // Milliseconds since servosBegin(), from the frames and Timer1's count: the robot's clock, so
 // that no other timer (nor its interrupt every millisecond) is needed.
 uint32_t servoMillis();
-void servosHalt();                                   // pins low and timer stopped, at once
+void servosHalt(); // pins low and timer stopped, at once; with interrupts off (the watchdog's)
 
 // Pulse width in 0.5 us ticks: 544 us at 0 degrees to 2400 us at 180.0 degrees.
 constexpr uint16_t kServoMinTicks = 1088;
