@@ -62,7 +62,7 @@ inline __attribute__((always_inline)) void prepare(uint8_t s)
     const uint8_t *bits = kBits[(left & 1) ? s : kServoCount];
     nextB = pgm_read_byte(bits);
     nextD = pgm_read_byte(bits + 1);
-    activeLeft = static_cast<uint8_t>(left / 2u);
+    activeLeft = static_cast<uint8_t>(left / 2u); // left >> 1 came out as a 16-bit shift
 }
 
 } // namespace
@@ -77,7 +77,7 @@ __attribute__((noinline)) void servosBegin()
     // zero from start-up (.bss): no channel pulses until its first servoSet().
     volatile uint16_t *w = pendingWidth;
     uint8_t n = kServoCount;
-    __asm__("" : "+r"(n)); // a loop, not six copies of its body (14 B less)
+    __asm__("" : "+r"(n)); // a loop, not six copies of its body (8 B less)
     for (; n != 0; --n)
         *w++ = servoTicks(900);
     TIMSK1 = 0;
