@@ -46,9 +46,9 @@ void powerSet(uint8_t newLevel)
 {
     if (newLevel == level)
         return;
-    // The division (some 200 cycles) is done before interrupts go off, and the barrier keeps
-    // avr-gcc from moving it after cli() (see servoSet): inside, it held back the first servo
-    // edge of every frame of the ramp by up to 15 us, a twitch of 1.5 degrees.
+    // The high time is worked out before interrupts go off, and the barrier keeps avr-gcc from
+    // moving it after cli() (see servoSet): inside, the division it once was held back the
+    // first servo edge of every frame of the ramp by up to 15 us, a twitch of 1.5 degrees.
     uint8_t high = powerHighTicks(newLevel);
     __asm__ __volatile__("" : "+r"(high));
     const uint8_t sreg = SREG;
@@ -64,7 +64,7 @@ void powerSet(uint8_t newLevel)
         if (level == 0 || level == 255) {
             // Start a fresh period now, in its high phase.
             OCR2A = kPowerPeriodTicks - 1;
-            OCR2B = highTicks;
+            OCR2B = high;
             TCNT2 = 0;
             TCCR2A = _BV(WGM21); // mode 2: CTC, TOP = OCR2A
             TIFR2 = _BV(OCF2A) | _BV(OCF2B) | _BV(TOV2);

@@ -27,11 +27,18 @@ volatile uint8_t rxRing[kRxSize];
 volatile uint8_t rxHead, rxTail;   // head: the interrupt, tail: the main loop
 volatile uint8_t rtQueue[kRtSize];
 volatile uint8_t rtHead, rtTail;
-volatile bool rtStopHeld;          // a STOP found the queue full; delivered after it drains
 volatile uint8_t txRing[kTxSize];
 volatile uint8_t txHead, txTail;   // head: the main loop, tail: the interrupt
 volatile uint16_t overruns;        // written by the interrupt only
-volatile bool rxLossPending;       // ordinary bytes were lost; the mark is not in the ring yet
+// Two flags in bits of GPIOR0, a general-purpose I/O register whose bits the AVR sets, clears
+// and tests with single instructions (sbi, cbi, sbis, sbic): shorter than bytes of RAM, and the
+// main loop clearing one cannot undo the interrupt's change of the other. Nothing else uses it.
+constexpr uint8_t kLossPending = _BV(0); // ordinary bytes were lost; the mark is not in the ring yet
+constexpr uint8_t kStopHeld = _BV(1);    // a STOP found the queue full; delivered after it drains
+volatile uint8_t &flags = GPIOR0;
+inline bool flag(uint8_t f) { return (flags & f) != 0; }
+inline void setFlag(uint8_t f) { flags |= f; }
+inline void clearFlag(uint8_t f) { flags &= static_cast<uint8_t>(~f); }
 
 // In-ring marks for "bytes were lost here" and "a RESET came here": real-time codes never
 // enter the ring as data.
@@ -54,49 +61,50 @@ ISR(USART_RX_vect)
     // The status belongs to the byte in UDR0 and must be read before it.
     const uint8_t status = UCSR0A;
     const uint8_t b = UDR0;
-    uint8_t lost = (status & _BV(DOR0)) ? 1 : 0; // one or more bytes were lost before this one
+    uint8_t lost = 0;
+    if (status & _BV(DOR0)) {
+        // One or more bytes were lost before this one, and they may have been ordinary bytes
+        // (a lost real-time byte cannot be told apart: treating it as ordinary only refuses one
+        // more line).
+        lost = 1;
+        setFlag(kLossPending);
+    }
+    uint8_t head = rxHead;
     if (spoonful::proto::isRealtime(b)) {
-        if (status & _BV(DOR0))
-            rxLossPending = true; // what was lost may have been ordinary bytes
-        const uint8_t head = rxHead;
         if (b == spoonful::proto::kRtReset && static_cast<uint8_t>(head - rxTail) < kRxSize) {
             // Its place in the stream, so that what came before it is dropped with it. With
             // no room, everything in the ring came before it: the drain takes it all.
             rxRing[head & (kRxSize - 1)] = kResetMark;
             rxHead = static_cast<uint8_t>(head + 1);
         }
-        if (rtStopHeld) {
+        const uint8_t rt = rtHead;
+        if (flag(kStopHeld)) {
             ++lost; // nothing may overtake the held STOP
-        } else if (static_cast<uint8_t>(rtHead - rtTail) < kRtSize) {
-            const uint8_t head = rtHead;
-            rtQueue[head & (kRtSize - 1)] = b;
-            rtHead = static_cast<uint8_t>(head + 1);
+        } else if (static_cast<uint8_t>(rt - rtTail) < kRtSize) {
+            rtQueue[rt & (kRtSize - 1)] = b;
+            rtHead = static_cast<uint8_t>(rt + 1);
         } else if (b == spoonful::proto::kRtStop) {
-            rtStopHeld = true; // kept, not lost
+            setFlag(kStopHeld); // kept, not lost
         } else {
             ++lost;
         }
     } else {
-        // A hardware overrun lost ordinary bytes just before this one (a lost real-time byte
-        // cannot be told apart: treating it as ordinary only refuses one more line).
-        bool markFirst = rxLossPending || (status & _BV(DOR0));
-        uint8_t head = rxHead;
-        const uint8_t free = static_cast<uint8_t>(kRxSize - static_cast<uint8_t>(head - rxTail));
-        if (free >= (markFirst ? 2 : 1)) {
+        // The loss is marked in the ring ahead of the next ordinary byte that fits.
+        const bool markFirst = flag(kLossPending);
+        if (static_cast<uint8_t>(head - rxTail + markFirst) < kRxSize) { // room for both
             if (markFirst) {
                 rxRing[head & (kRxSize - 1)] = kLostMark;
                 head = static_cast<uint8_t>(head + 1);
             }
             rxRing[head & (kRxSize - 1)] = b;
             rxHead = static_cast<uint8_t>(head + 1);
-            rxLossPending = false;
+            clearFlag(kLossPending);
         } else {
             ++lost;
-            rxLossPending = true; // the mark goes in ahead of the next byte that fits
+            setFlag(kLossPending);
         }
     }
-    if (lost)
-        overruns = static_cast<uint16_t>(overruns + lost);
+    overruns = static_cast<uint16_t>(overruns + lost);
 }
 
 ISR(USART_UDRE_vect)
@@ -118,8 +126,8 @@ int16_t uartRead()
         // now, before a pause could end the damaged line as if it were whole.
         const uint8_t sreg = SREG;
         cli();
-        const bool pending = rxLossPending;
-        rxLossPending = false;
+        const bool pending = flag(kLossPending);
+        clearFlag(kLossPending);
         SREG = sreg;
         return pending ? spoonful::Hal::kLostBytes : -1;
     }
@@ -136,9 +144,9 @@ uint8_t uartRealtime()
         rtTail = static_cast<uint8_t>(tail + 1);
         return b;
     }
-    if (rtStopHeld) {
+    if (flag(kStopHeld)) {
         // The queue is empty, so everything that arrived before the STOP has been delivered.
-        rtStopHeld = false;
+        clearFlag(kStopHeld);
         return spoonful::proto::kRtStop;
     }
     return 0;
@@ -146,7 +154,8 @@ uint8_t uartRealtime()
 
 uint16_t uartTxFree()
 {
-    return static_cast<uint16_t>(kTxSize - static_cast<uint8_t>(txHead - txTail));
+    // In 8 bits: the ring holds at most kTxSize (128) bytes.
+    return static_cast<uint8_t>(kTxSize - static_cast<uint8_t>(txHead - txTail));
 }
 
 void uartWrite(const uint8_t *data, uint8_t length)
