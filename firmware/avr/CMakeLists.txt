@@ -1,7 +1,6 @@
 # The Uno image as a test: build.sh compiles the sketch folder the way the Arduino IDE does
 # (Debian's gcc-avr, avr-libc, arduino-core-avr) and fails when the image is over budget
-# (flash 25000 bytes while the last of the inputs are won back, the aim 24000; static SRAM
-# 1400 bytes).
+# (flash 24000 bytes, static SRAM 1400 bytes).
 # A machine without the AVR toolchain gets a test that fails and says what to install: the
 # image's size is never silently left unchecked.
 find_program(SPOONFUL_AVR_GXX avr-g++)

@@ -13,13 +13,11 @@
 # for the sketch's own files. Warnings go to stderr; stdout gets exactly two lines:
 #   flash: N bytes (of 32256)
 #   static SRAM: N bytes (of 2048)
-# It fails on a compiler error, or when flash > 25000 or static SRAM > 1400 bytes (the
-# project's budgets: room for growth, and for the stack). The flash budget the project aims for
-# is 24000; the limit stands at 24600, just above the image (24,592 B), while the last of the
-# switches, gestures and nod (about 3.9 KB once wired in) are won back: nothing may grow
-# meanwhile, and each step that wins bytes lowers it. The sources carry the code generation
-# options that pay (src/codegen.h), since the flags here are the IDE's and stay as they are.
-# docs/figures.md says where the bytes went, where they were won back and where the rest is.
+# It fails on a compiler error, or when flash > 24000 or static SRAM > 1400 bytes (the
+# project's budgets: room for growth, and for the stack; the image is 23,280 B, 1,016 B). The
+# sources carry the code generation options that pay (src/codegen.h), since the flags here
+# are the IDE's and stay as they are. docs/figures.md says where the bytes went and where they
+# were won back.
 # The chip itself holds 32,256 B beside the bootloader.
 #
 # Environment (all optional): SPOONFUL_SKETCH (sketch folder, default ../spoonful),
@@ -33,7 +31,7 @@ out=${1:-${TMPDIR:-/tmp}/spoonful-uno}
 core_root=${ARDUINO_AVR:-/usr/share/arduino/hardware/arduino/avr}
 cxxstd=${SPOONFUL_CXXSTD:-gnu++14}
 read -r -a extra_defines <<< "${SPOONFUL_DEFINES:-}"
-flash_limit=24600 # the aim is 24000: see above
+flash_limit=24000
 sram_limit=1400
 
 die() { echo "build.sh: $*" >&2; exit 1; }
