@@ -36,7 +36,7 @@ void stopTimer()
 void powerBegin()
 {
     stopTimer();
-    TCCR2A = 0; // the core had set up PWM on OC2A/OC2B (D11/D3, two servo pins): off
+    TCCR2A = 0; // no PWM on OC2A/OC2B (D11/D3, two servo pins), whatever ran before set
     PORTB &= static_cast<uint8_t>(~kBit);
     DDRB |= kBit;
     level = 0;

@@ -81,7 +81,7 @@ __attribute__((noinline)) void servosBegin()
     for (; n != 0; --n)
         *w++ = servoTicks(900);
     TIMSK1 = 0;
-    TCCR1B = 0;                     // stop while configuring (the core set up 8-bit PWM)
+    TCCR1B = 0;                     // stop while configuring, whatever ran before set
     TCCR1A = 0;                     // no hardware output on OC1A/OC1B (D9/D10): we drive them
     TCNT1 = 0;
     OCR1A = kFrameTicks - 1;        // TOP

@@ -90,9 +90,9 @@ Error CommandRun::pose(const Parsed &p)
         out.start(proto::kCommandStart);
         out.addChar(proto::kCmdPose);
         out.addChar(' ');
-        if (slot >= proto::bowlSlot(0, 0)) { // "bN." and the phase, as proto::slotName() has it
+        if (slot >= proto::kFirstBowlSlot) { // "bN." and the phase, as proto::slotName() has it
             out.addChar('b');
-            out.addChar(static_cast<char>('1' + (slot - proto::bowlSlot(0, 0)) / proto::kPhases));
+            out.addChar(proto::slotBowlDigit(static_cast<uint8_t>(slot)));
             out.addChar('.');
         }
         out.add(proto::slotWord(static_cast<uint8_t>(slot)));

@@ -256,8 +256,8 @@ int8_t parseSlot(const char *text, uint8_t length)
 
 const char *slotWord(uint8_t slot)
 {
-    if (slot >= kFirstPhaseWord)
-        slot = static_cast<uint8_t>(kFirstPhaseWord + (slot - 2) % kPhases);
+    if (slot >= kFirstBowlSlot)
+        slot = static_cast<uint8_t>(kFirstPhaseWord + (slot - kFirstBowlSlot) % kPhases);
     return listEntry(kSlotWords, slot);
 }
 
@@ -268,9 +268,9 @@ uint8_t slotName(uint8_t slot, char *out)
         return 0;
     }
     uint8_t n = 0;
-    if (slot >= kFirstPhaseWord) {
+    if (slot >= kFirstBowlSlot) {
         out[n++] = 'b';
-        out[n++] = static_cast<char>('1' + (slot - 2) / kPhases);
+        out[n++] = slotBowlDigit(slot);
         out[n++] = '.';
     }
     return static_cast<uint8_t>(n + copyFlash(slotWord(slot), out + n));

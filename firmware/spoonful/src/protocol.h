@@ -166,10 +166,16 @@ uint16_t stateChecksum(const void *bytes, uint16_t n);
 enum BowlPhase : uint8_t { Approach = 0, Dip, Scoop, Lift, kPhases };
 constexpr uint8_t kSlotRest = 0;
 constexpr uint8_t kSlotMouth = 1;
-constexpr uint8_t kSlots = 2 + kMaxBowls * kPhases;
+constexpr uint8_t kFirstBowlSlot = 2; // b1.approach
+constexpr uint8_t kSlots = kFirstBowlSlot + kMaxBowls * kPhases;
 inline uint8_t bowlSlot(uint8_t bowl0, uint8_t phase)
 {
-    return static_cast<uint8_t>(2 + bowl0 * kPhases + phase);
+    return static_cast<uint8_t>(kFirstBowlSlot + bowl0 * kPhases + phase);
+}
+// The bowl's digit in a bowl slot's name: '2' for "b2.dip".
+constexpr char slotBowlDigit(uint8_t slot)
+{
+    return static_cast<char>('1' + (slot - kFirstBowlSlot) / kPhases);
 }
 // "rest", "mouth", "b1.approach" ... "b4.lift". Returns the slot or -1.
 int8_t parseSlot(const char *text, uint8_t length);

@@ -62,6 +62,8 @@ private:
     void feedServed(uint32_t now);
     // The nod (nod.h): started where the arm is still and away from the face, stepped each frame
     // as a track of the motion, so that whatever comes next starts from where the spoon is.
+    // Only while no nod is under way (nodKind_ 0: each caller checks), as it sets the nod's
+    // fields before its checks.
     bool nod(NodKind kind, uint8_t bowl0, uint32_t now);
     void nodFrame(uint32_t now);
     void endNod() { nodKind_ = serve_ = 0; }
