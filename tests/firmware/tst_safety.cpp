@@ -295,6 +295,37 @@ private slots:
         QCOMPARE(h.command("$table=150").error(), 11);
     }
 
+    // The way in from the front is checked too: a lift whose straight way to the mouth stays
+    // above the table, but whose way to the turn point (the front pose's arm, the base 30% of
+    // its turn) dips below it. The order is refused before anything moves, whether the check
+    // ahead has seen these settings or not.
+    void rule6_theWayInFromTheFrontIsChecked()
+    {
+        for (bool idleFirst : {false, true}) {
+            Harness h;
+            QVERIFY(h.boot());
+            QVERIFY(h.command("$table=-68").ok());
+            QVERIFY(h.command("$P b1.lift 150 124.5 180 171 90 73").ok());
+            const Settings &st = h.sim.robot().settings();
+            const int16_t *lift = st.pose(proto::bowlSlot(0, proto::Lift));
+            int16_t turn[proto::kJoints];
+            QVERIFY(frontPose(st, turn));
+            turn[proto::Base] = partWay(lift[proto::Base], turn[proto::Base], 30, 100);
+            QVERIFY(pathAboveTable(st, lift, st.pose(proto::kSlotMouth))); // the way without a front pose
+            QVERIFY(aboveTable(st, turn) && !pathAboveTable(st, lift, turn));
+            if (idleFirst)
+                h.run(1000); // the check ahead has been through every bowl
+            auto before = h.pulses();
+            QCOMPARE(h.command("*rice#").error(), 11);
+            QCOMPARE(h.command("$F 1").error(), 11);
+            h.run(500);
+            QCOMPARE(h.pulses(), before);
+            QVERIFY(h.command("*soup#").ok()); // bowl 2's way is another
+            QVERIFY(h.waitEvent("cycle 2 mouth", 20000));
+            QVERIFY(!h.events.contains("fault table"));
+        }
+    }
+
     // Rule 7: power-up and watchdog reset: a slow soft start to rest, never a jump.
     void rule7_softStartToRest()
     {

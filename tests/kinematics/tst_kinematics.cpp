@@ -105,6 +105,7 @@ private slots:
     void pathBadInput();
     void agreesWithFirmware();
     void agreesWithFirmwareTableCheck();
+    void firmwareFrontPose();
 };
 
 // T_i = RotX(alpha_{i-1}) TransX(a_{i-1}) RotZ(theta_i) TransZ(d_i), built from Eigen's own
@@ -1017,6 +1018,86 @@ void TestKinematics::agreesWithFirmwareTableCheck()
                 }
     }
     QVERIFY(above > 100 && below > 100);
+}
+
+// The firmware's front pose (kinematics.h frontPose), judged by this Eigen model: the spoon tip
+// 3.25 in further back along the mouth pose's facing direction, at the mouth's height and
+// pitch, the base, roll and gripper the mouth's, the elbow on the mouth's side, inside the joint
+// limits and above the table. Wherever the console's inverse kinematics finds such a pose, the
+// firmware finds one too; where it finds none, the firmware says so. Over a grid of mouth poses,
+// with the default and with a reversed calibration.
+void TestKinematics::firmwareFrontPose()
+{
+    Settings s = defaultSettings();
+    Calibration cal = Calibration::defaults();
+    const double back = kFrontReach / 1000.0;
+    // |dr| + |dz| within 0.05 in in the firmware's integers, and their rounding against Eigen.
+    const double tol = 0.05 + 2 * kFirmwareTolerance;
+    int found = 0, none = 0;
+    for (int round = 0; round < 2; ++round) {
+        if (round == 1) {
+            const int off[4] = {870, 1800, 915, 880}, dir[4] = {1, -1, 1, -1};
+            for (int i = 0; i < 4; ++i) {
+                s.values[uint8_t(proto::Setting::Off1) + i] = int16_t(off[i]);
+                s.values[uint8_t(proto::Setting::Dir1) + i] = int16_t(dir[i]);
+                cal.offset[i] = off[i];
+                cal.dir[i] = dir[i];
+            }
+        }
+        for (int sh = 150; sh <= 1650; sh += 75)
+            for (int e = 0; e <= 1800; e += 75)
+                for (int w = 0; w <= 1800; w += 75) {
+                    const ServoPose mouth = pose4(900, sh, e, w);
+                    const ArmFrames m = forwardKinematics(mouth, cal);
+                    if (std::fabs(m.pitch) > 30 || !aboveTable(s, mouth.data()))
+                        continue; // not a mouth pose: the spoon is held near level
+                    for (int j = 0; j < proto::kJoints; ++j)
+                        s.poses[proto::kSlotMouth][j] = mouth[j];
+                    ServoPose out{};
+                    const bool fw = frontPose(s, out.data());
+                    // The console's answer: the tip back along the facing direction.
+                    const Eigen::Vector3d facing(std::cos(rad(servoToDh(mouth, cal)[0])),
+                                                 std::sin(rad(servoToDh(mouth, cal)[0])), 0);
+                    const Eigen::Vector3d target = m.tip - back * facing;
+                    const bool mouthUp = servoToDh(mouth, cal)[2] <= 0;
+                    bool console = false;
+                    for (const IkSolution &k : inverseKinematics(target, m.pitch, cal, mouth)) {
+                        const bool up = servoToDh(k.pose, cal)[2] <= 0;
+                        // A degree inside the limits: the two round differently at a limit.
+                        bool inside = aboveTable(s, k.pose.data());
+                        for (int j = 1; j <= 3; ++j)
+                            inside = inside && k.pose[j] >= arm::jointMin(uint8_t(j)) + 10 &&
+                                     k.pose[j] <= arm::jointMax(uint8_t(j)) - 10;
+                        if (!k.overTheTop && up == mouthUp && inside)
+                            console = true;
+                    }
+                    if (!fw) {
+                        ++none;
+                        QVERIFY2(!console, "the console finds a front pose for " + str(mouth));
+                        continue;
+                    }
+                    ++found;
+                    const ArmFrames f = forwardKinematics(out, cal);
+                    QVERIFY2((f.tip - target).norm() <= tol, str(mouth) + " -> " + str(out) + ": tip " + str(f.tip) + " wanted " + str(target));
+                    QVERIFY2(std::fabs(wrapDeg(f.pitch - m.pitch)) < 1e-9, str(mouth) + " -> " + str(out));
+                    QCOMPARE(out[0], mouth[0]);
+                    QCOMPARE(out[4], mouth[4]);
+                    QCOMPARE(out[5], mouth[5]);
+                    // The elbow's side, unless the arm is stretched straight (theta3 0: either).
+                    const double t3 = servoToDh(out, cal)[2];
+                    QVERIFY2(t3 == 0 || (t3 < 0) == mouthUp, str(mouth) + " -> " + str(out));
+                    QVERIFY(validPose(out.data()));
+                    QVERIFY(aboveTable(s, out.data()));
+                }
+    }
+    qInfo("front pose: found for %d mouth poses, none for %d", found, none);
+    QVERIFY(found > 500);
+    // The factory mouth's, by hand: 3.25 in back from r 15.01, z 11.99, level.
+    Settings d = defaultSettings();
+    ServoPose out{};
+    QVERIFY(frontPose(d, out.data()));
+    const ArmFrames f = forwardKinematics(out);
+    QVERIFY2(std::fabs(f.reach - (15.009 - 3.25)) < 0.03 && std::fabs(f.tip.z() - 11.993) < 0.03, str(f.tip));
 }
 
 QTEST_GUILESS_MAIN(TestKinematics)

@@ -260,22 +260,24 @@ void FeedingCycle::arrived(uint32_t now)
     case State::Scooping:
         if (phase_ + 1 < proto::kPhases) {
             ++phase_;
-            plan(cycleChecked());
-            return;
+            break;
         }
         if (!zx_->ok()) { // rule 4: no approach to the mouth without the sensor
             if (motion_->moving())
                 return; // finish the lift, then hold
+            phase_ = 0;
             holdAs(State::Carrying);
             return;
         }
+        phase_ = 0; // the carry's own steps: to the turn point, then to the front pose
         enter(State::Carrying, now);
-        plan(cycleChecked());
-        return;
+        break;
     case State::Carrying:
-        enter(State::Approaching, now);
-        plan(cycleChecked());
-        return;
+        if (phase_ == 0 && frontOk_)
+            phase_ = 1;
+        else
+            enter(State::Approaching, now);
+        break;
     case State::Approaching:
         cycleEvent(CycleEvent::Mouth);
         enter(State::AtMouth, now);
@@ -291,6 +293,7 @@ void FeedingCycle::arrived(uint32_t now)
     default:
         return;
     }
+    plan(cycleChecked()); // the cycle's next step, on the settings its path was checked under
 }
 
 void FeedingCycle::onFrame(uint32_t now)

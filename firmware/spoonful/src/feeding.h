@@ -100,8 +100,17 @@ private:
     bool moveState(proto::State s) const;
     bool inCycle(proto::State s) const;
     bool approaching() const;                  // the motion under way ends at the face
-    void nearPoint(const int16_t *to, int16_t out[proto::kJoints]) const;
-
+    // The pose after step i of bowl0's cycle (0: rest, kCycleSteps: rest again; feeding_plan.cpp).
+    // A pose of the way rather than a slot is written to buf. Step kTurnStep is the turn point:
+    // the spoon pulled in to the front pose's reach and height (kinematics.h frontPose) while
+    // the base has made kTurnPercent of its turn, so that the tip comes round behind the face,
+    // not beside it; the step after it is the front pose.
+    static constexpr uint8_t kTurnStep = proto::kPhases + 1, kCycleSteps = proto::kPhases + 4;
+    static constexpr uint8_t kTurnPercent = 30;
+    const int16_t *cyclePose(uint8_t bowl0, uint8_t i, int16_t buf[proto::kJoints]);
+    // Step seg of bowl0's cycle to the next above the table; from `from` rather than the pose of
+    // step seg when it is given.
+    bool segmentAbove(uint8_t bowl0, uint8_t seg, const int16_t *from);
     Motion *motion_ = nullptr;
     ZxSensor *zx_ = nullptr;
     const Settings *settings_ = nullptr;
@@ -111,7 +120,7 @@ private:
     proto::State state_ = proto::State(0);
     proto::State held_ = proto::State(0);    // what Held interrupted
     uint8_t bowl0_ = 0;
-    uint8_t phase_ = 0;                       // bowl phase while Scooping
+    uint8_t phase_ = 0;                       // bowl phase while Scooping, step of the carry
     uint8_t goal_ = 0;                        // slot of a Moving state
     bool goalNear_ = false;                   // the Moving goal is in the mouth zone
     bool jogNear_ = false;                    // the jog target is in the mouth zone
@@ -126,6 +135,7 @@ private:
     // cycle's check.
     uint16_t checkedKey_ = 0, cycleKey_ = 0;
     uint8_t checkedOk_ = 0, checkedBad_ = 0, checkBowl_ = 0, checkNext_ = 0;
+    bool frontOk_ = false;                    // cyclePose() found a front pose
 };
 
 } // namespace spoonful

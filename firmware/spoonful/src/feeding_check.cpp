@@ -5,22 +5,11 @@
 #include "feeding.h"
 #include "kinematics.h"
 
+#include <string.h>
+
 namespace spoonful {
 
 using proto::Error;
-
-namespace {
-// A cycle's slots in order: rest, the bowl's approach, dip, scoop and lift, the mouth, rest.
-// Worked out rather than read from a table: a table in RAM was the last of the image's .data,
-// and with none the start-up's copy of it is not linked.
-const uint8_t kCycleSegments = 2 + proto::kPhases;
-uint8_t cycleSlot(uint8_t bowl0, uint8_t i)
-{
-    return i == 0 || i == kCycleSegments ? proto::kSlotRest
-         : i == kCycleSegments - 1       ? proto::kSlotMouth
-                                         : proto::bowlSlot(bowl0, static_cast<uint8_t>(i - 1));
-}
-} // namespace
 
 // Fletcher's two sums over the settings: what the path checks depend on (poses, calibration,
 // table) changes it. The per-frame table check (robot.cpp) stays behind it whatever happens.
@@ -38,6 +27,15 @@ uint16_t twoSums(const void *bytes, uint16_t n)
     return static_cast<uint16_t>((b << 8) | a);
 }
 
+// Out of line: the check ahead and the order's check share it (and its two poses on the stack).
+__attribute__((noinline)) bool FeedingCycle::segmentAbove(uint8_t bowl0, uint8_t seg, const int16_t *from)
+{
+    int16_t a[proto::kJoints], b[proto::kJoints];
+    if (!from)
+        from = cyclePose(bowl0, seg, a);
+    return pathAboveTable(*settings_, from, cyclePose(bowl0, static_cast<uint8_t>(seg + 1), b));
+}
+
 // Work that depends only on the poses and the calibration is done when they change, not when
 // food is ordered: while the robot is idle, one segment of every bowl's cycle a frame.
 void FeedingCycle::checkAhead()
@@ -53,9 +51,9 @@ void FeedingCycle::checkAhead()
     if (bowl0 >= proto::kMaxBowls)
         return;
     uint8_t bit = static_cast<uint8_t>(1u << bowl0);
-    if (!pathAboveTable(*settings_, settings_->pose(cycleSlot(bowl0, seg)), settings_->pose(cycleSlot(bowl0, seg + 1))))
+    if (!segmentAbove(bowl0, seg, nullptr))
         checkedBad_ |= bit;
-    if (++checkNext_ == kCycleSegments) {
+    if (++checkNext_ == kCycleSteps) {
         if (!(checkedBad_ & bit))
             checkedOk_ |= bit;
         checkNext_ = 0;
@@ -74,16 +72,13 @@ Error FeedingCycle::checkCycle(uint8_t bowl0)
     if (known && (checkedBad_ & bit))
         return Error::BelowTable;
     const int16_t *rest = settings_->pose(proto::kSlotRest);
-    bool atRest = true;
-    for (uint8_t j = 0; j < proto::kJoints; ++j)
-        atRest = atRest && from[j] == rest[j];
-    for (uint8_t i = 0; i < kCycleSegments; ++i) {
+    const bool atRest = memcmp(from, rest, 2 * proto::kJoints) == 0;
+    for (uint8_t i = 0; i < kCycleSteps; ++i) {
         if (known && (i > 0 || atRest))
             break;
-        const int16_t *to = settings_->pose(cycleSlot(bowl0, i + 1));
-        if (!pathAboveTable(*settings_, from, to))
+        if (!segmentAbove(bowl0, i, from))
             return Error::BelowTable;
-        from = to;
+        from = nullptr; // from the next step on, the cycle's own poses
     }
     cycleKey_ = key;
     return Error::None;

@@ -18,20 +18,50 @@ namespace {
 const uint8_t kRampFrames = 9;
 // The carry holds food: its acceleration, and its speed (the tip's centripetal acceleration on a
 // turn), are what tilts the food; atan(a/g) < 4 degrees wants a tip acceleration under about
-// 27 in/s^2, some 75 deg/s^2 of a joint at the spoon's reach: 42% of the speed, 0.7 s ramps.
-const uint8_t kCarrySpeedPercent = 42, kCarryRamp = 35;
-// The slow approach carries food too: 0.34 s ramps (88 deg/s^2 at the factory 30 deg/s).
-const uint8_t kApproachRamp = 17;
+// 27 in/s^2, some 75 deg/s^2 of a joint at the spoon's reach. Where the mouth has no front pose
+// the carry swings at that reach: 42% of the speed, 0.8 s ramps (63 deg/s^2).
+const uint8_t kCarrySpeedPercent = 42, kCarryRamp = 40;
+// The slow approach carries food too: from the front pose 0.2 s ramps (150 deg/s^2 at the
+// factory 30 deg/s: the straight approach's tip, 3.6 in/s, starts and stops at 18 in/s^2);
+// without one, 0.34 s (88 deg/s^2), as its way swings the tip round as well.
+const uint8_t kApproachRamp = 10, kSwingApproachRamp = 17;
 const uint8_t kLiftPass = 10; // tenths of a degree a frame: 50 deg/s
+// The way to the front pose (feeding.h kTurnStep), both of its steps at 80% of the speed: the
+// spoon pulled in while the base makes 30% of its turn, with 0.6 s ramps (its fastest joint is
+// the wrist, which keeps the spoon level and moves the tip little), passed as soon as it slows
+// down; then the rest of the turn at the front pose's reach, some 12 in rather than the bowls'
+// 19.5, where the speed costs the food less: kCarryRamp, 0.8 s. The two measured: a worst
+// effective tilt of 4.6 degrees (docs/figures.md).
+const uint8_t kTurnSpeedPercent = 80, kTurnRamp = 30;
 } // namespace
 
-// The point on the way from the present output to `to` where the slow approach begins.
-void FeedingCycle::nearPoint(const int16_t *to, int16_t out[proto::kJoints]) const
+// The cycle's way in steps (kCycleSteps): rest, the bowl's approach, dip, scoop and lift, the
+// turn point and the front pose, the mouth, rest. The front pose is worked out each time (some
+// 40 sines, about 2 ms on the Uno) rather than kept: RAM and flash are dearer than the time.
+const int16_t *FeedingCycle::cyclePose(uint8_t bowl0, uint8_t i, int16_t buf[proto::kJoints])
 {
-    const int16_t *from = motion_->output();
-    uint8_t fast = static_cast<uint8_t>(100 - settings_->value(Setting::Near));
-    for (uint8_t j = 0; j < proto::kJoints; ++j)
-        out[j] = partWay(from[j], to[j], fast, 100);
+    // One slot's pose looked up: the rest, the mouth, or the bowl's, the lift for the two steps
+    // of the way from it.
+    const uint8_t phase = static_cast<uint8_t>(i - 1);
+    const uint8_t slot = i == 0 || i == kCycleSteps ? proto::kSlotRest
+                       : i == kCycleSteps - 1       ? proto::kSlotMouth
+                                                    : proto::bowlSlot(bowl0, phase < proto::Lift ? phase : static_cast<uint8_t>(proto::Lift));
+    const int16_t *pose = settings_->pose(slot);
+    if (slot < proto::kFirstBowlSlot || i <= proto::kPhases)
+        return pose;
+    frontOk_ = frontPose(*settings_, buf);
+    if (!frontOk_) {
+        // No front pose for this mouth: the carry's step is the point of the straight joint-space
+        // way from the lift to the mouth where its last `near` percent, the slow approach, begins
+        // (docs/safety.md says what that gives up).
+        const int16_t *mouth = settings_->pose(proto::kSlotMouth);
+        const uint8_t fast = static_cast<uint8_t>(100 - settings_->value(Setting::Near));
+        for (uint8_t j = 0; j < proto::kJoints; ++j)
+            buf[j] = partWay(pose[j], mouth[j], fast, 100);
+    } else if (i == kTurnStep) {
+        buf[proto::Base] = partWay(pose[proto::Base], buf[proto::Base], kTurnPercent, 100);
+    }
+    return buf;
 }
 
 Error FeedingCycle::plan(bool checked)
@@ -53,18 +83,21 @@ Error FeedingCycle::plan(bool checked)
             pass = kLiftPass;
         break;
     case State::Carrying:
-        nearPoint(settings_->pose(proto::kSlotMouth), near);
-        target = near;
-        ramp = kCarryRamp;
-        speed = static_cast<uint16_t>(speed * kCarrySpeedPercent / 100);
         // Below half the approach speed (tenths a frame: speed / 10), or the pulses' resolution
         // of a tenth a frame: the two moves then add up to no more than the approach speed.
         pass = static_cast<uint8_t>((slow >= 20 ? slow / 10 : 1) + 1);
+        target = cyclePose(bowl0_, static_cast<uint8_t>(kTurnStep + phase_), near);
+        speed = static_cast<uint16_t>(speed * (frontOk_ ? kTurnSpeedPercent : kCarrySpeedPercent) / 100);
+        ramp = kCarryRamp;
+        if (phase_ == 0 && frontOk_) {
+            ramp = kTurnRamp;
+            pass = 255;
+        }
         break;
     case State::Approaching:
         target = settings_->pose(proto::kSlotMouth);
         speed = slow;
-        ramp = kApproachRamp;
+        ramp = frontOk_ ? kApproachRamp : kSwingApproachRamp;
         break;
     case State::Returning: target = settings_->pose(proto::kSlotRest); break;
     case State::Moving:

@@ -4,6 +4,8 @@
 #include "motion.h"
 #include "platform.h"
 
+#include <string.h>
+
 namespace spoonful {
 
 namespace {
@@ -68,10 +70,12 @@ ArmHeights armHeights(const Settings &s, const int16_t pose[proto::kJoints])
         t = static_cast<int16_t>(t + dhTenths(s, static_cast<uint8_t>(proto::Shoulder + j), pose[proto::Shoulder + j]));
         z = static_cast<int16_t>(z + scaledSin(length, t));
         r = static_cast<int16_t>(r + scaledSin(length, static_cast<int16_t>(t + 900)));
-        if (j == 0)
+        if (j == 0) {
             h.elbow = z;
-        else if (j == 1)
+        } else if (j == 1) {
             h.wrist = z;
+            h.wristReach = r;
+        }
     }
     h.tip = z;
     h.tipReach = r;
@@ -134,6 +138,53 @@ bool nearMouth(const Settings &s, const int16_t pose[proto::kJoints])
         dt = static_cast<int16_t>(-dt);
     return within(a.tipReach, m.tipReach) && within(a.tip, m.tip)
         && static_cast<int32_t>(dt) * static_cast<int16_t>(m.tipReach / 8) < 72 * kMouthZone;
+}
+
+} // namespace spoonful
+
+namespace spoonful {
+
+namespace {
+// Servo tenths of a joint for DH theta tenths: the inverse of dhTenths (the direction is +-1).
+__attribute__((noinline)) int16_t servoTenths(const Settings &s, uint8_t joint, int16_t theta)
+{
+    uint8_t off = static_cast<uint8_t>(static_cast<uint8_t>(proto::Setting::Off1) + joint);
+    return static_cast<int16_t>(s.values[off] + (s.values[off + 4] < 0 ? -theta : theta));
+}
+} // namespace
+
+// With the spoon's pitch held, the tip moves back as the wrist does. The wrist, seen from the
+// shoulder, is the end of two equal links: at the direction phi and the distance
+// 2 a2 cos(alpha), with theta2 = phi + alpha and theta3 = -2 alpha (elbow up; the mouth's side
+// is kept). phi and alpha are found in halving steps on the sine table, some 40 sines: atan2
+// and acos would take the Uno's floating point (2 KB of flash). Each is then within a tenth of
+// a degree, which puts the tip within 0.04 in (tests/kinematics checks it against the
+// console's model over some 1,400 mouth poses and two calibrations).
+bool frontPose(const Settings &s, int16_t out[proto::kJoints])
+{
+    const int16_t *mouth = s.pose(proto::kSlotMouth);
+    memcpy(out, mouth, 2 * proto::kJoints);
+    const ArmHeights m = armHeights(s, mouth);
+    const int16_t wr = static_cast<int16_t>(m.wristReach - kFrontReach), wz = static_cast<int16_t>(m.wrist - kBase);
+    // phi: where wr sin(a) - wz cos(a) turns positive, searched over 204 degrees from 90 below
+    // the half-plane the wrist is in (in front of the shoulder or behind it).
+    int16_t phi = wr < 0 ? 900 : -900;
+    for (int16_t step = 1024; step > 0; step = static_cast<int16_t>(step >> 1))
+        if (scaledSin(wr, static_cast<int16_t>(phi + step)) < scaledSin(wz, static_cast<int16_t>(phi + step + 900)))
+            phi = static_cast<int16_t>(phi + step);
+    // alpha: the largest whose 2 a2 cos(alpha) still reaches the wrist (never past 90 degrees,
+    // where the cosine turns negative).
+    const int16_t reach = static_cast<int16_t>(scaledSin(wr, static_cast<int16_t>(phi + 900)) + scaledSin(wz, phi));
+    int16_t alpha = 0;
+    for (int16_t step = 512; step > 0; step = static_cast<int16_t>(step >> 1))
+        if (scaledSin(2 * kUpper, static_cast<int16_t>(alpha + step + 900)) >= reach)
+            alpha = static_cast<int16_t>(alpha + step);
+    if (dhTenths(s, proto::Elbow, mouth[proto::Elbow]) > 0)
+        alpha = static_cast<int16_t>(-alpha);
+    out[proto::Shoulder] = servoTenths(s, proto::Shoulder, static_cast<int16_t>(phi + alpha));
+    out[proto::Elbow] = servoTenths(s, proto::Elbow, static_cast<int16_t>(-2 * alpha));
+    out[proto::WristPitch] = servoTenths(s, proto::WristPitch, static_cast<int16_t>(m.pitch - phi + alpha));
+    return reach <= 2 * kUpper && validPose(out);
 }
 
 } // namespace spoonful

@@ -17,6 +17,7 @@ struct ArmHeights {
     // 16 bits hold any pose: the links are 25,000 long in all (kinematics.cpp).
     int16_t elbow, wrist, tip; // z of each joint and of the spoon tip, 1/1000 in, base frame
     int16_t tipReach;          // r of the spoon tip, 1/1000 in
+    int16_t wristReach;        // r of the wrist, 1/1000 in
     int16_t pitch;             // spoon pitch, tenths of a degree above horizontal
 };
 
@@ -40,6 +41,15 @@ bool pathAboveTable(const Settings &s, const int16_t a[proto::kJoints],
 // short), and nothing may move it while the person is at it (docs/safety.md, rule 3).
 constexpr int32_t kMouthZone = 4000;
 bool nearMouth(const Settings &s, const int16_t pose[proto::kJoints]);
+
+// The front pose: the mouth pose with the spoon tip kFrontReach (1/1000 in) further back along
+// the way the person faces - the arm's own reach at the mouth's base angle - at the same height
+// and the same spoon pitch. The cycle's last move runs from there to the mouth: joint space
+// between two poses this close keeps the tip within 0.17 in of that straight line (factory
+// mouth; docs/safety.md). False, and out undefined, when the arm cannot hold the spoon there,
+// inside its joint limits and above the table.
+constexpr int16_t kFrontReach = 3250;
+bool frontPose(const Settings &s, int16_t out[proto::kJoints]);
 
 } // namespace spoonful
 
