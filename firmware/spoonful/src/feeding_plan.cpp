@@ -45,7 +45,8 @@ const int16_t *FeedingCycle::cyclePose(uint8_t bowl0, uint8_t i, int16_t buf[pro
     const uint8_t phase = static_cast<uint8_t>(i - 1);
     const uint8_t slot = i == 0 || i == kCycleSteps ? proto::kSlotRest
                        : i == kCycleSteps - 1       ? proto::kSlotMouth
-                                                    : proto::bowlSlot(bowl0, phase < proto::Lift ? phase : static_cast<uint8_t>(proto::Lift));
+                       : proto::bowlSlot(bowl0, phase < proto::Lift ? phase
+                                                                    : static_cast<uint8_t>(proto::Lift));
     const int16_t *pose = settings_->pose(slot);
     if (slot < proto::kFirstBowlSlot || i <= proto::kPhases)
         return pose;

@@ -149,7 +149,7 @@ namespace {
 __attribute__((noinline)) int16_t servoTenths(const Settings &s, uint8_t joint, int16_t theta)
 {
     uint8_t off = static_cast<uint8_t>(static_cast<uint8_t>(proto::Setting::Off1) + joint);
-    return static_cast<int16_t>(s.values[off] + (s.values[off + 4] < 0 ? -theta : theta));
+    return static_cast<int16_t>(s.values[off] + s.values[off + 4] * theta);
 }
 } // namespace
 
