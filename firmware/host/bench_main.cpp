@@ -200,10 +200,10 @@ void orderToMouth()
                     "(dip, scoop); arrival spread %d frames; fastest joint %.0f deg/s, hardest %.0f deg/s^2, "
                     "largest speed step in a frame %.1f deg/s; final approach fastest %.1f deg/s; "
                     "tip beyond the mouth %.2f in; within the last %.0f in of depth %.2f in from the "
-                    "approach line\n",
+                    "approach line; the tip's fastest in the mouth zone %.1f in/s, on the final approach %.1f in/s\n",
                     bowl0 + 1, food.c_str(), f.toMouth, f.firstChange, f.twoDegrees, f.worstPitch, f.worstTilt,
                     f.fullStops, f.arrivalSpread, f.fastestJoint, f.hardestJoint, f.speedStep, f.approachSpeed,
-                    f.overshoot, sim::kFinalInches, f.lineDeviation);
+                    f.overshoot, sim::kFinalInches, f.lineDeviation, f.zoneTipSpeed, f.approachTipSpeed);
     }
 }
 

@@ -107,6 +107,8 @@ struct Figures {
     double speedStep = 0;      // deg/s: the largest change of a joint's speed in one frame
     double overshoot = -1e9;   // in: deepest point of the tip beyond the mouth, towards the person
     double lineDeviation = 0;  // in: farthest from the final approach's line within its last 3 in
+    double zoneTipSpeed = 0;   // in/s: the tip's fastest in the mouth zone on the way in (carry, approach)
+    double approachTipSpeed = 0; // in/s: the tip's fastest while Approaching
 };
 constexpr double kFinalInches = 3.0;
 
@@ -192,6 +194,19 @@ inline Figures measure(const Settings &s, const Trace &tr)
         }
         if (last >= first)
             f.arrivalSpread = std::max(f.arrivalSpread, last - first);
+    }
+    // The tip's speed over the same spans, in the mouth zone (kinematics.h nearMouth) and on the
+    // final approach.
+    for (size_t k = kTiltFrames; k < n; ++k) {
+        const proto::State st = fr[k].state;
+        if (st != proto::State::Carrying && st != proto::State::Approaching)
+            continue;
+        const TipState &a = tip[k - kTiltFrames], &b = tip[k];
+        const double v = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z)) / h;
+        if (nearMouth(s, fr[k].pose.data()))
+            f.zoneTipSpeed = std::max(f.zoneTipSpeed, v);
+        if (st == proto::State::Approaching)
+            f.approachTipSpeed = std::max(f.approachTipSpeed, v);
     }
     // The final approach: the line through the mouth's tip along the way the person faces (the
     // mouth pose's heading, level). u is the depth along it (0 at the mouth, > 0 beyond it).
