@@ -70,6 +70,19 @@ Settings defaultSettings()
     return s;
 }
 
+// Another calibration, some directions reversed, in both: the settings off1..off4 and dir1..dir4
+// are Calibration's offset[] and dir[].
+void reverseCalibration(Settings &s, Calibration &cal)
+{
+    const int off[4] = {870, 1800, 915, 880}, dir[4] = {1, -1, 1, -1};
+    for (int i = 0; i < 4; ++i) {
+        s.values[uint8_t(proto::Setting::Off1) + i] = int16_t(off[i]);
+        s.values[uint8_t(proto::Setting::Dir1) + i] = int16_t(dir[i]);
+        cal.offset[i] = off[i];
+        cal.dir[i] = dir[i];
+    }
+}
+
 } // namespace
 
 class TestKinematics : public QObject
@@ -955,14 +968,7 @@ void TestKinematics::agreesWithFirmware()
     double worst = 0;
     for (int round = 0; round < 2; ++round) {
         if (round == 1) {
-            // Settings off1..off4, dir1..dir4 are Calibration's offset[] and dir[].
-            const int off[4] = {870, 1800, 915, 880}, dir[4] = {1, -1, 1, -1};
-            for (int i = 0; i < 4; ++i) {
-                s.values[uint8_t(proto::Setting::Off1) + i] = int16_t(off[i]);
-                s.values[uint8_t(proto::Setting::Dir1) + i] = int16_t(dir[i]);
-                cal.offset[i] = off[i];
-                cal.dir[i] = dir[i];
-            }
+            reverseCalibration(s, cal);
             QVERIFY(validSettings(s));
         }
         int compared = 0;
@@ -1031,19 +1037,13 @@ void TestKinematics::firmwareFrontPose()
     Settings s = defaultSettings();
     Calibration cal = Calibration::defaults();
     const double back = kFrontReach / 1000.0;
-    // |dr| + |dz| within 0.05 in in the firmware's integers, and their rounding against Eigen.
+    // Each of the firmware's two searches ends within a tenth of a degree, 0.04 in at the tip
+    // (kinematics.cpp), and its integers round against Eigen's.
     const double tol = 0.05 + 2 * kFirmwareTolerance;
     int found = 0, none = 0;
     for (int round = 0; round < 2; ++round) {
-        if (round == 1) {
-            const int off[4] = {870, 1800, 915, 880}, dir[4] = {1, -1, 1, -1};
-            for (int i = 0; i < 4; ++i) {
-                s.values[uint8_t(proto::Setting::Off1) + i] = int16_t(off[i]);
-                s.values[uint8_t(proto::Setting::Dir1) + i] = int16_t(dir[i]);
-                cal.offset[i] = off[i];
-                cal.dir[i] = dir[i];
-            }
-        }
+        if (round == 1)
+            reverseCalibration(s, cal);
         for (int sh = 150; sh <= 1650; sh += 75)
             for (int e = 0; e <= 1800; e += 75)
                 for (int w = 0; w <= 1800; w += 75) {

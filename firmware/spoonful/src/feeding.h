@@ -1,9 +1,9 @@
 // feeding.h - the feeding cycle and every other reason the arm moves.
 //
 // One state machine owns the arm's purpose (proto::State): the power-up soft start, jogging,
-// moves to a pose, and the cycle itself - bowl (approach, dip, scoop, lift), carry to the mouth
-// with the spoon level, the slow approach, waiting for the person, waiting until they have
-// drawn back, and the return to rest. Every request is checked first and either refused with
+// moves to a pose, and the cycle itself - bowl (approach, dip, scoop, lift), carry with the
+// spoon level round behind the face to the front pose, the slow straight approach from in front,
+// waiting for the person, waiting until they have drawn back, and the return to rest. Every request is checked first and either refused with
 // a reason, changing nothing, or accepted; the arm never moves for any other reason.
 //
 // Safety rules it carries (../docs/safety.md): stop holds at once and keeps what was going on
@@ -111,6 +111,7 @@ private:
     // Step seg of bowl0's cycle to the next above the table; from `from` rather than the pose of
     // step seg when it is given.
     bool segmentAbove(uint8_t bowl0, uint8_t seg, const int16_t *from);
+
     Motion *motion_ = nullptr;
     ZxSensor *zx_ = nullptr;
     const Settings *settings_ = nullptr;

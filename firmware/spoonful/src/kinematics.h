@@ -46,8 +46,8 @@ bool nearMouth(const Settings &s, const int16_t pose[proto::kJoints]);
 // the way the person faces - the arm's own reach at the mouth's base angle - at the same height
 // and the same spoon pitch. The cycle's last move runs from there to the mouth: joint space
 // between two poses this close keeps the tip within 0.17 in of that straight line (factory
-// mouth; docs/safety.md). False, and out undefined, when the arm cannot hold the spoon there,
-// inside its joint limits and above the table.
+// mouth; docs/safety.md). False, and out undefined, when the arm cannot hold the spoon there
+// inside its joint limits. The table is the cycle's path check's to judge.
 constexpr int16_t kFrontReach = 3250;
 bool frontPose(const Settings &s, int16_t out[proto::kJoints]);
 
