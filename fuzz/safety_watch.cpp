@@ -1,6 +1,7 @@
 // safety_watch.cpp - see safety_watch.h.
 #include "safety_watch.h"
 
+#include <cmath>
 #include <cstdlib>
 
 #include "arm.h"
@@ -120,15 +121,25 @@ void SafetyWatch::checkPulses(uint32_t now)
     if (changed) {
         // (c) rules 3 and 4 at the face.
         // Towards the face: nearer the mouth pose in joint space, as every move the robot makes
-        // is a straight line in joint space (the tip's way in need not shorten at every step).
+        // is a straight line in joint space (the tip's way in need not shorten at every step);
+        // or, on the cycle's way in (carrying, approaching), anywhere at least 3 in from the
+        // mouth's tip: that way comes round behind the face to the front pose, 3.25 in back
+        // (kinematics.h frontPose), pulling the spoon in to it and turning there, and rounds
+        // that corner as the straight last part begins. Other motion gets no such room: a
+        // return from the mouth, a move passing the face.
         const int16_t *mouth = s.pose(proto::kSlotMouth);
         int32_t before = 0, after = 0;
         for (uint8_t j = 0; j < proto::kJoints; ++j) {
             before += std::abs(pulse_[j] - mouth[j]);
             after += std::abs(cur[j] - mouth[j]);
         }
+        const ArmHeights m = armHeights(s, mouth), t = armHeights(s, cur.data());
+        const double dr = t.tipReach - m.tipReach, dz = t.tip - m.tip; // 1/1000 in
+        const double side = m.tipReach * std::sin((cur[proto::Base] - mouth[proto::Base]) * 3.14159265 / 1800.0);
+        const bool wayIn = state == proto::State::Carrying || state == proto::State::Approaching;
+        const bool back = std::sqrt(dr * dr + dz * dz + side * side) >= 3000;
         const bool zone = nearMouth(s, pulse_.data()) || nearMouth(s, cur.data());
-        const bool towards = after < before;
+        const bool towards = after < before || (wayIn && back);
         if (!moving_) {
             moving_ = true; // the first motion since the arm stood still
             motionFrom_ = now;
