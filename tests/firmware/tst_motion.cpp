@@ -90,6 +90,32 @@ private slots:
         QVERIFY2(f.approachSpeed <= 30 + 1.0, qPrintable(QString::number(f.approachSpeed)));
         QCOMPARE(f.fullStops, 2);
     }
+    // A stop in the turn behind the face, inside the mouth zone's box, and a resume: the way on
+    // from there is the same, the tip no deeper than the mouth and on the line for its last 3 in.
+    void resumeInTheTurnStillComesFromInFront()
+    {
+        Harness h;
+        QVERIFY(h.boot());
+        h.run(1000);
+        const Settings &s = h.sim.robot().settings();
+        QVERIFY(h.command("*soup#").ok());
+        QVERIFY(h.sim.runUntil([&] {
+            return h.sim.robot().state() == proto::State::Carrying && nearMouth(s, h.sim.robot().commanded());
+        }, 20000));
+        h.send(QByteArray(1, char(proto::kRtStop)));
+        h.run(500);
+        QCOMPARE(h.sim.robot().state(), proto::State::Held);
+        const auto held = h.pulses();
+        h.run(500);
+        QCOMPARE(h.pulses(), held);
+        sim::Trace tr = sim::traceOrder(h.sim, "$R\n", proto::State::AtMouth, 20000);
+        QCOMPARE(h.sim.robot().state(), proto::State::AtMouth);
+        const sim::Figures f = sim::measure(s, tr);
+        qInfo("resumed in the turn: line %.2f in, beyond the mouth %.2f in", f.lineDeviation, f.overshoot);
+        QVERIFY2(f.lineDeviation <= 0.25, qPrintable(QString::number(f.lineDeviation)));
+        QVERIFY2(f.overshoot <= 0.01, qPrintable(QString::number(f.overshoot)));
+        QVERIFY2(f.approachSpeed <= 30 + 1.0, qPrintable(QString::number(f.approachSpeed)));
+    }
     // Where the carry hands over to the slow approach the arm never stands: the fastest joint
     // keeps moving, and it never speeds up past the approach speed once approaching.
     void noStopWhereTheApproachBegins()

@@ -187,6 +187,28 @@ private slots:
         QVERIFY(h.waitEvent("cycle 1 done", 20000)); // after they draw back, it goes home
     }
 
+    // The same in the turn behind the face to the front pose, where the carry is inside the
+    // mouth zone's box at its own speed: a closer face holds it there.
+    void rule3_faceTooCloseStopsTheTurnToTheFront()
+    {
+        Harness h;
+        QVERIFY(h.boot());
+        const Settings &s = h.sim.robot().settings();
+        QVERIFY(h.command("*soup#").ok());
+        QVERIFY(h.sim.runUntil([&] {
+            return h.sim.robot().state() == proto::State::Carrying && nearMouth(s, h.sim.robot().commanded());
+        }, 20000));
+        h.sim.zx().setDistance(10); // closer than mouthz (30)
+        h.run(60);
+        QVERIFY(h.events.contains("cycle 2 close"));
+        QCOMPARE(h.sim.robot().state(), proto::State::Eating);
+        auto stopped = h.pulses();
+        h.run(1000);
+        QCOMPARE(h.pulses(), stopped);
+        h.sim.zx().setDistance(-1);
+        QVERIFY(h.waitEvent("cycle 2 done", 20000));
+    }
+
     // Rule 4: no ZX sensor, or a failing one: no approach to the mouth, and a clear fault.
     void rule4_noSensorNoCycle()
     {
@@ -296,8 +318,8 @@ private slots:
     }
 
     // The way in from the front is checked too: a lift whose straight way to the mouth stays
-    // above the table, but whose way to the turn point (the front pose's arm, the base 30% of
-    // its turn) dips below it. The order is refused before anything moves, whether the check
+    // above the table, but whose way to the turn point (the front pose's arm, the base
+    // kTurnPercent of its turn) dips below it. The order is refused before anything moves, whether the check
     // ahead has seen these settings or not.
     void rule6_theWayInFromTheFrontIsChecked()
     {
@@ -310,7 +332,7 @@ private slots:
             const int16_t *lift = st.pose(proto::bowlSlot(0, proto::Lift));
             int16_t turn[proto::kJoints];
             QVERIFY(frontPose(st, turn));
-            turn[proto::Base] = partWay(lift[proto::Base], turn[proto::Base], 30, 100);
+            turn[proto::Base] = partWay(lift[proto::Base], turn[proto::Base], FeedingCycle::kTurnPercent, 100);
             QVERIFY(pathAboveTable(st, lift, st.pose(proto::kSlotMouth))); // the way without a front pose
             QVERIFY(aboveTable(st, turn) && !pathAboveTable(st, lift, turn));
             if (idleFirst)

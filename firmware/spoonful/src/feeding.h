@@ -39,6 +39,9 @@ namespace spoonful {
 
 class FeedingCycle {
 public:
+    // How much of the base's turn the carry's turn point has made (cyclePose).
+    static constexpr uint8_t kTurnPercent = 30;
+
     void begin(Motion &motion, ZxSensor &zx, const Settings &settings, Report &report);
 
     proto::State state() const { return state_; }
@@ -106,7 +109,6 @@ private:
     // the base has made kTurnPercent of its turn, so that the tip comes round behind the face,
     // not beside it; the step after it is the front pose.
     static constexpr uint8_t kTurnStep = proto::kPhases + 1, kCycleSteps = proto::kPhases + 4;
-    static constexpr uint8_t kTurnPercent = 30;
     const int16_t *cyclePose(uint8_t bowl0, uint8_t i, int16_t buf[proto::kJoints]);
     // Step seg of bowl0's cycle to the next above the table; from `from` rather than the pose of
     // step seg when it is given.

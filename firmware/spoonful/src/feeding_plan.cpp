@@ -22,7 +22,8 @@ const uint8_t kRampFrames = 9;
 // the carry swings at that reach: 42% of the speed, 0.8 s ramps (63 deg/s^2).
 const uint8_t kCarrySpeedPercent = 42, kCarryRamp = 40;
 // The slow approach carries food too: from the front pose 0.2 s ramps (150 deg/s^2 at the
-// factory 30 deg/s: the straight approach's tip, 3.6 in/s, starts and stops at 18 in/s^2);
+// factory 30 deg/s: the straight approach's tip, at most 5.1 in/s in spoonful-bench, starts and
+// stops at some 25 in/s^2);
 // without one, 0.34 s (88 deg/s^2), as its way swings the tip round as well.
 const uint8_t kApproachRamp = 10, kSwingApproachRamp = 17;
 const uint8_t kLiftPass = 10; // tenths of a degree a frame: 50 deg/s
@@ -38,7 +39,7 @@ const uint8_t kTurnSpeedPercent = 80, kTurnRamp = 30;
 // The cycle's way in steps (kCycleSteps): rest, the bowl's approach, dip, scoop and lift, the
 // turn point and the front pose, the mouth, rest. Worked out rather than read from a table (a
 // table in RAM was the last of the image's .data; with none the start-up's copy of it is not
-// linked), and the front pose each time (some 40 sines, about 2 ms on the Uno) rather than
+// linked), and the front pose each time (some 40 sines, about 3 ms on the Uno) rather than
 // kept: RAM and flash are dearer than the time.
 const int16_t *FeedingCycle::cyclePose(uint8_t bowl0, uint8_t i, int16_t buf[proto::kJoints])
 {
