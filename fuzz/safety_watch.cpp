@@ -139,7 +139,16 @@ void SafetyWatch::checkPulses(uint32_t now)
         const bool wayIn = state == proto::State::Carrying || state == proto::State::Approaching;
         const bool back = std::sqrt(dr * dr + dz * dz + side * side) >= 3000;
         const bool zone = nearMouth(s, pulse_.data()) || nearMouth(s, cur.data());
-        const bool towards = after < before || (wayIn && back);
+        // And any approach: a motion whose target is in the mouth zone (a jog into it) goes
+        // straight towards that target, slowly, held short of a closer face.
+        const int16_t *target = robot_.robot().motion().target();
+        int32_t toTarget = 0, toTargetNow = 0;
+        for (uint8_t j = 0; j < proto::kJoints; ++j) {
+            toTarget += std::abs(pulse_[j] - target[j]);
+            toTargetNow += std::abs(cur[j] - target[j]);
+        }
+        const bool approach = nearMouth(s, target) && toTargetNow < toTarget;
+        const bool towards = after < before || (wayIn && back) || approach;
         if (!moving_) {
             moving_ = true; // the first motion since the arm stood still
             motionFrom_ = now;

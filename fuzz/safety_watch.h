@@ -12,7 +12,9 @@
 //     away from the face or nobody was at it, the arm not standing still since) may go on
 //     towards the mouth pose (joint space: every move is a straight line in joint space), or
 //     on the cycle's way in anywhere at least 3 in from the mouth's tip (it comes round behind
-//     the face to the front pose, 3.25 in back): the way in, which rule 4 governs: it holds
+//     the face to the front pose, 3.25 in back), or, for any approach (a motion whose target
+//     is in the zone, such as a jog into it), towards its target: the way in, which rule 4
+//     governs: it holds
 //     short of a face closer than the taught mouth distance (checked too, whoever is at the
 //     spoon);
 // (d) no motion without a valid order: a pulse may change only during the soft start, or once
