@@ -48,7 +48,15 @@ int16_t sinTenths(int16_t a)
 
 __attribute__((noinline)) int16_t scaledSin(int16_t length, int16_t tenths)
 {
-    return static_cast<int16_t>(static_cast<int32_t>(length) * sinTenths(tenths) / 16384);
+    // x / 16384 without the image's last signed 32-bit division (see partWay): 50 B less
+    // of the Uno's flash. Truncated towards zero it is (x + 16383) >> 14 for a negative x, and
+    // the low 16 bits of the shift, all the result keeps, are the same whether it shifts in sign
+    // bits or zeros.
+    const int32_t x = static_cast<int32_t>(length) * sinTenths(tenths);
+    uint32_t u = static_cast<uint32_t>(x);
+    if (x < 0)
+        u += 16383u;
+    return static_cast<int16_t>(static_cast<uint16_t>((u << 2) >> 16)); // bits 14-29: shifted by bytes
 }
 
 int16_t dhTenths(const Settings &s, uint8_t joint, int16_t servo)

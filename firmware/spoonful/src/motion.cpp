@@ -56,10 +56,13 @@ void copy(int16_t *dst, const int16_t *src) { memcpy(dst, src, 2 * proto::kJoint
 
 } // namespace
 
+// In sign and magnitude: |b - a| fits 16 bits unsigned, so a 16 x 32-bit product and an unsigned
+// division, truncated towards zero as the signed one was. The same value, and 58 B less of the
+// Uno's flash: no 32 x 32-bit multiplication linked in, nor (with scaledSin's) signed division.
 __attribute__((noinline)) int16_t partWay(int16_t a, int16_t b, uint32_t part, uint32_t whole)
 {
-    return static_cast<int16_t>(a + (static_cast<int32_t>(b) - a) * static_cast<int32_t>(part) /
-                                        static_cast<int32_t>(whole));
+    const uint16_t q = static_cast<uint16_t>(absDiff(a, b) * part / whole);
+    return static_cast<int16_t>(b < a ? a - q : a + q);
 }
 
 void Motion::timing(uint16_t travel, uint16_t degPerS, uint16_t &frames, uint16_t &ramp)
