@@ -47,7 +47,9 @@ private slots:
         // (docs/figures.md, motion through the whole cycle).
         const double aim = bowl0 == 1 ? 5.75 : 5.5;
         QVERIFY2(f.toMouth > 0 && f.toMouth <= aim, qPrintable(QString::number(f.toMouth)));
-        QVERIFY2(f.firstChange >= 0 && f.firstChange <= 40, qPrintable(QString::number(f.firstChange)));
+        // The order's first step is taken at once, on the wire from the next frame: the first
+        // change within one frame of the phrase's last byte (the issue asks two).
+        QVERIFY2(f.firstChange >= 0 && f.firstChange <= 20, qPrintable(QString::number(f.firstChange)));
         QVERIFY2(f.twoDegrees >= 0 && f.twoDegrees <= 150, qPrintable(QString::number(f.twoDegrees)));
         QVERIFY2(f.worstPitch <= 1.0, qPrintable(QString::number(f.worstPitch)));
         QVERIFY2(f.worstTilt < 5.0, qPrintable(QString::number(f.worstTilt)));
@@ -60,9 +62,10 @@ private slots:
         QVERIFY2(f.fastestJoint <= speed + 1.0, qPrintable(QString::number(f.fastestJoint)));
         QVERIFY2(f.approachSpeed <= approach + 1.0, qPrintable(QString::number(f.approachSpeed)));
         // The speed is continuous: from one frame to the next no joint's speed changes by more
-        // than the free moves' acceleration allows in a frame (670 deg/s^2 x 20 ms, with the
-        // tenths' rounding), nowhere - not at a via pose, not where the slow approach begins.
-        QVERIFY2(f.speedStep <= 20.0, qPrintable(QString::number(f.speedStep)));
+        // than the hardest acceleration allows in a frame (the first move's, with no food:
+        // 1,000 deg/s^2 x 20 ms, with the tenths' rounding), nowhere - not at a via pose, not
+        // where the slow approach begins.
+        QVERIFY2(f.speedStep <= 24.0, qPrintable(QString::number(f.speedStep)));
         // From in front: within 3 in of the mouth's depth the tip is never more than 0.25 in
         // from the straight line the person faces along (nor beside the face), and never
         // deeper than the mouth pose.

@@ -16,6 +16,11 @@ namespace {
 // $approach scale time and acceleration alike (docs/figures.md: what the servos follow).
 // Free moves: 0.18 s, 670 deg/s^2 at the factory 120 deg/s.
 const uint8_t kRampFrames = 9;
+// The first move, to the bowl's approach, with no food and passed as it slows down: its ramp
+// sets only how the arm leaves, since the dip begins at the same frame whatever it is. 0.12 s
+// (1,000 deg/s^2 at 120 deg/s): its second frame on the wire is 0.8 degree on the way, past a
+// servo's dead band of some 4 us, rather than 0.5 (docs/figures.md).
+const uint8_t kStartRamp = 6;
 // The carry holds food: its acceleration, and its speed (the tip's centripetal acceleration on a
 // turn), are what tilts the food; atan(a/g) < 4 degrees wants a tip acceleration under about
 // 27 in/s^2, some 75 deg/s^2 of a joint at the spoon's reach. Where the mouth has no front pose
@@ -81,9 +86,10 @@ Error FeedingCycle::plan(bool checked)
         // Passed on the way: only the dip and the scoop stop in the food. The lift is left once
         // little is left of its turn to level: below 50 deg/s, slowing at 670 deg/s^2,
         // v^2 / 2a = 2 degrees of its fastest joint remain (0.5 degree of pitch for the factory lift).
-        if (phase_ == proto::Approach)
+        if (phase_ == proto::Approach) {
             pass = 255;
-        else if (phase_ == proto::Lift)
+            ramp = kStartRamp;
+        } else if (phase_ == proto::Lift)
             pass = kLiftPass;
         break;
     case State::Carrying:

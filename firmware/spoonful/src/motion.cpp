@@ -155,6 +155,7 @@ void Motion::hold()
 __attribute__((noinline)) bool Motion::step()
 {
     copy(shown_, out_); // what was written last frame is on the wire now
+    idle_ = mode_ == Mode::Still;
     if (mode_ == Mode::Profile && frame_ >= frames_) {
         mode_ = Mode::Still; // the last pulse is on the wire: arrived
         return true;

@@ -61,6 +61,9 @@ public:
     bool handover() const;
 
     bool moving() const { return mode_ != Mode::Still; }
+    // A move begun since a step that found the arm still: the caller may step it at once
+    // rather than wait for the next frame (a move planned on an arrival's frame is not one).
+    bool starting() const { return idle_ && mode_ != Mode::Still; }
     const int16_t *output() const { return out_; } // written for the next frame
     const int16_t *shown() const { return shown_; } // on the wire this frame
     const int16_t *target() const { return to_; }
@@ -78,6 +81,7 @@ private:
     Mode mode_ = Mode::Still;
     uint8_t passBelow_ = 0;  // the move ends at a via pose: see moveTo
     uint8_t lastStep_ = 0;   // tenths the fastest joint moved in the last frame
+    bool idle_ = false;      // the last step found the arm still (see starting())
     // The passed move runs from_ -> via_ (frames framesA_, now at frameA_), the present one
     // via_ -> to_; with no move to blend, from_ = via_ and framesA_ = 0.
     uint16_t framesA_ = 0, frameA_ = 0, rampA_ = 0;
