@@ -155,6 +155,41 @@ private slots:
         QVERIFY(f.worstTilt < 5.0);
         QCOMPARE(f.fullStops, 2);
     }
+    // The slow part is never faster than the rest: below the approach speed, $speed is the
+    // speed of the approach too, of a move to the face and of a jog near it.
+    void theApproachIsNeverFasterThanTheSpeed()
+    {
+        Harness h;
+        QVERIFY(h.boot());
+        QVERIFY(h.command("$speed=20").ok());
+        QVERIFY(h.sim.robot().settings().value(proto::Setting::Approach) > 20);
+        const sim::Figures f = orderFigures(h, 0);
+        qInfo("speed 20: mouth %.1f s, fastest %.1f deg/s, approach %.1f deg/s", f.toMouth, f.fastestJoint,
+              f.approachSpeed);
+        QVERIFY(f.toMouth > 0);
+        QVERIFY2(f.fastestJoint <= 20 + 1.0, qPrintable(QString::number(f.fastestJoint)));
+        QVERIFY2(f.approachSpeed <= 20 + 1.0, qPrintable(QString::number(f.approachSpeed)));
+        // A move to the face, from rest, and a jog there: at most 20 deg/s, 4 tenths a frame.
+        Harness g;
+        QVERIFY(g.boot());
+        QVERIFY(g.command("$speed=20").ok());
+        auto fastestStep = [&g](const char *line, proto::State until) {
+            QVERIFY(g.command(line).ok());
+            int fastest = 0;
+            auto last = g.pulses();
+            for (int ms = 0; ms < 30000 && !(g.sim.robot().state() == until && !g.sim.robot().motion().moving()); ms += 20) {
+                g.run(20);
+                const auto now = g.pulses();
+                for (uint8_t j = 0; j < proto::kJoints; ++j)
+                    fastest = std::max(fastest, std::abs(now[j] - last[j]));
+                last = now;
+            }
+            QVERIFY2(fastest > 0 && fastest <= 4, qPrintable(QString("%1: %2 tenths a frame").arg(line).arg(fastest)));
+        };
+        fastestStep("$G mouth", proto::State::Idle);
+        QCOMPARE(g.pulses(), g.slot(proto::kSlotMouth));
+        fastestStep("$J 1 -3", proto::State::Idle);
+    }
     void fasterSettingsAreFaster()
     {
         double at[2];

@@ -217,8 +217,11 @@ Error FeedingCycle::jog(const int16_t target[proto::kJoints], uint32_t now)
     lastJog_ = now;
     jogNear_ = nearMouth(*settings_, target);
     enter(State::Jogging, now);
-    Setting speed = jogNear_ ? Setting::Approach : Setting::Speed; // slow near the face
-    motion_->track(jogTarget_, static_cast<uint16_t>(settings_->value(speed)));
+    // Slow near the face: the approach speed, or the speed where that is slower still.
+    int16_t speed = settings_->value(Setting::Speed);
+    if (jogNear_ && settings_->value(Setting::Approach) < speed)
+        speed = settings_->value(Setting::Approach);
+    motion_->track(jogTarget_, static_cast<uint16_t>(speed));
     return Error::None;
 }
 

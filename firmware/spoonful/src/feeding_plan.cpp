@@ -78,7 +78,9 @@ Error FeedingCycle::plan(bool checked)
     int16_t near[proto::kJoints];
     const int16_t *target;
     uint16_t speed = static_cast<uint16_t>(settings_->value(Setting::Speed));
-    const uint16_t slow = static_cast<uint16_t>(settings_->value(Setting::Approach));
+    uint16_t slow = static_cast<uint16_t>(settings_->value(Setting::Approach));
+    if (slow > speed)
+        slow = speed; // the slow part never faster than the rest: $speed=20 is slow at the face too
     uint8_t ramp = kRampFrames, pass = 0;
     switch (state_) {
     case State::Scooping:
