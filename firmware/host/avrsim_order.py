@@ -2,12 +2,16 @@
 """avrsim_order.py - order food from the real Uno image in spoonful-avrsim and time it.
 
 Usage: firmware/host/avrsim_order.py AVRSIM [--elf FILE] [--phrase '*rice#'] [--bowl 1] [--stop-at S]
+                                      [--phase MS]
 
-Starts spoonful-avrsim (real time, nobody in front of the sensor), waits for "[ready]", sends
-the phrase on the pseudo-terminal and polls the harness's "servos" control command, whose times
-are simulated seconds. It prints the time from the phrase's last byte (6 bytes at 9600 baud
-after it was written) to the first servo pulse change, to 2 degrees of travel, and to the
-robot's "[cycle N mouth]". With --stop-at, a STOP byte goes S simulated seconds after the phrase
+Starts spoonful-avrsim (real time, nobody in front of the sensor), waits for "[ready]" and a
+simulated second more, then has the harness put the phrase on the serial line at a moment of the
+chip's clock ("at T byte HH"), so that its last byte's stop bit is known to the cycle: T plus 10
+bits at 9600 baud a byte. It polls the harness's "servos" control command (simulated seconds)
+and prints the time from that stop bit to the first confirmed servo pulse change ("servos T"'s
+first-change: past the probe's 4 us dead band, confirmed by the next pulse), to 2 degrees of
+travel, and to the robot's "[cycle N mouth]" on the pseudo-terminal. --phase MS moves T within
+the 20 ms servo frame (0-19). With --stop-at, a STOP byte goes S simulated seconds after the phrase
 instead, and the harness's stop latency is what to read. Its "stats" (stack, longest loop pass,
 stops) follow.
 """
@@ -28,6 +32,7 @@ def main():
     ap.add_argument("--phrase", default="*rice#")
     ap.add_argument("--bowl", type=int, default=1)
     ap.add_argument("--stop-at", type=float)
+    ap.add_argument("--phase", type=float, default=0.0)
     a = ap.parse_args()
     link = "/tmp/avrsim-order-%d" % os.getpid()
     cmd = [a.avrsim, "--link", link, "--no-person"] + (["--elf", a.elf] if a.elf else [])
@@ -47,17 +52,23 @@ def main():
 
     threading.Thread(target=reader, daemon=True).start()
 
-    def query():
+    def command(text):
+        p.stdin.write(text)
+        p.stdin.flush()
+
+    def query(since=None):
         with cond:
             n = len(servos)
-            p.stdin.write("servos\n")
-            p.stdin.flush()
+            command("servos\n" if since is None else "servos %.6f\n" % since)
             cond.wait_for(lambda: len(servos) > n, timeout=10)
             s = servos[-1]
         t = float(re.search(r" t=([\d.]+)", s).group(1))
         last = float(re.search(r"last-change=([\d.]+)", s).group(1))
         j = re.search(r" j=([^ ]+)", s).group(1).split(",")
-        return t, last, [float(x) if x != "-" else None for x in j]
+        j = [float(x) if x != "-" else None for x in j]
+        if since is None:
+            return t, last, j
+        return t, last, j, float(re.search(r"first-change=([\d.]+)", s).group(1))
 
     while not os.path.exists(link):
         time.sleep(0.05)
@@ -83,36 +94,39 @@ def main():
     while query()[0] < t_ready + 1.0:  # idle for a simulated second: the path checks are done
         time.sleep(0.05)
     t0, _, start = query()
-    os.write(fd, a.phrase.encode())
-    t1, _, _ = query()
-    last_byte = (t0 + t1) / 2 + len(a.phrase) * 10 / 9600.0
-    first = two = mouth = None
+    # Half a simulated second ahead, on a multiple of 20 ms of the chip's clock plus the phase
+    # asked for (the servo frames keep one phase to that clock, set when the firmware starts).
+    at = (int((t0 + 0.5) / 0.02) * 0.02) + a.phase / 1000.0
+    command("".join("at %.6f byte %02x\n" % (at, b) for b in a.phrase.encode()))
+    last_byte = at + len(a.phrase) * 10 / 9600.0
+    if a.stop_at is not None:
+        command("at %.6f byte 18\n" % (last_byte + a.stop_at))
+    two = mouth = None
     mouth_word = ("[cycle %d mouth]" % a.bowl).encode()
     while mouth is None:
         t, last, j = query()
         read_pty()
-        if first is None and last > t0:
-            first = last - last_byte
+        if t < last_byte:
+            time.sleep(0.01)
+            continue
         if two is None and any(x is not None and s is not None and abs(x - s) >= 2.0 for x, s in zip(j, start)):
             two = t - last_byte
         if mouth_word in got:
             mouth = t - last_byte
-        if a.stop_at is not None and t >= last_byte + a.stop_at:
-            os.write(fd, b"\x18")
-            time.sleep(0.5)
+        if a.stop_at is not None and t >= last_byte + a.stop_at + 0.5:
             mouth = -1
             break
         if t > t0 + 60:
             break
+    first = query(since=last_byte)[3] - last_byte
     p.stdin.write("stats\n")
     p.stdin.flush()
     time.sleep(1)
     p.stdin.write("quit\n")
     p.stdin.flush()
     p.wait(timeout=20)
-    print("phrase %s: first servo change %.0f ms, 2 degrees %.0f ms, spoon at the mouth %.2f s "
-          "(simulated time; the phrase's time known within %.1f ms)"
-          % (a.phrase, first * 1000, two * 1000, mouth, (t1 - t0) * 500))
+    print("phrase %s (last stop bit at %.6f s): first servo change %.1f ms, 2 degrees %.0f ms, "
+          "spoon at the mouth %.2f s (simulated time)" % (a.phrase, last_byte, first * 1000, two * 1000, mouth))
     sys.stdout.write("".join(l for l in lines if l.startswith("avrsim:   ")))
 
 

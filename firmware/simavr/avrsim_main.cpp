@@ -79,8 +79,9 @@ const char kUsage[] =
     "  watchdog           withhold the main loop's watchdog kicks until the watchdog resets\n"
     "                     the chip (the firmware's 1 s timeout, interrupt and reset run as on\n"
     "                     the chip)\n"
-    "  servos             the decoded servo angles, pulse widths, soft-start state, the time\n"
-    "                     and the time of the last confirmed pulse change (simulated s)\n"
+    "  servos [T]         the decoded servo angles, pulse widths, soft-start state, the time\n"
+    "                     and the time of the last confirmed pulse change (simulated s); with\n"
+    "                     T, also the first confirmed change at or after T s (0: none yet)\n"
     "  stats              the figures so far (stack, main loop, overruns, stops, ...)\n"
     "  stats clear        start the maxima afresh (longest pass, kick gap, stop latencies)\n"
     "  quit               stop (as SIGTERM or SIGINT do)\n"
@@ -214,6 +215,24 @@ void Harness::control(const std::string &raw)
         chip_.clearMaxima();
         return reply("ok");
     }
+    if (word == "servos") {
+        // The times let a test ask whether any pin changed after a moment it noted, and when
+        // the first change after a moment of its choosing (an "at" command's) was.
+        char *end = nullptr;
+        const double since = rest.empty() ? -1 : std::strtod(rest.c_str(), &end);
+        if (!rest.empty() && (end == rest.c_str() || *end || since < 0))
+            return reply("error: servos wants no argument or a time in simulated seconds");
+        char times[120];
+        int n = std::snprintf(times, sizeof times, " t=%.6f last-change=%.6f", chip_.cycle() / 16e6,
+                              chip_.servos().lastMotion() / 16e6);
+        if (since >= 0) {
+            const uint64_t from = static_cast<uint64_t>(since * 16e6 + 0.5);
+            std::snprintf(times + n, sizeof times - static_cast<size_t>(n), " first-change=%.6f",
+                          chip_.servos().firstChangeIn(from, chip_.cycle() + 1) / 16e6);
+        }
+        reply("servos " + servosLine(chip_) + times);
+        return reply("ok");
+    }
     if (!rest.empty())
         return reply("error: " + word + " takes no arguments");
     if (word == "reset") {
@@ -226,14 +245,6 @@ void Harness::control(const std::string &raw)
     }
     if (word == "watchdog") {
         chip_.withholdKicks();
-        return reply("ok");
-    }
-    if (word == "servos") {
-        // The times let a test ask whether any pin changed after a moment it noted.
-        char times[80];
-        std::snprintf(times, sizeof times, " t=%.6f last-change=%.6f", chip_.cycle() / 16e6,
-                      chip_.servos().lastMotion() / 16e6);
-        reply("servos " + servosLine(chip_) + times);
         return reply("ok");
     }
     if (word == "stats") {

@@ -203,6 +203,15 @@ uint64_t ServoProbe::lastChangeIn(uint64_t from, uint64_t to) const
     return last;
 }
 
+uint64_t ServoProbe::firstChangeIn(uint64_t from, uint64_t to) const
+{
+    uint64_t first = 0;
+    for (uint64_t c : changes_)
+        if (c >= from && c < to && (first == 0 || c < first))
+            first = c;
+    return first;
+}
+
 void ServoProbe::tick(uint64_t now)
 {
     // High time so far, counting a pulse that is still high up to now.

@@ -42,6 +42,7 @@ public:
 
     // Confirmed pulse-width changes: the latest rise of a change's first pulse in [from, to), or 0.
     uint64_t lastChangeIn(uint64_t from, uint64_t to) const;
+    uint64_t firstChangeIn(uint64_t from, uint64_t to) const; // the earliest such rise, or 0
     uint64_t rises() const { return rises_; }         // servo pulses started, all pins
     uint64_t pulsesCut() const { return cut_; }       // pulses a reset ended early (see markReset)
     uint32_t longestPulseUs() const { return static_cast<uint32_t>(longest_ / 16); }
