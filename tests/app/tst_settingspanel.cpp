@@ -358,7 +358,8 @@ private slots:
         // The slower approach can be set down to its minimum of 5 but no lower.
         auto *approach = find<QSpinBox>("settings.value.approach");
         typeInto(approach, "3");
-        QCOMPARE(model()->profile().value(proto::Setting::Approach), 30); // the factory value stays
+        QCOMPARE(model()->profile().value(proto::Setting::Approach),
+                 proto::settingDefault(proto::Setting::Approach)); // the factory value stays
         typeInto(approach, "5");
         QCOMPARE(model()->profile().value(proto::Setting::Approach), 5);
     }

@@ -42,11 +42,8 @@ private slots:
               "spread %d, fastest %.0f deg/s, approach %.1f deg/s, line %.2f in",
               bowl0 + 1, f.toMouth, f.firstChange, f.twoDegrees, f.worstPitch, f.worstTilt, f.fullStops,
               f.arrivalSpread, f.fastestJoint, f.approachSpeed, f.lineDeviation);
-        // 5.5 s is the aim for every bowl. Bowl 2, 90 degrees to the side, takes 5.70 s: the
-        // spoon comes round behind the face to the front pose instead of swinging in beside it
-        // (docs/figures.md, motion through the whole cycle).
-        const double aim = bowl0 == 1 ? 5.75 : 5.5;
-        QVERIFY2(f.toMouth > 0 && f.toMouth <= aim, qPrintable(QString::number(f.toMouth)));
+        // Within 5.5 s, every bowl (docs/figures.md, motion through the whole cycle).
+        QVERIFY2(f.toMouth > 0 && f.toMouth <= 5.5, qPrintable(QString::number(f.toMouth)));
         // The order's first step is taken at once, on the wire from the next frame: the first
         // change within one frame of the phrase's last byte (the issue asks two).
         QVERIFY2(f.firstChange >= 0 && f.firstChange <= 20, qPrintable(QString::number(f.firstChange)));
@@ -90,7 +87,8 @@ private slots:
         QCOMPARE(h.pulses(), h.slot(proto::kSlotMouth));
         QVERIFY(f.toMouth > 0 && f.toMouth < 8);
         QVERIFY2(f.worstTilt < 5.0, qPrintable(QString::number(f.worstTilt)));
-        QVERIFY2(f.approachSpeed <= 30 + 1.0, qPrintable(QString::number(f.approachSpeed)));
+        const int16_t approach = h.sim.robot().settings().value(proto::Setting::Approach);
+        QVERIFY2(f.approachSpeed <= approach + 1.0, qPrintable(QString::number(f.approachSpeed)));
         QCOMPARE(f.fullStops, 2);
     }
     // A stop in the turn behind the face, inside the mouth zone's box, and a resume: the way on
@@ -117,7 +115,8 @@ private slots:
         qInfo("resumed in the turn: line %.2f in, beyond the mouth %.2f in", f.lineDeviation, f.overshoot);
         QVERIFY2(f.lineDeviation <= 0.25, qPrintable(QString::number(f.lineDeviation)));
         QVERIFY2(f.overshoot <= 0.01, qPrintable(QString::number(f.overshoot)));
-        QVERIFY2(f.approachSpeed <= 30 + 1.0, qPrintable(QString::number(f.approachSpeed)));
+        const int16_t approach = s.value(proto::Setting::Approach);
+        QVERIFY2(f.approachSpeed <= approach + 1.0, qPrintable(QString::number(f.approachSpeed)));
     }
     // Where the carry hands over to the slow approach the arm never stands: the fastest joint
     // keeps moving, and it never speeds up past the approach speed once approaching.

@@ -26,11 +26,11 @@ const uint8_t kStartRamp = 6;
 // 27 in/s^2, some 75 deg/s^2 of a joint at the spoon's reach. Where the mouth has no front pose
 // the carry swings at that reach: 42% of the speed, 0.8 s ramps (63 deg/s^2).
 const uint8_t kCarrySpeedPercent = 42, kCarryRamp = 40;
-// The slow approach carries food too: from the front pose 0.2 s ramps (150 deg/s^2 at the
-// factory 30 deg/s: the straight approach's tip, at most 5.1 in/s in spoonful-bench, starts and
-// stops at some 25 in/s^2);
-// without one, 0.34 s (88 deg/s^2), as its way swings the tip round as well.
-const uint8_t kApproachRamp = 10, kSwingApproachRamp = 17;
+// The slow approach carries food too: from the front pose 0.26 s ramps (173 deg/s^2 at the
+// factory 45 deg/s, 15% more than 0.2 s gave at 30 deg/s; the straight approach's tip is at
+// most 5.4 in/s in spoonful-bench); without one, 0.52 s (87 deg/s^2), as its way swings the tip
+// round as well.
+const uint8_t kApproachRamp = 13, kSwingApproachRamp = 26;
 const uint8_t kLiftPass = 10; // tenths of a degree a frame: 50 deg/s
 // The way to the front pose (feeding.h kTurnStep), both of its steps at 80% of the speed: the
 // spoon pulled in while the base makes 30% of its turn, with 0.6 s ramps (its fastest joint is
@@ -97,7 +97,10 @@ Error FeedingCycle::plan(bool checked)
     case State::Carrying:
         // Below half the approach speed (tenths a frame: speed / 10), or the pulses' resolution
         // of a tenth a frame: the two moves then add up to no more than the approach speed.
-        pass = static_cast<uint8_t>((slow >= 20 ? slow / 10 : 1) + 1);
+        // Never above 15 deg/s, so that what is left of the turn then (v^2 / 2a, under a
+        // degree) is too little to count as a joint of the approach's own, which all arrive
+        // together: at 20 deg/s the base went on for 3 degrees and stopped 0.7 s early.
+        pass = static_cast<uint8_t>((slow >= 30 ? 3 : slow >= 20 ? slow / 10 : 1) + 1);
         target = cyclePose(bowl0_, static_cast<uint8_t>(kTurnStep + phase_), near);
         speed = static_cast<uint16_t>(speed * (frontOk_ ? kTurnSpeedPercent : kCarrySpeedPercent) / 100);
         ramp = kCarryRamp;

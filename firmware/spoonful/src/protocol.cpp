@@ -22,7 +22,7 @@ const char kSettingNames[] SF_FLASH = "speed\0approach\0near\0presence\0drawback
                                       "food1\0food2\0food3\0food4";
 const SettingRange kSettingRows[] SF_FLASH = {
     {10, 180, 120},    // speed
-    {5, 90, 30},       // approach
+    {5, 90, 45},       // approach
     {0, 90, 30},       // near
     {1, 240, 80},      // presence
     {200, 10000, 1500}, // drawback
