@@ -74,6 +74,32 @@ private slots:
         QVERIFY2(last <= arrived + 20, qPrintable(QString("last change %1 ms after the byte").arg(int(last) - int(arrived))));
         Q_UNUSED(held);
     }
+    // A STOP right behind the order, sent with it, at every millisecond of a frame: the order's
+    // first step is taken in the pass that accepts it (docs/figures.md, the first step), and
+    // nothing on the wire changes after the STOP byte has arrived. (The loop here takes the
+    // order before the STOP's byte is in; an order still waiting in the input when a STOP
+    // overtakes it is not covered: docs/safety.md, what the rules do not cover.)
+    void rule2_stopRightBehindTheOrder()
+    {
+        for (uint32_t phase = 0; phase < 20; ++phase) {
+            Harness h;
+            QVERIFY(h.boot());
+            h.run(1000 + phase);
+            const auto rest = h.pulses();
+            h.send(QByteArray("*rice#") + kStop);
+            QVERIFY(h.sim.runUntil([&] { return h.sim.pendingToRobot() == 0; }, 100));
+            const uint32_t arrived = h.sim.lastByteDeliveredAt();
+            h.run(2000);
+            QVERIFY(h.events.contains("stop"));
+            QVERIFY2(h.sim.robot().state() == proto::State::Held || h.sim.robot().state() == proto::State::Idle,
+                     qPrintable(QString("phase %1: state %2").arg(phase).arg(char(h.sim.robot().state()))));
+            const uint32_t last = h.sim.lastPulseChangeAt();
+            QVERIFY2(last <= arrived, qPrintable(QString("phase %1: a pulse changed %2 ms after the STOP")
+                                                     .arg(phase).arg(int(last) - int(arrived))));
+            for (uint8_t j = 0; j < proto::kJoints; ++j) // at most the first step, a fraction of a degree
+                QVERIFY2(std::abs(h.pulses()[j] - rest[j]) <= 3, qPrintable(QString("phase %1").arg(phase)));
+        }
+    }
     void rule2_stopWordInEveryFormat_data()
     {
         QTest::addColumn<QByteArray>("phrase");

@@ -44,7 +44,7 @@ const uint8_t kTurnSpeedPercent = 80, kTurnRamp = 30;
 // The cycle's way in steps (kCycleSteps): rest, the bowl's approach, dip, scoop and lift, the
 // turn point and the front pose, the mouth, rest. Worked out rather than read from a table (a
 // table in RAM was the last of the image's .data; with none the start-up's copy of it is not
-// linked), and the front pose each time (some 40 sines, about 3 ms on the Uno) rather than
+// linked), and the front pose each time (some 40 sines, docs/kinematics.md) rather than
 // kept: RAM and flash are dearer than the time.
 const int16_t *FeedingCycle::cyclePose(uint8_t bowl0, uint8_t i, int16_t buf[proto::kJoints])
 {
