@@ -1,6 +1,7 @@
 // safety_watch.cpp - see safety_watch.h.
 #include "safety_watch.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -140,8 +141,11 @@ void SafetyWatch::checkPulses(uint32_t now)
         const bool back = std::sqrt(dr * dr + dz * dz + side * side) >= 3000;
         const bool zone = nearMouth(s, pulse_.data()) || nearMouth(s, cur.data());
         // And any approach: a motion whose target is in the mouth zone (a jog into it) goes
-        // straight towards that target, slowly, held short of a closer face.
-        const int16_t *target = robot_.robot().motion().target();
+        // straight towards that target, slowly, held short of a closer face. The target is the
+        // one of the motion that made the step: as the watch saw it a millisecond ago, since
+        // the frame that puts a step on the wire may then hold the arm, and a hold's target is
+        // where the arm already is.
+        const int16_t *target = target_.data();
         int32_t toTarget = 0, toTargetNow = 0;
         for (uint8_t j = 0; j < proto::kJoints; ++j) {
             toTarget += std::abs(pulse_[j] - target[j]);
@@ -174,6 +178,7 @@ void SafetyWatch::checkPulses(uint32_t now)
     }
     pulse_ = cur;
     havePulse_ = true;
+    std::copy(robot_.robot().motion().target(), robot_.robot().motion().target() + proto::kJoints, target_.begin());
     // Rule 3's guard from here on: the spoon at the face and the person at it.
     const int32_t window = s.value(proto::Setting::Drawback) - static_cast<int32_t>(kSeenMs);
     const bool guard = seen_ && static_cast<int32_t>(now - seenAt_) < window && nearMouth(s, cur.data());

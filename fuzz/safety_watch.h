@@ -71,6 +71,7 @@ private:
     bool dataPending_ = false;   // a '$' line waits for its "ok"
 
     std::array<int16_t, 6> pulse_{};
+    std::array<int16_t, 6> target_{}; // the motion's target a millisecond ago (see the approach)
     bool havePulse_ = false;
 
     // The person as the firmware can know them.

@@ -163,6 +163,28 @@ private slots:
         QCOMPARE(h.sim.robot().state(), proto::State::Returning);
         QVERIFY(h.waitEvent("cycle 1 done", 20000));
     }
+    // The main loop stalls (a long pass, a hang short of the watchdog) while the spoon leaves
+    // the face, and the person comes back to it meanwhile: the first frame after the stall is
+    // worked out on the distance read then, so the arm holds rather than taking one more step.
+    void rule3_aStallDoesNotHideAPersonWhoCame()
+    {
+        Harness h;
+        QVERIFY(h.boot());
+        QVERIFY(h.command("$G mouth").ok());
+        QVERIFY(h.sim.runUntil([&] { return h.sim.robot().state() == proto::State::Idle; }, 20000));
+        QVERIFY(h.command("$G rest").ok());
+        h.run(200); // well on its way, still in the mouth zone
+        QVERIFY(h.sim.robot().motion().moving());
+        QVERIFY(nearMouth(h.sim.robot().settings(), h.sim.robot().commanded()));
+        const uint32_t stall = h.sim.now();
+        h.sim.hang(300);
+        h.sim.zx().setDistance(40);
+        h.run(1000);
+        // The step planned before the stall reaches the wire in its first frame; nothing after.
+        QVERIFY2(h.sim.lastPulseChangeAt() <= stall + 20,
+                 qPrintable(QString("a pulse changed %1 ms after the stall began").arg(int(h.sim.lastPulseChangeAt() - stall))));
+        QVERIFY(!h.sim.robot().motion().moving());
+    }
     void rule3_homeRefusedWhilePersonAtSpoon()
     {
         Harness h;

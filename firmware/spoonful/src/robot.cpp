@@ -102,8 +102,10 @@ void Robot::poll()
         Commands::execute(*this, input_.line(), now);
         input_.consume();
     }
-    catchUpFrame(now);
+    // The sensor before the frame: after a long pass (an EEPROM save, a stall) the first step
+    // must not go out on a distance read before it, with a person come to the spoon meanwhile.
     zx_.poll(*hal_, now);
+    catchUpFrame(now);
     if (zx_.takeFaultChange())
         report_.event(Event::Zx, static_cast<uint8_t>(zx_.fault()));
     ZxSensor::Gesture g = zx_.takeGesture();
