@@ -45,7 +45,7 @@ private slots:
         // Within 5.5 s, every bowl (docs/figures.md, motion through the whole cycle).
         QVERIFY2(f.toMouth > 0 && f.toMouth <= 5.5, qPrintable(QString::number(f.toMouth)));
         // The order's first step is taken at once, on the wire from the next frame: the first
-        // change within one frame of the phrase's last byte (the issue asks two).
+        // change within one frame of the phrase's last byte (two are asked for).
         QVERIFY2(f.firstChange >= 0 && f.firstChange <= 20, qPrintable(QString::number(f.firstChange)));
         QVERIFY2(f.twoDegrees >= 0 && f.twoDegrees <= 150, qPrintable(QString::number(f.twoDegrees)));
         QVERIFY2(f.worstPitch <= 1.0, qPrintable(QString::number(f.worstPitch)));

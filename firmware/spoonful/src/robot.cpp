@@ -269,7 +269,7 @@ __attribute__((noinline)) void Robot::realtime(uint8_t b, uint32_t now)
 // A frame may have begun since the last look: step it first, so that "what is on the wire"
 // is really what the servos are getting now. A move begun from standstill since the last step
 // (an order, a resume, a jog) takes its first step at once, on the wire from the next frame
-// rather than the one after: the arm is on its way within two frames of the order (issue 10).
+// rather than the one after: the arm is on its way within two frames of the order.
 // Should a frame begin while that step is worked out, its values reach the wire a frame later,
 // and that frame is then counted as stepped, so that no step is overwritten before it shows.
 void Robot::catchUpFrame(uint32_t now)
