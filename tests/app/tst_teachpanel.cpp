@@ -244,9 +244,10 @@ private slots:
         const ArmFrames before = forwardKinematics(poseOf(c().telemetry()), cal);
         auto *step = find<QComboBox>("teach.cartStep");
         QCOMPARE(step->currentIndex(), 1);
-        // Near the mouth the robot jogs at its approach speed, and this step takes more than the
-        // 500 ms one jog line lasts: the panel repeats it until the arm is there. In real time,
-        // as the repeats are paced for it.
+        // Near the mouth the robot jogs at its approach speed, here 20 deg/s whatever the factory
+        // value, and this step takes more than the 500 ms one jog line lasts: the panel repeats
+        // it until the arm is there. In real time, as the repeats are paced for it.
+        QVERIFY(test::wait([&](auto cb) { c().send("$approach=20", cb); }).ok);
         auto *sim = static_cast<SimLink *>(conn_->link());
         QVERIFY(sim->setSpeed(1));
         QSignalSpy jogs(&c(), &RobotClient::lineSent);

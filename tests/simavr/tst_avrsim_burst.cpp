@@ -63,7 +63,12 @@ Counts sendNoise(AvrSimFixture &f, int bytes, quint32 seed, const QByteArray &fi
     const int framesBefore = before.value("rx_frames").toInt() + (first.isEmpty() ? 0 : first.size() + 1);
     waitUntil([&] { return f.sim.stats().value("rx_frames").toInt() >= framesBefore + bytes && reply->done; },
               kReadyMs, &f.sim);
-    QTest::qWait(500); // the robot's replies to the last lines
+    // A simulated second for the robot's replies to the last lines, whatever the host's load:
+    // half a second of the wall clock can be too little for a sanitized build on a loaded
+    // machine, and a RESET that finds the receive ring still full cannot mark its place in it
+    // (the drain then takes what follows it too), which most likely left the $V after it
+    // unanswered there once.
+    f.waitSimulated(1.0, kCycleMs); // (a chip that stopped is what the checks after this report)
     const QMap<QByteArray, QByteArray> after = f.sim.stats();
     c.dor = after.value("rx_overruns").toInt() - before.value("rx_overruns").toInt();
     c.firmware = after.value("fw_overruns").toInt() - before.value("fw_overruns").toInt();
