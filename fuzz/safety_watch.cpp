@@ -178,7 +178,8 @@ void SafetyWatch::checkPulses(uint32_t now)
     }
     pulse_ = cur;
     havePulse_ = true;
-    std::copy(robot_.robot().motion().target(), robot_.robot().motion().target() + proto::kJoints, target_.begin());
+    const int16_t *target = robot_.robot().motion().target();
+    std::copy(target, target + proto::kJoints, target_.begin());
     // Rule 3's guard from here on: the spoon at the face and the person at it.
     const int32_t window = s.value(proto::Setting::Drawback) - static_cast<int32_t>(kSeenMs);
     const bool guard = seen_ && static_cast<int32_t>(now - seenAt_) < window && nearMouth(s, cur.data());

@@ -176,7 +176,8 @@ private slots:
             QVERIFY(g.command(line).ok());
             int fastest = 0;
             auto last = g.pulses();
-            for (int ms = 0; ms < 30000 && !(g.sim.robot().state() == until && !g.sim.robot().motion().moving()); ms += 20) {
+            auto done = [&] { return g.sim.robot().state() == until && !g.sim.robot().motion().moving(); };
+            for (int ms = 0; ms < 30000 && !done(); ms += 20) {
                 g.run(20);
                 const auto now = g.pulses();
                 for (uint8_t j = 0; j < proto::kJoints; ++j)

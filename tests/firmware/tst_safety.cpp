@@ -1,6 +1,7 @@
 // tst_safety.cpp - the safety rules of docs/safety.md, one test (or more) each, against the
 // firmware logic on the simulated Uno, Braccio and ZX sensor.
 #include <QtTest>
+#include <array>
 #include <cmath>
 
 #include "harness.h"
@@ -15,6 +16,19 @@ const QByteArray kStop(1, char(proto::kRtStop));
 
 // Runs until the robot is in state s, then a little more.
 bool reach(Harness &h, proto::State s, uint32_t maxMs = 20000) { return h.waitState(s, maxMs); }
+
+// Rule 3 on the way in of cycle `bowl`: a face closer than mouthz (30) gives "[cycle N close]",
+// eating, and the arm held where it is for a second; `stopped` is that pose.
+void closerFaceHolds(Harness &h, int bowl, std::array<int16_t, proto::kJoints> &stopped)
+{
+    h.sim.zx().setDistance(10);
+    h.run(60);
+    QVERIFY(h.events.contains(QString("cycle %1 close").arg(bowl)));
+    QCOMPARE(h.sim.robot().state(), proto::State::Eating);
+    stopped = h.pulses();
+    h.run(1000);
+    QCOMPARE(h.pulses(), stopped); // it does not push on towards the face
+}
 }
 
 class TestSafety : public QObject {
@@ -223,13 +237,10 @@ private slots:
         QVERIFY(h.command("*rice#").ok());
         QVERIFY(reach(h, proto::State::Carrying));
         h.run(300);
-        h.sim.zx().setDistance(10); // closer than mouthz (30)
-        h.run(60);
-        QVERIFY(h.events.contains("cycle 1 close"));
-        QCOMPARE(h.sim.robot().state(), proto::State::Eating);
-        auto stopped = h.pulses();
-        h.run(1000);
-        QCOMPARE(h.pulses(), stopped); // it does not push on towards the face
+        std::array<int16_t, proto::kJoints> stopped{};
+        closerFaceHolds(h, 1, stopped);
+        if (QTest::currentTestFailed())
+            return;
         QVERIFY(stopped != h.slot(proto::kSlotMouth));
         h.sim.zx().setDistance(-1);
         QVERIFY(h.waitEvent("cycle 1 done", 20000)); // after they draw back, it goes home
@@ -246,13 +257,10 @@ private slots:
         QVERIFY(h.sim.runUntil([&] {
             return h.sim.robot().state() == proto::State::Carrying && nearMouth(s, h.sim.robot().commanded());
         }, 20000));
-        h.sim.zx().setDistance(10); // closer than mouthz (30)
-        h.run(60);
-        QVERIFY(h.events.contains("cycle 2 close"));
-        QCOMPARE(h.sim.robot().state(), proto::State::Eating);
-        auto stopped = h.pulses();
-        h.run(1000);
-        QCOMPARE(h.pulses(), stopped);
+        std::array<int16_t, proto::kJoints> stopped{};
+        closerFaceHolds(h, 2, stopped);
+        if (QTest::currentTestFailed())
+            return;
         h.sim.zx().setDistance(-1);
         QVERIFY(h.waitEvent("cycle 2 done", 20000));
     }
